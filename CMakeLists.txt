@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.25)
+project(FailureSpot VERSION 0.1.0 LANGUAGES C CXX)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FS_NATIVE_ARCH "Build with this CPU's vector instructions (-march=native)" ON)
+option(FS_BUILD_TESTS "Build the Qt Test suites" ON)
+option(FS_BUILD_BENCH "Build the benchmarks" ON)
+
+include(CommonConfig)
+
+enable_testing()
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(FS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(FS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+add_executable(failurespot gui/main.cpp)
+target_link_libraries(failurespot PRIVATE fs_common ui)
+
+add_executable(failurespot-cli
+  cli/main.cpp
+  cli/command.cpp
+  cli/inspectcommand.cpp
+  cli/convertcommand.cpp
+  cli/cliprogress.cpp
+)
+target_link_libraries(failurespot-cli PRIVATE fs_common core)
+target_include_directories(failurespot-cli PRIVATE cli)
+target_compile_definitions(failurespot-cli PRIVATE FS_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,35 @@
+#include "command.h"
+
+#include <cstdio>
+
+namespace failurespot::cli {
+
+const std::vector<Command> &commands()
+{
+    static const std::vector<Command> list = {
+        {QStringLiteral("inspect"), QStringLiteral("describe a rollout file: policy, H, K, D, F, tasks, outcomes, lengths"), runInspect},
+        {QStringLiteral("convert"), QStringLiteral("write any readable rollout data as a FailureSpot rollout file"), runConvert},
+    };
+    return list;
+}
+
+QTextStream &out()
+{
+    static QTextStream stream(stdout);
+    return stream;
+}
+
+QTextStream &err()
+{
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+int fail(const QString &command, const QString &message)
+{
+    out().flush();
+    err() << "failurespot-cli " << command << ": " << message << Qt::endl;
+    return Failed;
+}
+
+} // namespace failurespot::cli

@@ -1,0 +1,42 @@
+#include "command.h"
+
+#include <QCoreApplication>
+
+using namespace failurespot::cli;
+
+namespace {
+
+int usage()
+{
+    err() << "usage: failurespot-cli COMMAND [options]\n\ncommands:\n";
+    for (const Command &c : commands())
+        err() << "  " << c.name.leftJustified(12) << c.summary << "\n";
+    err() << "\n'failurespot-cli COMMAND --help' describes a command's options." << Qt::endl;
+    return Usage;
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("failurespot-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(FS_VERSION));
+    QStringList arguments = QCoreApplication::arguments();
+    if (arguments.size() < 2 || arguments[1] == QLatin1String("--help") || arguments[1] == QLatin1String("-h"))
+        return usage();
+    if (arguments[1] == QLatin1String("--version")) {
+        out() << "failurespot-cli " << FS_VERSION << Qt::endl;
+        return Ok;
+    }
+    for (const Command &c : commands()) {
+        if (c.name == arguments[1]) {
+            // The command's parser sees "failurespot-cli COMMAND" as its program name.
+            arguments[0] += u' ' + arguments[1];
+            arguments.removeAt(1);
+            return c.run(arguments);
+        }
+    }
+    err() << "failurespot-cli: unknown command '" << arguments[1] << "'\n";
+    return usage();
+}

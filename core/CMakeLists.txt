@@ -1,0 +1,28 @@
+# The engine: no widgets, no GUI. find_package of Widgets/Gui/Charts must never appear here.
+find_package(Qt6 REQUIRED COMPONENTS Core Sql)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+add_library(core STATIC
+  data/dataerror.cpp
+  data/framecache.cpp
+  data/hdf5access.cpp
+  data/hdf5dataset.cpp
+  data/hdf5trajectoryscan.cpp
+  data/naturalorder.cpp
+  data/rolloutdataset.cpp
+  data/rolloutwriter.cpp
+  data/datasetsummary.cpp
+  data/datasetconversion.cpp
+  # data: more readers are added below this line
+  data/pi0jsonldataset.cpp
+  data/videoframereader.cpp
+)
+target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(core
+  PUBLIC fs_common Qt6::Core Qt6::Sql Eigen3::Eigen
+         OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio
+  PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})

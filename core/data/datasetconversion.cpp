@@ -1,0 +1,73 @@
+#include "datasetconversion.h"
+
+#include "dataerror.h"
+#include "rolloutwriter.h"
+
+#include <cstring>
+
+namespace failurespot {
+
+namespace {
+
+std::vector<std::uint8_t> collectFrames(const RolloutDataset &source, int index, FrameBlock &block)
+{
+    std::vector<std::uint8_t> pixels;
+    const int count = source.frameCount(index);
+    for (int f = 0; f < count; ++f) {
+        const cv::Mat frame = source.frame(index, f);
+        if (f == 0) {
+            block.height = frame.rows;
+            block.width = frame.cols;
+            pixels.resize(size_t(count) * frame.total() * 3);
+        }
+        if (frame.rows != block.height || frame.cols != block.width)
+            throw DataError(source.info().path, source.trajectory(index).key, QStringLiteral("frames"),
+                            QStringLiteral("frame %1 is %2x%3, the first frame %4x%5")
+                                .arg(f).arg(frame.cols).arg(frame.rows).arg(block.width).arg(block.height));
+        const cv::Mat contiguous = frame.isContinuous() ? frame : frame.clone();
+        std::memcpy(pixels.data() + size_t(f) * contiguous.total() * 3, contiguous.data, contiguous.total() * 3);
+    }
+    block.count = count;
+    block.rgb = pixels.empty() ? nullptr : pixels.data();
+    return pixels;
+}
+
+} // namespace
+
+ConversionReport convertDataset(const RolloutDataset &source, const QString &path,
+                                const ConversionOptions &options, const ProgressCallback &progress)
+{
+    DatasetInfo info = source.info();
+    RolloutWriter writer(path, info);
+    ConversionReport report;
+    const int total = options.limit < 0 ? source.size() : std::min(options.limit, source.size());
+    for (int i = 0; i < total; ++i) {
+        if (!reportProgress(progress, i, total, QStringLiteral("converting")))
+            throw Cancelled{};
+        TrajectoryInfo t = source.trajectory(i);
+        try {
+            TrajectoryData data = source.loadTrajectory(i);
+            FrameBlock block;
+            std::vector<std::uint8_t> pixels;
+            if (options.frames && t.frameSource != FrameSource::None)
+                pixels = collectFrames(source, i, block);
+            t.frameSource = block.rgb ? FrameSource::InFile : FrameSource::None;
+            if (data.chunks.size() > 0 && data.chunkSize != info.chunkSize)
+                data.chunks.resize(0, 0); // plain files' derived chunks are not stored
+            if (data.envStep.empty() && data.features.rows() > 0)
+                for (int s = 0; s < int(data.features.rows()); ++s)
+                    data.envStep.push_back(s);
+            writer.writeTrajectory(t, data, block);
+            ++report.written;
+        } catch (const DataError &e) {
+            if (!options.skipProblems)
+                throw;
+            report.skipped << e.text();
+        }
+    }
+    reportProgress(progress, total, total, QStringLiteral("converting"));
+    writer.finish();
+    return report;
+}
+
+} // namespace failurespot

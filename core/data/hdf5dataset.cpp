@@ -1,0 +1,283 @@
+#include "hdf5dataset.h"
+
+#include "dataerror.h"
+#include "hdf5access.h"
+#include "hdf5trajectoryscan.h"
+#include "naturalorder.h"
+#include "rolloutformat.h"
+#include "videoframereader.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+
+namespace failurespot {
+
+using namespace hdf5;
+
+Hdf5Dataset::Hdf5Dataset(const QString &path)
+{
+    std::lock_guard lock(libraryMutex());
+    silenceLibraryErrors();
+    m_info.path = path;
+    const std::string name = QFile::encodeName(path).toStdString();
+    try {
+        if (!H5::H5File::isHdf5(name))
+            throw DataError(path, QString(), QString(),
+                            QStringLiteral("not an HDF5 file (wrong signature, or truncated)"));
+        m_file = std::make_unique<H5::H5File>(name, H5F_ACC_RDONLY);
+    } catch (const H5::Exception &e) {
+        throw DataError(path, QString(), QString(),
+                        QStringLiteral("cannot open as HDF5 (truncated or damaged?): %1")
+                            .arg(describe(e)));
+    }
+    try {
+        if (!m_file->nameExists("data") || m_file->childObjType("data") != H5O_TYPE_GROUP)
+            throw DataError(path, QString(), QStringLiteral("/data"),
+                            QStringLiteral("missing group: a rollout file keeps its "
+                                           "trajectories under /data"));
+        readDatasetAttributes();
+        H5::Group data = m_file->openGroup("data");
+        QStringList keys = childGroups(data);
+        sortNaturally(keys);
+        m_trajectories.reserve(size_t(keys.size()));
+        for (int i = 0; i < keys.size(); ++i)
+            m_trajectories.push_back(scanTrajectoryGroup(data, keys[i], i, m_native, m_info));
+    } catch (const H5::Exception &e) {
+        throw DataError(path, QString(), QString(),
+                        QStringLiteral("cannot read metadata (truncated or damaged?): %1")
+                            .arg(describe(e)));
+    }
+    if (m_trajectories.empty())
+        m_info.notes << QStringLiteral("the file holds no trajectories under /data");
+}
+
+Hdf5Dataset::~Hdf5Dataset()
+{
+    std::lock_guard lock(libraryMutex());
+    m_videos.clear();
+    m_file.reset();
+}
+
+void Hdf5Dataset::readDatasetAttributes()
+{
+    H5::Group data = m_file->openGroup("data");
+    auto stringAttr = [&](const QString &name) -> QString {
+        try {
+            return stringAttribute(data, name).value_or(QString());
+        } catch (const FieldError &e) {
+            throw DataError(m_info.path, QString(), QStringLiteral("/data@") + name, e.message);
+        }
+    };
+    auto intAttr = [&](const QString &name) -> std::optional<long long> {
+        try {
+            return integerAttribute(data, name);
+        } catch (const FieldError &e) {
+            throw DataError(m_info.path, QString(), QStringLiteral("/data@") + name, e.message);
+        }
+    };
+
+    const QString format = stringAttr(QLatin1String(format::kFormatAttribute));
+    m_native = !format.isEmpty();
+    if (m_native && format != QLatin1String(format::kFormatName))
+        throw DataError(m_info.path, QString(), QStringLiteral("/data@fs_format"),
+                        QStringLiteral("unknown format '%1' (expected '%2')")
+                            .arg(format, QLatin1String(format::kFormatName)));
+    m_info.envArgs = stringAttr(QStringLiteral("env_args"));
+    m_info.problemInfo = stringAttr(QStringLiteral("problem_info"));
+    if (!m_native) {
+        m_info.format = QStringLiteral("robomimic");
+        m_info.policy = stringAttr(QStringLiteral("policy"));
+        if (m_info.policy.isEmpty())
+            m_info.policy = stringAttr(QStringLiteral("env"));
+        m_info.notes << QStringLiteral("plain robomimic/LIBERO/robosuite file: no policy "
+                                       "features or chunks; each env step is a timestamp "
+                                       "(H = K = 1)");
+        return;
+    }
+    m_info.format = format;
+    const long long version = intAttr(QLatin1String(format::kVersionAttribute)).value_or(0);
+    if (version != format::kVersion)
+        throw DataError(m_info.path, QString(), QStringLiteral("/data@fs_version"),
+                        QStringLiteral("version %1 is not supported (this build reads version %2)")
+                            .arg(version)
+                            .arg(format::kVersion));
+    m_info.formatVersion = int(version);
+    m_info.policy = stringAttr(QStringLiteral("policy"));
+    const auto h = intAttr(QStringLiteral("chunk_size"));
+    const auto k = intAttr(QStringLiteral("exec_steps"));
+    if (!h || !k)
+        throw DataError(m_info.path, QString(),
+                        !h ? QStringLiteral("/data@chunk_size") : QStringLiteral("/data@exec_steps"),
+                        QStringLiteral("missing attribute (required in failurespot-rollouts)"));
+    if (*h < 1 || *k < 1 || *k > *h)
+        throw DataError(m_info.path, QString(), QStringLiteral("/data@exec_steps"),
+                        QStringLiteral("need H >= K >= 1, found chunk_size H = %1 and "
+                                       "exec_steps K = %2")
+                            .arg(*h)
+                            .arg(*k));
+    m_info.chunkSize = int(*h);
+    m_info.execSteps = int(*k);
+}
+
+void Hdf5Dataset::fail(const TrajectoryInfo &t, const QString &field, const QString &message) const
+{
+    throw DataError(m_info.path, t.key, field, message);
+}
+
+namespace {
+
+// Names the first NaN/Inf so the user can find it; one pass over the matrix.
+std::optional<QString> firstNonFinite(const RowMatrixXf &values, const QString &rowName)
+{
+    const float *p = values.data();
+    const Eigen::Index n = values.size();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        if (!std::isfinite(p[i]))
+            return QStringLiteral("%1 at %2 %3, column %4")
+                .arg(std::isnan(p[i]) ? QStringLiteral("NaN") : QStringLiteral("Inf"), rowName)
+                .arg(i / values.cols())
+                .arg(i % values.cols());
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+TrajectoryData Hdf5Dataset::loadTrajectory(int index) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    if (!t.problems.isEmpty())
+        throw DataError::fromProblem(m_info.path, t.key, t.problems.first());
+    TrajectoryData out;
+    out.chunkSize = m_info.chunkSize;
+    out.actionDim = m_info.actionDim;
+    auto readRows = [&](const H5::Group &group, const char *path, const QString &rowName) {
+        try {
+            RowMatrixXf values = readFloatRows(group.openDataSet(path));
+            if (auto bad = firstNonFinite(values, rowName))
+                fail(t, QLatin1String(path), *bad);
+            return values;
+        } catch (const FieldError &e) {
+            fail(t, QLatin1String(path), e.message);
+        }
+    };
+
+    std::lock_guard lock(libraryMutex());
+    try {
+        H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
+        if (t.hasActions)
+            out.actions = readRows(group, format::kActions, QStringLiteral("env step"));
+        if (t.hasFeatures)
+            out.features = readRows(group, format::kFeatures, QStringLiteral("timestamp"));
+        if (t.hasChunks)
+            out.chunks = readRows(group, format::kChunks, QStringLiteral("timestamp"));
+        for (const QString &name : m_info.signalNames) {
+            const std::string path = std::string(format::kSignals) + '/' + name.toStdString();
+            RowMatrixXf values = readRows(group, path.c_str(), QStringLiteral("timestamp"));
+            out.signals[name] = Eigen::Map<const Eigen::VectorXf>(values.data(), values.size());
+        }
+        if (m_native && (t.hasFeatures || t.hasChunks)) {
+            try {
+                out.envStep = readIntegers(group.openDataSet(format::kEnvStep));
+            } catch (const FieldError &e) {
+                fail(t, QLatin1String(format::kEnvStep), e.message);
+            }
+            for (size_t i = 0; i < out.envStep.size(); ++i) {
+                const int step = out.envStep[i];
+                if (step < 0 || (t.numSamples > 0 && step >= t.numSamples))
+                    fail(t, QLatin1String(format::kEnvStep),
+                         QStringLiteral("env step %1 at timestamp %2 is outside [0, N = %3)")
+                             .arg(step).arg(i).arg(t.numSamples));
+                if (i > 0 && step <= out.envStep[i - 1])
+                    fail(t, QLatin1String(format::kEnvStep),
+                         QStringLiteral("not strictly increasing: %1 at timestamp %2 follows %3")
+                             .arg(step).arg(i).arg(out.envStep[i - 1]));
+            }
+        } else {
+            // Plain files: every env step is a timestamp and the executed action is its chunk.
+            out.envStep.resize(size_t(t.numSamples));
+            for (int i = 0; i < t.numSamples; ++i)
+                out.envStep[size_t(i)] = i;
+            if (t.hasActions && !t.hasChunks) {
+                out.chunks = out.actions;
+                out.chunkSize = 1;
+            }
+        }
+    } catch (const H5::Exception &e) {
+        fail(t, QString(), QStringLiteral("cannot read (truncated or damaged?): %1").arg(describe(e)));
+    }
+    return out;
+}
+
+cv::Mat Hdf5Dataset::readFrame(int index, int frameIndex) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    if (t.frameSource == FrameSource::ExternalVideo)
+        return videoFor(index).frame(frameIndex);
+    const int count = readFrameCount(index);
+    if (frameIndex < 0 || frameIndex >= count)
+        fail(t, t.frameLocation, QStringLiteral("frame %1 is outside [0, %2)").arg(frameIndex).arg(count));
+    cv::Mat image(t.frameHeight, t.frameWidth, CV_8UC3);
+    std::lock_guard lock(libraryMutex());
+    try {
+        H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
+        H5::DataSet dataset = group.openDataSet(t.frameLocation.toStdString());
+        H5::DataSpace file = dataset.getSpace();
+        const hsize_t start[4] = {hsize_t(frameIndex), 0, 0, 0};
+        const hsize_t count4[4] = {1, hsize_t(t.frameHeight), hsize_t(t.frameWidth), 3};
+        file.selectHyperslab(H5S_SELECT_SET, count4, start);
+        H5::DataSpace memory(4, count4);
+        dataset.read(image.data, H5::PredType::NATIVE_UINT8, memory, file);
+    } catch (const H5::Exception &e) {
+        fail(t, t.frameLocation, QStringLiteral("cannot read frame %1: %2").arg(frameIndex).arg(describe(e)));
+    }
+    return image;
+}
+
+int Hdf5Dataset::readFrameCount(int index) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    if (t.frameSource == FrameSource::ExternalVideo)
+        return videoFor(index).frameCount();
+    if (t.frameSource == FrameSource::None)
+        return 0;
+    std::lock_guard lock(libraryMutex());
+    try {
+        H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
+        return int(shapeOf(group.openDataSet(t.frameLocation.toStdString())).at(0));
+    } catch (const H5::Exception &e) {
+        fail(t, t.frameLocation, describe(e));
+    }
+}
+
+VideoFrameReader &Hdf5Dataset::videoFor(int index) const
+{
+    std::lock_guard lock(m_videoMutex);
+    for (auto it = m_videos.begin(); it != m_videos.end(); ++it) {
+        if (it->first == index) {
+            m_videos.splice(m_videos.begin(), m_videos, it);
+            return *m_videos.front().second;
+        }
+    }
+    const TrajectoryInfo &t = trajectory(index);
+    std::unique_ptr<VideoFrameReader> reader;
+    try {
+        reader = std::make_unique<VideoFrameReader>(t.frameLocation);
+    } catch (const DataError &e) {
+        fail(t, QStringLiteral("@video"), e.text());
+    }
+    if (reader->frameCount() != t.numSamples && t.numSamples > 0)
+        fail(t, QStringLiteral("@video"),
+             QStringLiteral("%1 has %2 frames, but the trajectory has N = %3 env steps")
+                 .arg(t.frameLocation).arg(reader->frameCount()).arg(t.numSamples));
+    m_videos.emplace_front(index, std::move(reader));
+    while (m_videos.size() > 2)
+        m_videos.pop_back();
+    return *m_videos.front().second;
+}
+
+} // namespace failurespot

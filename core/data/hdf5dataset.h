@@ -1,0 +1,48 @@
+#pragma once
+
+#include "rolloutdataset.h"
+
+#include <list>
+#include <memory>
+#include <mutex>
+
+namespace H5 {
+class H5File;
+}
+
+namespace failurespot {
+
+class VideoFrameReader;
+
+// Rollout files in the robomimic/LIBERO layout: the project's own format (with the `vla`
+// group, see docs/data-format.md) and plain robomimic/LIBERO/robosuite files, which become
+// trajectories with actions only, each env step a timestamp (H = K = 1).
+class Hdf5Dataset : public RolloutDataset
+{
+public:
+    explicit Hdf5Dataset(const QString &path);
+    ~Hdf5Dataset() override;
+
+    TrajectoryData loadTrajectory(int index) const override;
+
+    bool isNative() const { return m_native; }
+
+protected:
+    cv::Mat readFrame(int index, int frameIndex) const override;
+    int readFrameCount(int index) const override;
+
+private:
+    void readDatasetAttributes();
+    VideoFrameReader &videoFor(int index) const;
+    [[noreturn]] void fail(const TrajectoryInfo &t, const QString &field,
+                           const QString &message) const;
+
+    std::unique_ptr<H5::H5File> m_file;
+    bool m_native = false;
+
+    // A couple of open videos: the current trajectory and the one before it.
+    mutable std::mutex m_videoMutex;
+    mutable std::list<std::pair<int, std::unique_ptr<VideoFrameReader>>> m_videos;
+};
+
+} // namespace failurespot

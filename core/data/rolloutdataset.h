@@ -1,0 +1,53 @@
+#pragma once
+
+#include "trajectory.h"
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace failurespot {
+
+class FrameCache;
+
+// A read-only collection of trajectories. Opening reads metadata only; arrays and frames load
+// on demand, one trajectory at a time. All methods may be called from any thread (each
+// implementation serialises its own file access). Errors are DataError.
+class RolloutDataset
+{
+public:
+    virtual ~RolloutDataset();
+
+    const DatasetInfo &info() const { return m_info; }
+    const std::vector<TrajectoryInfo> &trajectories() const { return m_trajectories; }
+    int size() const { return int(m_trajectories.size()); }
+    const TrajectoryInfo &trajectory(int index) const;
+    int indexOf(const QString &key) const; // -1 if absent
+
+    virtual TrajectoryData loadTrajectory(int index) const = 0;
+
+    // Frames of trajectory `index`, addressed by frame index (never by time x fps). Returns an
+    // RGB, 8-bit, 3-channel image that owns its pixels. Cached (small LRU).
+    int frameCount(int index) const;
+    cv::Mat frame(int index, int frameIndex) const;
+
+    void setFrameCacheCapacity(int frames);
+
+protected:
+    RolloutDataset();
+    virtual cv::Mat readFrame(int index, int frameIndex) const = 0;
+    virtual int readFrameCount(int index) const;
+
+    DatasetInfo m_info;
+    std::vector<TrajectoryInfo> m_trajectories;
+
+private:
+    std::unique_ptr<FrameCache> m_frameCache;
+};
+
+// Opens a native or robomimic/LIBERO/robosuite HDF5 file, or the pi0 LIBERO-10 JSON-lines
+// folder (or one of its task_N.jsonl files). Throws DataError naming the file.
+std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path);
+
+} // namespace failurespot
