@@ -1,0 +1,98 @@
+#include "testfiles.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+// `failurespot-cli inspect` and `convert` as a user runs them.
+class TestCliData : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_sample;
+
+    struct Result
+    {
+        int code = -1;
+        QByteArray out, err;
+    };
+    Result run(const QStringList &arguments)
+    {
+        QProcess process;
+        process.start(QStringLiteral(FS_CLI), arguments);
+        if (!process.waitForFinished(60000))
+            return {};
+        return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        m_sample = testfiles::writeSample(m_dir.filePath(QStringLiteral("sample.h5")), testfiles::makeSample());
+    }
+
+    void inspectJson()
+    {
+        const Result r = run({QStringLiteral("inspect"), m_sample, QStringLiteral("--json")});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o[QStringLiteral("policy")].toString(), QStringLiteral("pi0"));
+        QCOMPARE(o[QStringLiteral("H")].toInt(), 4);
+        QCOMPARE(o[QStringLiteral("K")].toInt(), 2);
+        QCOMPARE(o[QStringLiteral("D")].toInt(), 7);
+        QCOMPARE(o[QStringLiteral("F")].toInt(), 8);
+        QCOMPARE(o[QStringLiteral("trajectory_count")].toInt(), 3);
+        QCOMPARE(o[QStringLiteral("success_rate")].toDouble(), 2.0 / 3.0);
+        QCOMPARE(o[QStringLiteral("timestamps")].toObject()[QStringLiteral("max")].toInt(), 7);
+        const QJsonArray trajectories = o[QStringLiteral("trajectories")].toArray();
+        QCOMPARE(trajectories.size(), 3);
+        QCOMPARE(trajectories[0].toObject()[QStringLiteral("key")].toString(), QStringLiteral("demo1"));
+        QVERIFY(trajectories[0].toObject()[QStringLiteral("frames")].toBool());
+        QCOMPARE(o[QStringLiteral("tasks")].toArray().size(), 3);
+    }
+
+    void inspectText()
+    {
+        const Result r = run({QStringLiteral("inspect"), m_sample});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("H, K, D, F  4, 2, 7, 8"));
+        QVERIFY(r.out.contains("success rate 66.7 %"));
+    }
+
+    void inspectBadFileFailsClearly()
+    {
+        const QString bad = m_dir.filePath(QStringLiteral("bad.h5"));
+        testfiles::writeBytes(bad, "nope");
+        const Result r = run({QStringLiteral("inspect"), bad});
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.err.contains(bad.toUtf8()));
+        QVERIFY(r.err.contains("not an HDF5 file"));
+    }
+
+    void convertRoundTrip()
+    {
+        const QString copy = m_dir.filePath(QStringLiteral("copy.h5"));
+        const Result r = run({QStringLiteral("convert"), m_sample, QStringLiteral("-o"), copy});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.err.contains("converting 3/3"));
+        const Result a = run({QStringLiteral("inspect"), m_sample, QStringLiteral("--json")});
+        const Result b = run({QStringLiteral("inspect"), copy, QStringLiteral("--json")});
+        QJsonObject oa = QJsonDocument::fromJson(a.out).object(), ob = QJsonDocument::fromJson(b.out).object();
+        oa.remove(QStringLiteral("file"));
+        ob.remove(QStringLiteral("file"));
+        QCOMPARE(ob, oa);
+    }
+
+    void unknownCommandIsAUsageError()
+    {
+        QCOMPARE(run({QStringLiteral("frobnicate")}).code, 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliData)
+#include "tst_clidata.moc"
