@@ -7,6 +7,7 @@ add_executable(failurespot-cli
   cli/inspectcommand.cpp
   cli/convertcommand.cpp
   cli/cliprogress.cpp
+  cli/signalscommand.cpp
 )
 target_link_libraries(failurespot-cli PRIVATE fs_common core)
 target_include_directories(failurespot-cli PRIVATE cli)

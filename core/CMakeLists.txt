@@ -18,6 +18,9 @@ add_library(core STATIC
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp
+  signals/actionsignals.cpp
+  signals/weaksupervision.cpp
+  eval/auroc.cpp
 )
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

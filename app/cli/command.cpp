@@ -9,6 +9,7 @@ const std::vector<Command> &commands()
     static const std::vector<Command> list = {
         {QStringLiteral("inspect"), QStringLiteral("describe a rollout file: policy, H, K, D, F, tasks, outcomes, lengths"), runInspect},
         {QStringLiteral("convert"), QStringLiteral("write any readable rollout data as a FailureSpot rollout file"), runConvert},
+        {QStringLiteral("signals"), QStringLiteral("weak-supervision signals and pseudo-labels per timestep, as CSV"), runSignals},
     };
     return list;
 }

@@ -32,5 +32,6 @@ int fail(const QString &command, const QString &message);
 // Declarations of the commands, each defined in its own file.
 int runInspect(const QStringList &arguments);
 int runConvert(const QStringList &arguments);
+int runSignals(const QStringList &arguments);
 
 } // namespace failurespot::cli

@@ -1,1 +1,3 @@
 add_subdirectory(data)
+add_subdirectory(signals)
+add_subdirectory(eval)
