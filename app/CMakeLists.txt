@@ -6,8 +6,11 @@ add_executable(failurespot-cli
   cli/command.cpp
   cli/inspectcommand.cpp
   cli/convertcommand.cpp
+  cli/simulatecommand.cpp
   cli/cliprogress.cpp
   cli/signalscommand.cpp
+  cli/traincommand.cpp
+  cli/scorecommand.cpp
 )
 target_link_libraries(failurespot-cli PRIVATE fs_common core)
 target_include_directories(failurespot-cli PRIVATE cli)

@@ -18,9 +18,26 @@ add_library(core STATIC
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp
+  sim/tasklibrary.cpp
+  sim/policyprofile.cpp
+  sim/tabletopenv.cpp
+  sim/scriptedpolicy.cpp
+  sim/featuremap.cpp
+  sim/framerenderer.cpp
+  sim/episodesimulator.cpp
+  sim/rolloutsimulator.cpp
   signals/actionsignals.cpp
   signals/weaksupervision.cpp
   eval/auroc.cpp
+  model/detectorconfig.cpp
+  model/network.cpp
+  model/mlpnetwork.cpp
+  model/lstmnetwork.cpp
+  model/loss.cpp
+  model/detector.cpp
+  model/trainer.cpp
+  model/trainingdata.cpp
+  model/onlinemonitor.cpp
 )
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

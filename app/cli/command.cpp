@@ -9,7 +9,10 @@ const std::vector<Command> &commands()
     static const std::vector<Command> list = {
         {QStringLiteral("inspect"), QStringLiteral("describe a rollout file: policy, H, K, D, F, tasks, outcomes, lengths"), runInspect},
         {QStringLiteral("convert"), QStringLiteral("write any readable rollout data as a FailureSpot rollout file"), runConvert},
+        {QStringLiteral("simulate"), QStringLiteral("simulate LIBERO-10-like VLA rollouts with injected failures and ground truth"), runSimulate},
         {QStringLiteral("signals"), QStringLiteral("weak-supervision signals and pseudo-labels per timestep, as CSV"), runSignals},
+        {QStringLiteral("train"), QStringLiteral("train an MLP or LSTM failure detector (weak, timestamp, trajectory or cumulative labels)"), runTrain},
+        {QStringLiteral("score"), QStringLiteral("score every timestep of a rollout file with a model, as CSV"), runScore},
     };
     return list;
 }

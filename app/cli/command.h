@@ -32,6 +32,9 @@ int fail(const QString &command, const QString &message);
 // Declarations of the commands, each defined in its own file.
 int runInspect(const QStringList &arguments);
 int runConvert(const QStringList &arguments);
+int runSimulate(const QStringList &arguments);
 int runSignals(const QStringList &arguments);
+int runTrain(const QStringList &arguments);
+int runScore(const QStringList &arguments);
 
 } // namespace failurespot::cli

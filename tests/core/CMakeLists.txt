@@ -1,3 +1,5 @@
 add_subdirectory(data)
 add_subdirectory(signals)
 add_subdirectory(eval)
+add_subdirectory(model)
+add_subdirectory(sim)

@@ -1,0 +1,59 @@
+#include "command.h"
+
+#include "cliprogress.h"
+#include "data/dataerror.h"
+#include "data/rolloutdataset.h"
+#include "model/detector.h"
+
+#include <QCommandLineParser>
+#include <QFile>
+
+namespace failurespot::cli {
+
+int runScore(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Scores every timestep of every trajectory of FILE with model M."));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("M"), QStringLiteral("model file"));
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file"));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("CSV to write (trajectory,t,p)"), QStringLiteral("scores.csv"));
+    parser.addOption(output);
+    parser.process(arguments);
+    if (parser.positionalArguments().size() != 2 || !parser.isSet(output)) {
+        err() << parser.helpText();
+        return Usage;
+    }
+    try {
+        const Detector detector = Detector::load(parser.positionalArguments()[0]);
+        auto dataset = openRolloutDataset(parser.positionalArguments()[1]);
+        if (dataset->info().featureDim != detector.config.inputDim)
+            throw DataError(dataset->info().path, QString(), QStringLiteral("vla/features"),
+                            QStringLiteral("F = %1, but the model expects F = %2").arg(dataset->info().featureDim).arg(detector.config.inputDim));
+        QFile file(parser.value(output));
+        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+            return fail(QStringLiteral("score"), QStringLiteral("%1: cannot write: %2").arg(file.fileName(), file.errorString()));
+        QTextStream csv(&file);
+        csv.setRealNumberPrecision(8);
+        csv << "trajectory,t,p\n";
+        CliProgress progress(QStringLiteral("score"));
+        auto report = progress.callback();
+        for (const TrajectoryInfo &t : dataset->trajectories()) {
+            if (!report(t.index, dataset->size(), QStringLiteral("scoring")))
+                throw Cancelled{};
+            const Eigen::VectorXf p = detector.score(dataset->loadTrajectory(t.index).features);
+            for (Eigen::Index k = 0; k < p.size(); ++k)
+                csv << t.key << ',' << k << ',' << p[k] << '\n';
+        }
+        report(dataset->size(), dataset->size(), QStringLiteral("scoring"));
+        progress.finish();
+        csv.flush();
+        return file.error() == QFile::NoError ? Ok : fail(QStringLiteral("score"), file.errorString());
+    } catch (const DataError &e) {
+        return fail(QStringLiteral("score"), e.text());
+    } catch (const Cancelled &) {
+        return fail(QStringLiteral("score"), QStringLiteral("cancelled"));
+    }
+}
+
+} // namespace failurespot::cli

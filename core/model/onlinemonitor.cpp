@@ -1,0 +1,53 @@
+#include "onlinemonitor.h"
+
+#include "lstmnetwork.h"
+#include "network.h"
+
+#include <cmath>
+
+namespace failurespot {
+
+struct OnlineMonitor::Scratch
+{
+    Batch batch; // one row, reused so the MLP path does not allocate per step
+};
+
+OnlineMonitor::OnlineMonitor(const Detector &detector)
+    : m_detector(detector)
+    , m_network(Network::create(detector.config))
+    , m_scratch(std::make_unique<Scratch>())
+{
+    m_network->parameters() = detector.parameters;
+    m_lstm = dynamic_cast<const LstmNetwork *>(m_network.get());
+    m_scratch->batch.inputs.resize(1, detector.config.inputDim);
+    m_scratch->batch.offsets = {0, 1};
+    reset();
+}
+
+OnlineMonitor::~OnlineMonitor() = default;
+
+void OnlineMonitor::reset()
+{
+    const int H = m_detector.config.lstmHidden;
+    m_hidden = Eigen::RowVectorXf::Zero(H);
+    m_cell = Eigen::RowVectorXf::Zero(H);
+    m_gates.resize(4 * H);
+    m_steps = 0;
+}
+
+float OnlineMonitor::step(const Eigen::Ref<const Eigen::RowVectorXf> &features)
+{
+    RowMatrixXf &row = m_scratch->batch.inputs;
+    row.row(0) = features;
+    m_detector.scaler.applyTo(row);
+    float logit = 0.0f;
+    if (m_lstm) {
+        logit = m_lstm->step(row.row(0), m_hidden, m_cell, m_gates);
+    } else {
+        logit = m_network->forward(m_scratch->batch, false, nullptr)[0];
+    }
+    ++m_steps;
+    return 1.0f / (1.0f + std::exp(-logit));
+}
+
+} // namespace failurespot

@@ -1,0 +1,222 @@
+#include "trainer.h"
+
+#include "network.h"
+
+#include "eval/auroc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace failurespot {
+
+namespace {
+
+struct Adam
+{
+    Eigen::VectorXf m, v;
+    long long step = 0;
+    void update(Eigen::VectorXf &theta, const Eigen::VectorXf &g, float rate)
+    {
+        if (m.size() != theta.size()) {
+            m = Eigen::VectorXf::Zero(theta.size());
+            v = Eigen::VectorXf::Zero(theta.size());
+        }
+        ++step;
+        const float b1 = 0.9f, b2 = 0.999f, eps = 1e-8f;
+        m = b1 * m + (1.0f - b1) * g;
+        v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
+        const float c1 = 1.0f - std::pow(b1, float(step)), c2 = 1.0f - std::pow(b2, float(step));
+        theta.array() -= rate * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
+    }
+};
+
+// Copies the selected rows into a batch and normalises them.
+void gather(const TrainingSet &set, const FeatureScaler &scaler, const std::vector<int> &rows, Batch &batch)
+{
+    batch.inputs.resize(Eigen::Index(rows.size()), set.features->cols());
+    for (size_t r = 0; r < rows.size(); ++r)
+        batch.inputs.row(Eigen::Index(r)) = set.features->row(rows[r]);
+    scaler.applyTo(batch.inputs);
+}
+
+float classWeight(float y, const TrainingOptions &o)
+{
+    return y * o.positiveWeight + (1.0f - y) * o.negativeWeight;
+}
+
+// Scores every trajectory of `set` and returns the timestamp AUROC over its labeled
+// trajectories (targets >= 0.5 are positives); NaN when a class is missing.
+double validationAuroc(Network &network, const TrainingSet &set, const FeatureScaler &scaler)
+{
+    std::vector<double> scores;
+    std::vector<int> labels;
+    Batch batch;
+    for (int i = 0; i < set.trajectories(); ++i) {
+        if (!set.labeled[size_t(i)])
+            continue;
+        std::vector<int> rows(size_t(set.offsets[size_t(i) + 1] - set.offsets[size_t(i)]));
+        std::iota(rows.begin(), rows.end(), set.offsets[size_t(i)]);
+        gather(set, scaler, rows, batch);
+        batch.offsets = {0, int(rows.size())};
+        const Eigen::VectorXf logits = network.forward(batch, false, nullptr);
+        for (size_t r = 0; r < rows.size(); ++r) {
+            scores.push_back(logits[Eigen::Index(r)]);
+            labels.push_back(set.targets[rows[r]] >= 0.5f);
+        }
+    }
+    return auroc(scores, labels);
+}
+
+} // namespace
+
+FeatureScaler fitScaler(const RowMatrixXf &rows)
+{
+    FeatureScaler s;
+    const double n = std::max<Eigen::Index>(rows.rows(), 1);
+    Eigen::RowVectorXd sum = rows.cast<double>().colwise().sum();
+    const Eigen::RowVectorXd mean = sum / n;
+    Eigen::RowVectorXd var = Eigen::RowVectorXd::Zero(rows.cols());
+    for (Eigen::Index r = 0; r < rows.rows(); ++r)
+        var += (rows.row(r).cast<double>() - mean).array().square().matrix();
+    var /= n;
+    s.mean = mean.cast<float>();
+    s.inverseStd = (1.0 / var.array().sqrt().max(1e-6)).cast<float>().matrix();
+    return s;
+}
+
+TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source, const TrainingSet &train,
+                             const TrainingSet *validation, const TrainingOptions &options,
+                             const TrainingCallback &callback, const Detector *start)
+{
+    DetectorConfig config = start ? start->config : configIn;
+    config.inputDim = int(train.features->cols());
+    std::mt19937 rng(options.seed);
+    auto network = Network::create(config);
+    TrainingResult result;
+    Detector &best = result.detector;
+    best.config = config;
+    best.trainedOn = source;
+    if (start) {
+        best.scaler = start->scaler;
+        best.weak = start->weak;
+        network->parameters() = start->parameters;
+    } else {
+        network->initialise(rng);
+        if (options.standardize)
+            best.scaler = fitScaler(*train.features);
+    }
+
+    std::vector<int> trajectories;
+    for (int i = 0; i < train.trajectories(); ++i)
+        if (train.labeled[size_t(i)] && train.offsets[size_t(i) + 1] > train.offsets[size_t(i)])
+            trajectories.push_back(i);
+    const bool byRows = config.kind == DetectorKind::Mlp && source != LabelSource::Cumulative;
+    std::vector<int> rows, rowOwner;
+    for (int i : trajectories)
+        for (int r = train.offsets[size_t(i)]; r < train.offsets[size_t(i) + 1]; ++r) {
+            rows.push_back(r);
+            rowOwner.push_back(i);
+        }
+    std::vector<int> ownerOfRow(size_t(train.features->rows()), -1);
+    for (size_t k = 0; k < rows.size(); ++k)
+        ownerOfRow[size_t(rows[k])] = rowOwner[k];
+
+    Adam adam;
+    Batch batch;
+    Eigen::VectorXf gradient, dLogits, targets, weights;
+    double bestValidation = -std::numeric_limits<double>::infinity();
+    best.parameters = network->parameters();
+    auto length = [&](int i) { return float(train.offsets[size_t(i) + 1] - train.offsets[size_t(i)]); };
+
+    for (int epoch = 1; epoch <= options.epochs && !trajectories.empty(); ++epoch) {
+        double epochLoss = 0.0;
+        int batches = 0;
+        std::vector<std::vector<int>> batchRows;
+        std::vector<std::vector<int>> batchSegments;
+        if (byRows) {
+            std::shuffle(rows.begin(), rows.end(), rng);
+            for (size_t b = 0; b < rows.size(); b += size_t(options.batchRows))
+                batchRows.emplace_back(rows.begin() + long(b), rows.begin() + long(std::min(rows.size(), b + size_t(options.batchRows))));
+        } else {
+            std::shuffle(trajectories.begin(), trajectories.end(), rng);
+            for (size_t b = 0; b < trajectories.size(); b += size_t(options.batchTrajectories)) {
+                std::vector<int> segs(trajectories.begin() + long(b),
+                                      trajectories.begin() + long(std::min(trajectories.size(), b + size_t(options.batchTrajectories))));
+                std::vector<int> r;
+                for (int i : segs)
+                    for (int k = train.offsets[size_t(i)]; k < train.offsets[size_t(i) + 1]; ++k)
+                        r.push_back(k);
+                batchRows.push_back(std::move(r));
+                batchSegments.push_back(std::move(segs));
+            }
+        }
+        for (size_t b = 0; b < batchRows.size(); ++b) {
+            if (options.cancel && options.cancel->load()) {
+                result.cancelled = true;
+                return result;
+            }
+            const std::vector<int> &selected = batchRows[b];
+            gather(train, best.scaler, selected, batch);
+            const Eigen::Index n = Eigen::Index(selected.size());
+            targets.resize(n);
+            weights.resize(n);
+            std::vector<int> segmentFailed;
+            batch.offsets = {0};
+            if (byRows) {
+                double norm = 0.0;
+                for (Eigen::Index r = 0; r < n; ++r)
+                    norm += 1.0 / length(ownerOfRow[size_t(selected[size_t(r)])]);
+                for (Eigen::Index r = 0; r < n; ++r) {
+                    const int owner = ownerOfRow[size_t(selected[size_t(r)])];
+                    targets[r] = train.targets[selected[size_t(r)]];
+                    weights[r] = float(classWeight(targets[r], options) / length(owner) / norm);
+                }
+                batch.offsets.push_back(int(n));
+            } else {
+                const float segments = float(batchSegments[b].size());
+                Eigen::Index r = 0;
+                for (int i : batchSegments[b]) {
+                    for (int k = train.offsets[size_t(i)]; k < train.offsets[size_t(i) + 1]; ++k, ++r) {
+                        targets[r] = train.targets[k];
+                        const float cw = source == LabelSource::Cumulative ? 1.0f : classWeight(targets[r], options);
+                        weights[r] = cw / length(i) / segments;
+                    }
+                    batch.offsets.push_back(int(r));
+                    segmentFailed.push_back(train.failed[size_t(i)]);
+                }
+            }
+            const Eigen::VectorXf logits = network->forward(batch, true, &rng);
+            double loss = batchLoss(source, logits, targets, weights, batch.offsets, segmentFailed, dLogits);
+            network->backward(dLogits, gradient);
+            if (options.l2 > 0.0f) {
+                loss += 0.5 * options.l2 * double(network->parameters().squaredNorm());
+                gradient += options.l2 * network->parameters();
+            }
+            adam.update(network->parameters(), gradient, options.learningRate);
+            epochLoss += loss;
+            ++batches;
+        }
+        TrainingProgress progress;
+        progress.epoch = epoch;
+        progress.epochs = options.epochs;
+        progress.loss = epochLoss / std::max(batches, 1);
+        const double auc = validation ? validationAuroc(*network, *validation, best.scaler) : std::nan("");
+        progress.validation = std::isnan(auc) ? -progress.loss : auc;
+        progress.improved = progress.validation > bestValidation;
+        if (progress.improved) {
+            bestValidation = progress.validation;
+            best.parameters = network->parameters();
+            result.bestEpoch = epoch;
+        }
+        result.history.push_back(progress);
+        if (callback && !callback(progress)) {
+            result.cancelled = true;
+            break;
+        }
+    }
+    return result;
+}
+
+} // namespace failurespot

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "detector.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace failurespot {
+
+// Training data that refers to one stacked feature matrix (held once, never copied whole):
+// trajectory i occupies rows [offsets[i], offsets[i+1]).
+struct TrainingSet
+{
+    const RowMatrixXf *features = nullptr; // raw features of every row
+    std::vector<int> offsets;              // trajectories + 1
+    Eigen::VectorXf targets;               // per row: pseudo-label, timestamp label or outcome
+    std::vector<int> failed;               // per trajectory: 1 failed, 0 succeeded
+    std::vector<char> labeled;             // per trajectory: contributes to the loss
+
+    int trajectories() const { return int(offsets.size()) - 1; }
+};
+
+struct TrainingOptions
+{
+    int epochs = 30;
+    int batchRows = 512;         // MLP with BCE losses: shuffled timesteps per batch
+    int batchTrajectories = 16;  // LSTM and the cumulative loss: whole trajectories per batch
+    float learningRate = 1e-3f;  // Adam
+    float l2 = 0.0f;             // 0.5 * l2 * ||theta||^2 added to the loss
+    float positiveWeight = 1.0f; // class weights on the target y: w = y w+ + (1 - y) w-
+    float negativeWeight = 1.0f;
+    bool standardize = true;     // z-score features with the training rows' statistics
+    unsigned seed = 0;
+    // Checked between batches (set from any thread): training stops within one batch.
+    const std::atomic<bool> *cancel = nullptr;
+};
+
+struct TrainingProgress
+{
+    int epoch = 0;       // 1-based
+    int epochs = 0;
+    double loss = 0.0;   // mean training loss of the epoch
+    double validation = 0.0; // timestamp AUROC on the validation set, or -loss without one
+    bool improved = false;
+};
+
+// Return false to stop; training then ends promptly with the best weights so far.
+using TrainingCallback = std::function<bool(const TrainingProgress &)>;
+
+struct TrainingResult
+{
+    Detector detector;   // the best epoch's weights
+    int bestEpoch = 0;
+    bool cancelled = false;
+    std::vector<TrainingProgress> history;
+};
+
+// Trains a detector with Adam. With `start`, fine-tunes from its weights and keeps its feature
+// statistics and pseudo-label percentiles. Deterministic for a given seed.
+TrainingResult trainDetector(const DetectorConfig &config, LabelSource source, const TrainingSet &train,
+                             const TrainingSet *validation, const TrainingOptions &options,
+                             const TrainingCallback &callback = {}, const Detector *start = nullptr);
+
+// Mean and inverse standard deviation of the rows (std floored at 1e-6 so constant features
+// do not blow up).
+FeatureScaler fitScaler(const RowMatrixXf &rows);
+
+} // namespace failurespot

@@ -1,0 +1,118 @@
+#include "rolloutsimulator.h"
+
+#include "data/rolloutwriter.h"
+#include "featuremap.h"
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+
+namespace failurespot {
+
+RolloutSimulator::RolloutSimulator(const SimulationOptions &options)
+    : m_options(options)
+{
+    const auto policy = PolicyProfile::byName(options.policy);
+    if (!policy)
+        throw std::invalid_argument("unknown policy (expected pi0, pi0-fast or openvla)");
+    m_policy = *policy;
+    if (options.tasks < 1 || options.tasks > int(libero10Tasks().size()))
+        throw std::invalid_argument("the number of tasks must be 1 to 10");
+    if (options.rolloutsPerTask < 1)
+        throw std::invalid_argument("the number of rollouts must be at least 1");
+    if (options.featureDim < 0 || options.featureDim > 4096)
+        throw std::invalid_argument("the feature dimension must be 0 to 4096");
+    if (options.frameSize != 0 && (options.frameSize < 16 || options.frameSize > 256))
+        throw std::invalid_argument("the frame size must be 16 to 256");
+    if (options.featureDim > 0)
+        m_features = std::make_unique<FeatureMap>(options.featureDim);
+    if (m_options.threads <= 0)
+        m_options.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+RolloutSimulator::~RolloutSimulator() = default;
+
+DatasetInfo RolloutSimulator::datasetInfo() const
+{
+    DatasetInfo info;
+    info.policy = m_policy.name;
+    info.chunkSize = m_policy.chunkSize;
+    info.execSteps = m_policy.execSteps;
+    info.actionDim = 7;
+    info.featureDim = m_options.featureDim;
+    info.envArgs = QStringLiteral("{\"env_name\": \"failurespot-sim-libero10\", \"seed\": %1, \"step_limit\": %2, "
+                                  "\"action_space\": \"ee_delta_7d\"}")
+                       .arg(m_options.seed)
+                       .arg(m_options.stepLimit);
+    return info;
+}
+
+SimulatedRollout RolloutSimulator::simulate(int index) const
+{
+    EpisodeRequest request;
+    request.policy = m_policy;
+    request.task = &libero10Tasks()[size_t(index / m_options.rolloutsPerTask)];
+    request.rollout = index % m_options.rolloutsPerTask;
+    request.seed = m_options.seed;
+    request.stepLimit = m_options.stepLimit;
+    request.features = m_features.get();
+    request.frameSize = m_options.frameSize;
+    SimulatedRollout rollout = EpisodeSimulator::simulate(request);
+    rollout.info.index = index;
+    rollout.info.key = QStringLiteral("demo_%1").arg(index);
+    return rollout;
+}
+
+void RolloutSimulator::run(const std::function<void(SimulatedRollout &&)> &sink, const ProgressCallback &progress) const
+{
+    const int total = count();
+    const QString label = QStringLiteral("simulating %1").arg(m_policy.name);
+    if (!reportProgress(progress, 0, total, label))
+        throw Cancelled{};
+    // Batches keep memory bounded (frames are large) while the workers stay busy.
+    const int threads = std::min(m_options.threads, total);
+    const int batch = threads * 4;
+    for (int first = 0; first < total; first += batch) {
+        const int size = std::min(batch, total - first);
+        std::vector<SimulatedRollout> results(static_cast<size_t>(size));
+        std::atomic<int> next{0};
+        const auto work = [&] {
+            for (int i = next++; i < size; i = next++)
+                results[size_t(i)] = simulate(first + i);
+        };
+        if (threads == 1) {
+            work();
+        } else {
+            std::vector<std::thread> pool;
+            for (int w = 0; w < threads; ++w)
+                pool.emplace_back(work);
+            for (std::thread &thread : pool)
+                thread.join();
+        }
+        for (int i = 0; i < size; ++i) {
+            sink(std::move(results[size_t(i)]));
+            if (!reportProgress(progress, first + i + 1, total, label))
+                throw Cancelled{};
+        }
+    }
+}
+
+SimulationSummary RolloutSimulator::write(const QString &path, const ProgressCallback &progress) const
+{
+    RolloutWriter writer(path, datasetInfo());
+    SimulationSummary summary;
+    run([&](SimulatedRollout &&r) {
+            const FrameBlock frames{r.frames.empty() ? nullptr : r.frames.data(), int(r.data.actions.rows()),
+                                    r.frameSize, r.frameSize};
+            writer.writeTrajectory(r.info, r.data, frames);
+            ++summary.written;
+            summary.successes += r.info.success ? 1 : 0;
+            summary.modes.push_back(r.mode);
+        },
+        progress);
+    writer.finish();
+    return summary;
+}
+
+} // namespace failurespot

@@ -1,0 +1,220 @@
+#include "data/rolloutdataset.h"
+#include "sim/rolloutsimulator.h"
+
+#include <QTemporaryDir>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <QTest>
+
+#include <array>
+#include <cmath>
+
+using namespace failurespot;
+
+namespace {
+
+std::vector<SimulatedRollout> simulateAll(const SimulationOptions &options)
+{
+    std::vector<SimulatedRollout> all;
+    RolloutSimulator(options).run([&](SimulatedRollout &&r) { all.push_back(std::move(r)); });
+    return all;
+}
+
+SimulationOptions small(const QString &policy, int threads)
+{
+    SimulationOptions o;
+    o.policy = policy;
+    o.tasks = 3;
+    o.rolloutsPerTask = 4;
+    o.seed = 11;
+    o.featureDim = 32;
+    o.frameSize = 32;
+    o.threads = threads;
+    return o;
+}
+
+// Mean over t of ||a_{t-1}^{K+j} - a_t^j|| (translation part) for t in [begin, end).
+double chunkInconsistency(const SimulatedRollout &r, int K, int begin, int end)
+{
+    const TrajectoryData &d = r.data;
+    double sum = 0;
+    int count = 0;
+    for (int t = std::max(begin, 1); t < end; ++t)
+        for (int j = 0; j + K < d.chunkSize; ++j) {
+            sum += (d.chunkAction(t - 1, K + j).head<3>() - d.chunkAction(t, j).head<3>()).norm();
+            ++count;
+        }
+    return count ? sum / count : 0.0;
+}
+
+} // namespace
+
+class TestSimulator : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void deterministicAcrossThreads()
+    {
+        for (const QString &policy : PolicyProfile::names()) {
+            const auto a = simulateAll(small(policy, 1));
+            const auto b = simulateAll(small(policy, 2));
+            const auto c = simulateAll(small(policy, 1));
+            QCOMPARE(a.size(), size_t(12));
+            for (size_t i = 0; i < a.size(); ++i) {
+                for (const auto *other : {&b[i], &c[i]}) {
+                    QCOMPARE(a[i].data.actions, other->data.actions);
+                    QCOMPARE(a[i].data.chunks, other->data.chunks);
+                    QCOMPARE(a[i].data.features, other->data.features);
+                    QCOMPARE(a[i].data.envStep, other->data.envStep);
+                    QVERIFY(a[i].frames == other->frames);
+                    QCOMPARE(a[i].info.gtTDev, other->info.gtTDev);
+                    QCOMPARE(a[i].info.gtTRec, other->info.gtTRec);
+                }
+            }
+            SimulationOptions reseeded = small(policy, 1);
+            reseeded.seed = 12;
+            QVERIFY(simulateAll(reseeded)[0].data.actions != a[0].data.actions);
+        }
+    }
+
+    void successRatesLabelsAndModes()
+    {
+        const std::map<QString, std::pair<double, FailureMode>> targets = {
+            {QStringLiteral("pi0"), {0.814, FailureMode::RepeatedGrasp}},
+            {QStringLiteral("pi0-fast"), {0.614, FailureMode::Swinging}},
+            {QStringLiteral("openvla"), {0.538, FailureMode::Stagnation}}};
+        std::array<int, kFailureModeCount> allModes{};
+        for (const auto &[policy, target] : targets) {
+            SimulationOptions o;
+            o.policy = policy;
+            o.featureDim = 0;
+            o.frameSize = 0;
+            o.threads = 2;
+            int successes = 0, recovered = 0;
+            std::array<int, kFailureModeCount> failedModes{};
+            const int H = PolicyProfile::byName(policy)->chunkSize;
+            RolloutSimulator(o).run([&](SimulatedRollout &&r) {
+                const TrajectoryInfo &t = r.info;
+                QVERIFY2(t.success == r.plannedSuccess, qPrintable(t.key + u' ' + failureModeName(r.mode)));
+                QCOMPARE(int(r.data.actions.rows()), t.numSamples);
+                QCOMPARE(int(r.data.envStep.size()), t.numTimestamps);
+                QCOMPARE(int(r.data.chunks.rows()), t.numTimestamps);
+                QCOMPARE(int(r.data.chunks.cols()), H * 7);
+                QVERIFY(t.gtTDev < t.numTimestamps);
+                if (t.success) {
+                    ++successes;
+                    QVERIFY(t.numSamples < o.stepLimit);
+                    if (r.mode == FailureMode::None) {
+                        QCOMPARE(t.gtTDev, -1);
+                        QCOMPARE(t.gtTRec, -1);
+                    } else {
+                        ++recovered;
+                        QVERIFY(t.gtTDev >= 0);
+                        QVERIFY(t.gtTRec > t.gtTDev && t.gtTRec <= t.numTimestamps);
+                    }
+                } else {
+                    QCOMPARE(t.numSamples, o.stepLimit); // failures run to the step limit
+                    QVERIFY(t.gtTDev >= 0);
+                    QCOMPARE(t.gtTRec, -1);
+                    ++failedModes[size_t(r.mode)];
+                }
+                ++allModes[size_t(r.mode)];
+            });
+            const double rate = successes / 500.0;
+            qInfo("%s: success rate %.1f %% (target %.1f %%), %d recovered", qPrintable(policy), 100 * rate,
+                  100 * target.first, recovered);
+            QVERIFY2(std::abs(rate - target.first) <= 0.03, qPrintable(policy));
+            QVERIFY(recovered > 0);
+            const auto top = std::max_element(failedModes.begin(), failedModes.end());
+            QCOMPARE(FailureMode(top - failedModes.begin()), target.second);
+        }
+        for (int m = 0; m < kFailureModeCount; ++m)
+            QVERIFY2(allModes[size_t(m)] > 0, qPrintable(failureModeName(FailureMode(m))));
+    }
+
+    void swingingIsInconsistentAndStagnationIsStill()
+    {
+        SimulationOptions o;
+        o.policy = QStringLiteral("pi0");
+        o.featureDim = 0;
+        o.frameSize = 0;
+        o.rolloutsPerTask = 20;
+        o.threads = 2;
+        double healthy = 0, swing = 0, moving = 0, still = 0;
+        int swings = 0, stalls = 0;
+        RolloutSimulator(o).run([&](SimulatedRollout &&r) {
+            if (r.info.success || r.overrideBegin < 2)
+                return;
+            const int K = 5;
+            if (r.mode == FailureMode::Swinging) {
+                healthy += chunkInconsistency(r, K, 1, r.info.gtTDev);
+                swing += chunkInconsistency(r, K, r.overrideBegin + 1, r.overrideEnd);
+                ++swings;
+            } else if (r.mode == FailureMode::Stagnation) {
+                const auto &a = r.data.actions;
+                const int from = r.data.envStep[size_t(r.overrideBegin)];
+                moving += a.topRows(from).leftCols(3).rowwise().norm().mean();
+                still += a.bottomRows(a.rows() - from).leftCols(3).rowwise().norm().mean();
+                ++stalls;
+            }
+        });
+        QVERIFY(swings > 0 && stalls > 0);
+        qInfo("chunk inconsistency healthy %.4f swinging %.4f; |a| moving %.4f stagnating %.4f",
+              healthy / swings, swing / swings, moving / stalls, still / stalls);
+        QVERIFY(swing > 3 * healthy);
+        QVERIFY(still < 0.2 * moving);
+    }
+
+    void framesShowTheMovingGripper()
+    {
+        SimulationOptions o = small(QStringLiteral("pi0"), 1);
+        o.frameSize = 64;
+        const SimulatedRollout r = RolloutSimulator(o).simulate(0);
+        const size_t bytes = 64 * 64 * 3;
+        QCOMPARE(r.frames.size(), bytes * size_t(r.info.numSamples));
+        const cv::Mat first(64, 64, CV_8UC3, const_cast<std::uint8_t *>(r.frames.data()));
+        const cv::Mat later(64, 64, CV_8UC3, const_cast<std::uint8_t *>(r.frames.data() + 30 * bytes));
+        cv::Scalar mean, stddev;
+        cv::meanStdDev(first, mean, stddev);
+        QVERIFY(stddev[0] + stddev[1] + stddev[2] > 10); // not blank
+        QVERIFY(cv::norm(first, later, cv::NORM_L1) > 1000); // the gripper moved
+        // A contact sheet of every 20th frame, for looking at the renderer by eye.
+        std::vector<cv::Mat> sheet;
+        for (int i = 0; i < r.info.numSamples; i += 20)
+            sheet.push_back(cv::Mat(64, 64, CV_8UC3, const_cast<std::uint8_t *>(r.frames.data() + size_t(i) * bytes)));
+        cv::Mat row, bgr;
+        cv::hconcat(sheet, row);
+        cv::cvtColor(row, bgr, cv::COLOR_RGB2BGR);
+        cv::imwrite(FS_TEST_BINARY_DIR "/tst_simulator_frames.png", bgr);
+    }
+
+    void writtenFileReopens()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("sim.h5"));
+        SimulationOptions o = small(QStringLiteral("pi0-fast"), 2);
+        const RolloutSimulator simulator(o);
+        const SimulationSummary summary = simulator.write(path, {});
+        QCOMPARE(summary.written, 12);
+        const auto dataset = openRolloutDataset(path);
+        QCOMPARE(dataset->size(), 12);
+        QCOMPARE(dataset->info().policy, QStringLiteral("pi0-fast"));
+        QCOMPARE(dataset->info().chunkSize, 10);
+        QCOMPARE(dataset->info().execSteps, 5);
+        for (int i = 0; i < dataset->size(); ++i) {
+            const TrajectoryInfo &t = dataset->trajectory(i);
+            QVERIFY2(t.problems.isEmpty(), qPrintable(t.problems.join(u'\n')));
+            const SimulatedRollout expected = simulator.simulate(dataset->indexOf(t.key));
+            QCOMPARE(t.gtTDev, expected.info.gtTDev);
+            QCOMPARE(t.gtTRec, expected.info.gtTRec);
+            QCOMPARE(t.task, expected.info.task);
+            QCOMPARE(dataset->loadTrajectory(i).actions, expected.data.actions);
+            QCOMPARE(dataset->frameCount(i), t.numSamples);
+            QCOMPARE(dataset->frame(i, 0).cols, 32);
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimulator)
+#include "tst_simulator.moc"
