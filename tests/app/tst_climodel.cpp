@@ -1,0 +1,114 @@
+#include "testfiles.h"
+
+#include "model/detector.h"
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+// `signals`, `train` and `score` end to end on a small written file.
+class TestCliModel : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_sample;
+
+    int run(const QStringList &arguments, QByteArray *err = nullptr)
+    {
+        QProcess process;
+        process.start(QStringLiteral(FS_CLI), arguments);
+        if (!process.waitForFinished(120000))
+            return -1;
+        if (err)
+            *err = process.readAllStandardError();
+        return process.exitCode();
+    }
+    static QList<QByteArray> lines(const QString &path)
+    {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return {};
+        QList<QByteArray> all = f.readAll().split('\n');
+        while (!all.isEmpty() && all.last().isEmpty())
+            all.removeLast();
+        return all;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        m_sample = testfiles::writeSample(m_dir.filePath(QStringLiteral("sample.h5")), testfiles::makeSample());
+    }
+
+    void signalsCsv()
+    {
+        const QString csv = m_dir.filePath(QStringLiteral("signals.csv"));
+        QByteArray err;
+        QCOMPARE(run({QStringLiteral("signals"), m_sample, QStringLiteral("--eta1"), QStringLiteral("0.5"), QStringLiteral("--eta2"), QStringLiteral("-0.25"), QStringLiteral("-o"), csv}, &err), 0);
+        QVERIFY(err.contains("eta1 = 0.5, eta2 = -0.25"));
+        const QList<QByteArray> rows = lines(csv);
+        QCOMPARE(rows.first(), QByteArray("trajectory,t,c,r,r_exec,s,pseudo"));
+        QCOMPARE(rows.size(), 1 + 6 + 5 + 7);
+        double maxPseudo = 0.0, minPseudo = 1.0;
+        for (qsizetype i = 1; i < rows.size(); ++i) {
+            const QList<QByteArray> cells = rows[i].split(',');
+            QCOMPARE(cells.size(), 7);
+            maxPseudo = std::max(maxPseudo, cells[6].toDouble());
+            minPseudo = std::min(minPseudo, cells[6].toDouble());
+        }
+        QCOMPARE(minPseudo, 0.0); // the 1st percentile maps to 0 ...
+        QVERIFY(maxPseudo > 0.99); // ... and the 99th to about 1
+        QVERIFY(rows[1].startsWith("demo1,0,0,")); // c_1 = 0
+    }
+
+    void trainScoreAndFineTune_data()
+    {
+        QTest::addColumn<QString>("model");
+        QTest::addColumn<QString>("labels");
+        for (const char *m : {"mlp", "lstm"})
+            for (const char *l : {"weak", "timestamp", "trajectory", "cumulative"})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(m), QLatin1String(l))))
+                    << QString::fromLatin1(m) << QString::fromLatin1(l);
+    }
+    void trainScoreAndFineTune()
+    {
+        QFETCH(QString, model);
+        QFETCH(QString, labels);
+        const QString m = m_dir.filePath(model + labels + QStringLiteral(".fsmodel"));
+        QCOMPARE(run({QStringLiteral("train"), m_sample, QStringLiteral("--model"), model, QStringLiteral("--labels"), labels,
+                      QStringLiteral("--epochs"), QStringLiteral("3"), QStringLiteral("--hidden"), QStringLiteral("8"),
+                      QStringLiteral("--validation"), QStringLiteral("0"), QStringLiteral("-o"), m}),
+                 0);
+        const failurespot::Detector d = failurespot::Detector::load(m);
+        QCOMPARE(d.config.inputDim, 8);
+        const QString scores = m_dir.filePath(model + labels + QStringLiteral(".csv"));
+        QCOMPARE(run({QStringLiteral("score"), m, m_sample, QStringLiteral("-o"), scores}), 0);
+        const QList<QByteArray> rows = lines(scores);
+        QCOMPARE(rows.first(), QByteArray("trajectory,t,p"));
+        QCOMPARE(rows.size(), 1 + 18);
+        const double p = rows[3].split(',')[2].toDouble();
+        QVERIFY(p > 0.0 && p < 1.0);
+        const QString tuned = m_dir.filePath(model + labels + QStringLiteral("-tuned.fsmodel"));
+        QCOMPARE(run({QStringLiteral("train"), m_sample, QStringLiteral("--labels"), QStringLiteral("timestamp"), QStringLiteral("--from"), m,
+                      QStringLiteral("--epochs"), QStringLiteral("2"), QStringLiteral("--validation"), QStringLiteral("0"), QStringLiteral("-o"), tuned}),
+                 0);
+        QCOMPARE(failurespot::Detector::load(tuned).parent, m);
+    }
+
+    void scoringWithTheWrongWidthFails()
+    {
+        const QString m = m_dir.filePath(QStringLiteral("w.fsmodel"));
+        QCOMPARE(run({QStringLiteral("train"), m_sample, QStringLiteral("--epochs"), QStringLiteral("1"), QStringLiteral("--hidden"), QStringLiteral("4"), QStringLiteral("-o"), m}), 0);
+        const QString wide = m_dir.filePath(QStringLiteral("wide.h5"));
+        testfiles::writeSample(wide, testfiles::makeSample(16));
+        QByteArray err;
+        QCOMPARE(run({QStringLiteral("score"), m, wide, QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.csv"))}, &err), 1);
+        QVERIFY2(err.contains("F = 16, but the model expects F = 8"), err.constData());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliModel)
+#include "tst_climodel.moc"
