@@ -4,3 +4,5 @@ target_compile_definitions(bench_data PRIVATE FS_SHARED_DATA_DIR="${FS_SHARED_DA
 add_executable(bench_video bench_video.cpp)
 target_link_libraries(bench_video PRIVATE fs_common core)
 target_compile_definitions(bench_video PRIVATE FS_SHARED_DATA_DIR="${FS_SHARED_DATA_DIR}")
+add_executable(bench_training bench_training.cpp)
+target_link_libraries(bench_training PRIVATE fs_common core)

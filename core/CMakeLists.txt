@@ -3,6 +3,8 @@ find_package(Qt6 REQUIRED COMPONENTS Core Sql)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# Eigen parallelises its matrix products with OpenMP; the detectors train on both cores.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(core STATIC
   data/dataerror.cpp
@@ -43,6 +45,6 @@ target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(core
-  PUBLIC fs_common Qt6::Core Qt6::Sql Eigen3::Eigen
+  PUBLIC fs_common Qt6::Core Qt6::Sql Eigen3::Eigen OpenMP::OpenMP_CXX
          OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio
   PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})

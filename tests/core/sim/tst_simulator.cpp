@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 using namespace failurespot;
 
@@ -164,6 +165,54 @@ private Q_SLOTS:
               healthy / swings, swing / swings, moving / stalls, still / stalls);
         QVERIFY(swing > 3 * healthy);
         QVERIFY(still < 0.2 * moving);
+    }
+
+    void featuresDriftOnlyAfterTheDeviation()
+    {
+        SimulationOptions o;
+        o.policy = QStringLiteral("pi0");
+        o.tasks = 2;
+        o.rolloutsPerTask = 30;
+        o.featureDim = 64;
+        o.frameSize = 0;
+        const auto all = simulateAll(o);
+        // Distance from a row to the nearest row of any clean success of the same task.
+        const auto nearestClean = [&](int task, const Eigen::RowVectorXf &row, const SimulatedRollout *self) {
+            float best = std::numeric_limits<float>::max();
+            for (const SimulatedRollout &r : all)
+                if (&r != self && r.info.taskId == task && r.mode == FailureMode::None)
+                    best = std::min(best, (r.data.features.rowwise() - row).rowwise().norm().minCoeff());
+            return double(best);
+        };
+        double clean = 0, before = 0, after = 0;
+        int nClean = 0, nBefore = 0, nAfter = 0;
+        for (const SimulatedRollout &r : all) {
+            const RowMatrixXf &f = r.data.features;
+            const int dev = r.info.gtTDev;
+            for (int t = 0; t < f.rows(); t += 3) {
+                const double d = nearestClean(r.info.taskId, f.row(t), &r);
+                if (r.mode == FailureMode::None) {
+                    clean += d, ++nClean;
+                } else if (!r.info.success && t <= dev) {
+                    before += d, ++nBefore;
+                } else if (!r.info.success && t >= dev + 20) {
+                    after += d, ++nAfter;
+                }
+            }
+        }
+        QVERIFY(nClean > 0 && nBefore > 0 && nAfter > 0);
+        qInfo("nearest clean row: clean %.3f, failing before t_dev %.3f, 20+ after t_dev %.3f",
+              clean / nClean, before / nBefore, after / nAfter);
+        QVERIFY(before / nBefore < 1.5 * clean / nClean);
+        QVERIFY(after / nAfter > 2.0 * before / nBefore);
+        // Tasks shift the distribution: the task means are further apart than the row noise.
+        Eigen::RowVectorXf mean[2] = {Eigen::RowVectorXf::Zero(64), Eigen::RowVectorXf::Zero(64)};
+        int rows[2] = {0, 0};
+        for (const SimulatedRollout &r : all) {
+            mean[r.info.taskId] += r.data.features.colwise().sum();
+            rows[r.info.taskId] += int(r.data.features.rows());
+        }
+        QVERIFY(((mean[0] / rows[0]) - (mean[1] / rows[1])).norm() > 0.5);
     }
 
     void framesShowTheMovingGripper()
