@@ -103,6 +103,8 @@ QJsonObject summaryToJson(const DatasetSummary &s, const RolloutDataset &dataset
         if (t.hasGroundTruth) {
             o.insert(QStringLiteral("gt_t_dev"), t.gtTDev < 0 ? QJsonValue() : QJsonValue(t.gtTDev));
             o.insert(QStringLiteral("gt_t_rec"), t.gtTRec < 0 ? QJsonValue() : QJsonValue(t.gtTRec));
+            if (!t.gtMode.isEmpty())
+                o.insert(QStringLiteral("gt_mode"), t.gtMode);
         }
         if (!t.problems.isEmpty())
             o.insert(QStringLiteral("problems"), QJsonArray::fromStringList(t.problems));

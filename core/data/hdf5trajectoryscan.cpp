@@ -308,6 +308,7 @@ TrajectoryInfo scanTrajectoryGroup(const H5::Group &data, const QString &key, in
     else
         t.numTimestamps = t.numSamples;
 
+    t.gtMode = scan.string(format::kGtMode).value_or(QString());
     const auto dev = scan.integer(format::kGtTDev);
     const auto rec = scan.integer(format::kGtTRec);
     if (dev || rec) {

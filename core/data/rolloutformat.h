@@ -21,6 +21,7 @@ inline constexpr char kTask[] = "task";
 inline constexpr char kSuccess[] = "success";
 inline constexpr char kGtTDev[] = "gt_t_dev";
 inline constexpr char kGtTRec[] = "gt_t_rec";
+inline constexpr char kGtMode[] = "gt_mode";
 inline constexpr char kVideo[] = "video";
 
 inline constexpr char kActions[] = "actions";

@@ -165,6 +165,8 @@ void RolloutWriter::writeTrajectory(const TrajectoryInfo &t, const TrajectoryDat
         if (t.hasGroundTruth) {
             writeInt(group, format::kGtTDev, t.gtTDev);
             writeInt(group, format::kGtTRec, t.gtTRec);
+            if (!t.gtMode.isEmpty())
+                writeString(group, format::kGtMode, t.gtMode);
         }
         if (t.frameSource == FrameSource::ExternalVideo)
             writeString(group, format::kVideo, t.frameLocation);

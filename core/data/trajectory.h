@@ -28,6 +28,7 @@ struct TrajectoryInfo
     bool hasSuccess = false;  // false when the source file carries no outcome
     int gtTDev = -1;          // simulated ground truth, timestamp index; -1 = none
     int gtTRec = -1;
+    QString gtMode;           // simulated files: the injected failure mode ("none", "stagnation", ...)
     bool hasGroundTruth = false;
     bool hasFeatures = false;
     bool hasChunks = false;   // vla/action_chunks present (plain files derive chunks from actions)

@@ -289,6 +289,7 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
     info.gtTRec = success && inj.tDev >= 0 && inj.tRec > inj.tDev ? std::min(inj.tRec, T) : -1;
     if (success && inj.tDev >= 0 && info.gtTRec < 0)
         info.gtTRec = std::min(inj.tDev + 1, T); // a deviation that resolved itself at once
+    info.gtMode = inj.tDev >= 0 ? failureModeName(out.mode) : failureModeName(FailureMode::None);
     info.hasFeatures = req.features != nullptr;
     info.hasChunks = true;
     info.hasActions = true;

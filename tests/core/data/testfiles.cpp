@@ -30,6 +30,7 @@ Sample makeSample(int featureDim)
         t.hasGroundTruth = true;
         t.gtTDev = i == 1 ? 2 : -1;
         t.gtTRec = -1;
+        t.gtMode = i == 1 ? QStringLiteral("stagnation") : QStringLiteral("none");
         t.numSamples = N;
         TrajectoryData d;
         d.chunkSize = 4;

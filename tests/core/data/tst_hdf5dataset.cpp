@@ -86,6 +86,7 @@ private Q_SLOTS:
         QVERIFY(t.hasGroundTruth);
         QCOMPARE(t.gtTDev, 2);
         QCOMPARE(t.gtTRec, -1);
+        QCOMPARE(t.gtMode, QStringLiteral("stagnation"));
         QCOMPARE(t.numSamples, 10);
         QCOMPARE(t.numTimestamps, 5);
         QVERIFY(t.hasFeatures && t.hasChunks && t.hasActions);
