@@ -11,6 +11,7 @@ add_executable(failurespot-cli
   cli/signalscommand.cpp
   cli/traincommand.cpp
   cli/scorecommand.cpp
+  cli/contactsheetcommand.cpp
 )
 target_link_libraries(failurespot-cli PRIVATE fs_common core)
 target_include_directories(failurespot-cli PRIVATE cli)

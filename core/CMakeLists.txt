@@ -17,6 +17,7 @@ add_library(core STATIC
   data/rolloutwriter.cpp
   data/datasetsummary.cpp
   data/datasetconversion.cpp
+  data/contactsheet.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp

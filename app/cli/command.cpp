@@ -13,6 +13,7 @@ const std::vector<Command> &commands()
         {QStringLiteral("signals"), QStringLiteral("weak-supervision signals and pseudo-labels per timestep, as CSV"), runSignals},
         {QStringLiteral("train"), QStringLiteral("train an MLP or LSTM failure detector (weak, timestamp, trajectory or cumulative labels)"), runTrain},
         {QStringLiteral("score"), QStringLiteral("score every timestep of a rollout file with a model, as CSV"), runScore},
+        {QStringLiteral("contact-sheet"), QStringLiteral("PNG of frames from chosen trajectories, onsets outlined"), runContactSheet},
     };
     return list;
 }

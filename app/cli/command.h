@@ -36,5 +36,6 @@ int runSimulate(const QStringList &arguments);
 int runSignals(const QStringList &arguments);
 int runTrain(const QStringList &arguments);
 int runScore(const QStringList &arguments);
+int runContactSheet(const QStringList &arguments);
 
 } // namespace failurespot::cli

@@ -1,5 +1,7 @@
 #include "episodesimulator.h"
 
+#include <numeric>
+
 #include "featuremap.h"
 #include "framerenderer.h"
 #include "scriptedpolicy.h"
@@ -54,6 +56,9 @@ struct Injection
     int overrideQueries = 0;  // remaining queries of a recovering stagnation/swing
     int tDev = -1, tRec = -1;
     int noticeIn = -1;        // steps until a recovering policy notices a dropped object
+    double sensitivity = 1.0; // how much of the deviation reaches the representation
+    int dipAt = -1;           // a transient confidence dip (successes too), query index
+    double dipDepth = 0.0;
 };
 
 struct Episode
@@ -155,13 +160,20 @@ struct Episode
     {
         // The policy's confidence falls gradually once it has deviated, and comes back after
         // a recovery; before t_dev it is the same as in a successful rollout.
+        // How strongly the representation reflects a deviation varies by rollout (some failures
+        // barely show in h_t), and successes have confidence dips of their own, so the signal
+        // is real but not trivially separable.
         double confidence = 1.0;
         const double k = req.policy.execSteps;
         if (inj.tDev >= 0 && t > inj.tDev) {
-            confidence = 0.15 + 0.85 * std::exp(-(t - inj.tDev) * k / 40.0);
+            const double floor = 1.0 - 0.75 * inj.sensitivity;
+            confidence = floor + (1.0 - floor) * std::exp(-(t - inj.tDev) * k / 60.0);
             if (inj.tRec >= 0 && t >= inj.tRec)
                 confidence = 1.0 - (1.0 - confidence) * std::exp(-(t - inj.tRec + 1) * k / 20.0);
         }
+        if (inj.dipAt >= 0 && t >= inj.dipAt)
+            confidence -= inj.dipDepth * std::exp(-double(t - inj.dipAt) * k / 25.0);
+        confidence += 0.08 * latentNoise.normal();
         const double stages = double(req.task->stages.size());
         Eigen::VectorXf z(FeatureMap::kLatentDim);
         z.head(FeatureMap::kTaskEmbeddingDim) = taskEmbedding;
@@ -173,9 +185,9 @@ struct Episode
             z[i++] = float(3.0 * env.ee[d]);
         z[i++] = float(env.opening);
         z[i++] = env.held >= 0 ? 1.0f : 0.0f;
-        z[i++] = float(2.0 * (2.0 * confidence - 1.0));
-        z[i++] = float(-1.5 * (2.0 * confidence - 1.0));
-        z[i++] = float(confidence * confidence);
+        z[i++] = float(1.2 * (2.0 * confidence - 1.0));
+        z[i++] = float(-0.9 * (2.0 * confidence - 1.0));
+        z[i++] = float(0.6 * confidence * confidence);
         while (i < FeatureMap::kLatentDim)
             z[i++] = float(0.3 * latentNoise.normal());
         return z;
@@ -201,13 +213,27 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
         for (size_t s = 0; s < req.task->stages.size(); ++s)
             if (inj.mode != FailureMode::Drop || !req.task->objects[size_t(req.task->stages[s].object)].handle)
                 stages.push_back(int(s));
-        inj.stage = stages[size_t(ep.rng.integer(0, int(stages.size()) - 1))];
+        // Real policies mostly go wrong after some progress: later stages are twice as likely.
+        std::vector<double> weights;
+        for (size_t k = 0; k < stages.size(); ++k)
+            weights.push_back(1.0 + double(k));
+        double pick = ep.rng.uniform(0.0, std::accumulate(weights.begin(), weights.end(), 0.0));
+        size_t chosen = 0;
+        while (chosen + 1 < stages.size() && pick > weights[chosen])
+            pick -= weights[chosen++];
+        inj.stage = stages[chosen];
         // Pauses and swings start before the object is lifted: later, a short carry (a stove
         // knob) could finish the task before the deviation shows, and the rollout would succeed.
         inj.phase = inj.mode == FailureMode::Drop ? 4 : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(0, 2);
-        inj.delay = inj.mode == FailureMode::Drop ? ep.rng.integer(2, 5) : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(0, 3);
+        inj.delay = inj.mode == FailureMode::Drop ? ep.rng.integer(2, 5) : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(2, 8);
         inj.duration = inj.mode == FailureMode::Stagnation ? ep.rng.integer(40, 90) : ep.rng.integer(25, 60);
         inj.retries = ep.rng.integer(1, 2);
+    }
+    // Drawn from the latent stream so the representation model never changes the dynamics.
+    inj.sensitivity = ep.latentNoise.uniform(0.25, 1.0);
+    if (ep.latentNoise.uniform(0.0, 1.0) < 0.35) {
+        inj.dipAt = ep.latentNoise.integer(10, 200) / req.policy.execSteps;
+        inj.dipDepth = ep.latentNoise.uniform(0.2, 0.5);
     }
     out.mode = inj.mode;
     out.plannedSuccess = inj.mode == FailureMode::None || inj.recovers;

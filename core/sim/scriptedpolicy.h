@@ -29,7 +29,7 @@ public:
     // H actions predicted by rolling copies of the env and plan forward.
     static std::vector<Action7> predict(const TabletopEnv &env, const PlanState &plan, int horizon);
 
-    static constexpr double kSpeed = 0.015;  // metres per step
+    static constexpr double kSpeed = 0.009;  // metres per step
     static constexpr double kGain = 0.4;
     static constexpr double kReached = 0.01;
 };
