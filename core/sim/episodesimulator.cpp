@@ -224,7 +224,7 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
         inj.stage = stages[chosen];
         // Pauses and swings start before the object is lifted: later, a short carry (a stove
         // knob) could finish the task before the deviation shows, and the rollout would succeed.
-        inj.phase = inj.mode == FailureMode::Drop ? 4 : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(0, 2);
+        inj.phase = inj.mode == FailureMode::Drop ? 4 : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(1, 2);
         inj.delay = inj.mode == FailureMode::Drop ? ep.rng.integer(2, 5) : inj.mode == FailureMode::RepeatedGrasp ? 0 : ep.rng.integer(2, 8);
         inj.duration = inj.mode == FailureMode::Stagnation ? ep.rng.integer(40, 90) : ep.rng.integer(25, 60);
         inj.retries = ep.rng.integer(1, 2);
