@@ -52,7 +52,7 @@ std::vector<std::uint8_t> makeFrames(int n, int size)
     return pixels;
 }
 
-void writeFile(const QString &path, int count, int T, int F, int frameTrajectories)
+void writeFile(const QString &path, int count, int T, int F, int frameTrajectories, int level = 4)
 {
     if (QFile::exists(path))
         return;
@@ -62,6 +62,7 @@ void writeFile(const QString &path, int count, int T, int F, int frameTrajectori
     info.chunkSize = 50;
     info.execSteps = 5;
     RolloutWriter writer(path, info);
+    writer.setCompressionLevel(level);
     std::mt19937 rng(7);
     const std::vector<std::uint8_t> frames = makeFrames(T * 5, 128);
     for (int i = 0; i < count; ++i) {
@@ -89,6 +90,8 @@ int main(int argc, char *argv[])
     const QString wide = QDir(folder).filePath(QStringLiteral("wide2048.h5"));
     writeFile(many, 500, 100, 256, 0);
     writeFile(wide, 20, 100, 2048, 20);
+    const QString raw = QDir(folder).filePath(QStringLiteral("wide2048-raw.h5"));
+    writeFile(raw, 20, 100, 2048, 0, 0);
 
     printResult("open 500-trajectory file (metadata)",
                 medianMs(11, [&](int) { openRolloutDataset(many); }), "ms", "< 300 ms");
@@ -96,6 +99,10 @@ int main(int argc, char *argv[])
     auto dataset = openRolloutDataset(wide);
     printResult("read features T=100 F=2048",
                 medianMs(51, [&](int r) { dataset->loadTrajectory(r % dataset->size()); }), "ms", "< 10 ms");
+
+    auto uncompressed = openRolloutDataset(raw);
+    printResult("read features T=100 F=2048, uncompressed",
+                medianMs(51, [&](int r) { uncompressed->loadTrajectory(r % uncompressed->size()); }), "ms", "(comparison)");
 
     std::mt19937 rng(11);
     dataset->setFrameCacheCapacity(1); // measure decoding, not the cache

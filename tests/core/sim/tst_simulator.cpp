@@ -142,15 +142,37 @@ private Q_SLOTS:
         o.frameSize = 0;
         o.rolloutsPerTask = 20;
         o.threads = 2;
-        double healthy = 0, swing = 0, moving = 0, still = 0;
-        int swings = 0, stalls = 0;
+        double healthy = 0, swing = 0, moving = 0, still = 0, calm = 0, wild = 0;
+        double cleanToggles = 0, retryToggles = 0;
+        int swings = 0, stalls = 0, cleans = 0, retries = 0;
+        // Gripper open/close switches per 100 env steps of rows [from, to).
+        auto toggleRate = [](const SimulatedRollout &r, int from, int to) {
+            int switches = 0;
+            for (int n = from + 1; n < to; ++n)
+                switches += (r.data.actions(n, 6) > 0) != (r.data.actions(n - 1, 6) > 0);
+            return 100.0 * switches / std::max(1, to - from);
+        };
         RolloutSimulator(o).run([&](SimulatedRollout &&r) {
+            if (r.info.success && r.mode == FailureMode::None) {
+                cleanToggles += toggleRate(r, 0, int(r.data.actions.rows()));
+                ++cleans;
+                return;
+            }
+            if (!r.info.success && r.mode == FailureMode::RepeatedGrasp) {
+                retryToggles += toggleRate(r, r.data.envStep[size_t(r.info.gtTDev)], int(r.data.actions.rows()));
+                ++retries;
+                return;
+            }
             if (r.info.success || r.overrideBegin < 2)
                 return;
             const int K = 5;
             if (r.mode == FailureMode::Swinging) {
                 healthy += chunkInconsistency(r, K, 1, r.info.gtTDev);
                 swing += chunkInconsistency(r, K, r.overrideBegin + 1, r.overrideEnd);
+                const auto &a = r.data.actions;
+                const int from = r.data.envStep[size_t(r.overrideBegin)];
+                calm += a.topRows(from).leftCols(3).rowwise().norm().mean();
+                wild += a.bottomRows(a.rows() - from).leftCols(3).rowwise().norm().mean();
                 ++swings;
             } else if (r.mode == FailureMode::Stagnation) {
                 const auto &a = r.data.actions;
@@ -160,11 +182,15 @@ private Q_SLOTS:
                 ++stalls;
             }
         });
-        QVERIFY(swings > 0 && stalls > 0);
-        qInfo("chunk inconsistency healthy %.4f swinging %.4f; |a| moving %.4f stagnating %.4f",
-              healthy / swings, swing / swings, moving / stalls, still / stalls);
-        QVERIFY(swing > 3 * healthy);
-        QVERIFY(still < 0.2 * moving);
+        QVERIFY(swings > 0 && stalls > 0 && cleans > 0 && retries > 0);
+        qInfo("chunk inconsistency healthy %.4f swinging %.4f; |a| moving %.4f stagnating %.4f; "
+              "|a| before a swing %.4f during %.4f; gripper switches per 100 steps clean %.2f retrying %.2f",
+              healthy / swings, swing / swings, moving / stalls, still / stalls, calm / swings, wild / swings,
+              cleanToggles / cleans, retryToggles / retries);
+        QVERIFY(swing > 3 * healthy);          // swinging: inconsistent chunks
+        QVERIFY(wild > 1.5 * calm);            // ... and large actions
+        QVERIFY(still < 0.2 * moving);         // stagnation: near-zero actions
+        QVERIFY(retryToggles / retries > 1.5 * cleanToggles / cleans); // repeated grasps
     }
 
     void featuresDriftOnlyAfterTheDeviation()
