@@ -11,6 +11,9 @@ option(FS_BUILD_TESTS "Build the Qt Test suites" ON)
 option(FS_BUILD_BENCH "Build the benchmarks" ON)
 
 include(CommonConfig)
+# Found here, not only in core/, because the compiled-in resources of the static core library
+# carry Qt link requirements that every directory linking core must be able to resolve.
+find_package(Qt6 REQUIRED COMPONENTS Core Sql)
 
 enable_testing()
 add_subdirectory(core)

@@ -18,6 +18,7 @@ add_library(core STATIC
   data/datasetsummary.cpp
   data/datasetconversion.cpp
   data/contactsheet.cpp
+  data/datasetfingerprint.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp
@@ -41,7 +42,20 @@ add_library(core STATIC
   model/trainer.cpp
   model/trainingdata.cpp
   model/onlinemonitor.cpp
+  store/annotation.cpp
+  store/annotationcodec.cpp
+  store/storeerror.cpp
+  store/sqlitesupport.cpp
+  store/schemamigrator.cpp
+  store/labelstore.cpp
+  store/datasetregistration.cpp
 )
+# The label store's schema steps, compiled in (one place for every backend).
+qt_add_resources(core "schema"
+  PREFIX "/failurespot"
+  BASE "${PROJECT_SOURCE_DIR}/resources"
+  FILES "${PROJECT_SOURCE_DIR}/resources/schema/001_initial.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql")
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})

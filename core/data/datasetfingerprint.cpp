@@ -1,0 +1,30 @@
+#include "datasetfingerprint.h"
+
+#include <QCryptographicHash>
+
+namespace failurespot {
+
+QString datasetFingerprint(const RolloutDataset &dataset)
+{
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    const DatasetInfo &info = dataset.info();
+    auto add = [&](const QString &text) { hash.addData((text + u'\x1f').toUtf8()); };
+    add(info.format);
+    add(info.policy);
+    add(QStringLiteral("%1 %2 %3 %4").arg(info.chunkSize).arg(info.execSteps).arg(info.actionDim).arg(info.featureDim));
+    for (const TrajectoryInfo &t : dataset.trajectories())
+        add(QStringLiteral("%1 %2 %3 %4 %5 %6 %7").arg(t.key).arg(t.numSamples).arg(t.numTimestamps).arg(t.taskId)
+                .arg(t.hasSuccess ? int(t.success) : -1).arg(t.gtTDev).arg(t.gtTRec));
+    // A few real values, so two files with identical metadata but different content differ.
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        if (!t.hasFeatures || !t.problems.isEmpty())
+            continue;
+        const TrajectoryData d = dataset.loadTrajectory(t.index);
+        const Eigen::Index rows = std::min<Eigen::Index>(d.features.rows(), 4);
+        hash.addData(QByteArrayView(reinterpret_cast<const char *>(d.features.data()), qsizetype(rows * d.features.cols() * sizeof(float))));
+        break;
+    }
+    return QString::fromLatin1(hash.result().toHex());
+}
+
+} // namespace failurespot

@@ -1,0 +1,128 @@
+#pragma once
+
+#include "annotation.h"
+
+#include <QJsonObject>
+#include <QSqlDatabase>
+#include <QString>
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace failurespot {
+
+struct TrajectoryRecord
+{
+    QString key;
+    int taskId = -1;
+    QString task;
+    int length = 0;               // T, timestamps
+    std::optional<bool> success;  // the rollout's final outcome, when known
+};
+
+struct ModelVersion
+{
+    qint64 id = 0;
+    QString dataset;              // fingerprint
+    QString kind;                 // "mlp", "lstm", ...
+    qint64 parent = 0;
+    QJsonObject config, metrics;
+    QString filePath;
+    QDateTime created;
+};
+
+struct SelectionRound
+{
+    qint64 id = 0;
+    QString dataset;
+    QString strategy;
+    int budget = 0;
+    qint64 modelVersion = 0;
+    std::vector<std::pair<QString, double>> queue; // ranked trajectory keys with their U_i
+    QDateTime created;
+};
+
+struct StoreEvent
+{
+    qint64 id = 0;
+    QString trajectory;
+    QString annotator;
+    QString kind;                 // "save", "undo", "redo"
+    QJsonObject before, after;    // empty object = no annotation
+    QDateTime at;
+    bool undone = false;
+};
+
+// What undo or redo changed: the trajectory and its annotation now (nullopt = none).
+struct UndoResult
+{
+    QString dataset;
+    QString trajectory;
+    std::optional<Annotation> state;
+};
+
+// The project's label database (SQLite through Qt Sql). Every save is validated first, then
+// written with its event in one durable transaction (WAL, synchronous=FULL): an acknowledged
+// label survives a crash. Each thread gets its own connection; writers wait for each other
+// (busy timeout and retries) instead of failing with "database is locked". A save that fails
+// for I/O reasons (read-only file, full disk) keeps the annotation in memory (unsaved()) so it
+// can be written elsewhere. Errors are StoreError.
+class LabelStore
+{
+public:
+    explicit LabelStore(const QString &path);
+    ~LabelStore();
+    LabelStore(const LabelStore &) = delete;
+    LabelStore &operator=(const LabelStore &) = delete;
+
+    const QString &path() const { return m_path; }
+    int schemaVersion();
+
+    // Idempotent: adds the dataset and any trajectories not yet known; a known fingerprint at a
+    // new path updates the path.
+    void registerDataset(const QString &fingerprint, const QString &datasetPath, const QString &policy,
+                         const std::vector<TrajectoryRecord> &trajectories);
+    std::vector<TrajectoryRecord> trajectories(const QString &fingerprint);
+    QStringList datasets();
+    QString datasetPath(const QString &fingerprint);
+
+    // Throws StoreError(Validation) with the field when the annotation cannot be stored.
+    void validate(const Annotation &a, const TrajectoryRecord &t) const;
+    // Inserts or replaces the annotation of (dataset, trajectory, annotator). Returns it as stored.
+    Annotation save(const Annotation &a);
+    std::optional<Annotation> find(const QString &fingerprint, const QString &trajectory, const QString &annotator);
+    std::vector<Annotation> annotations(const QString &fingerprint);
+
+    std::optional<UndoResult> undo(const QString &annotator);
+    std::optional<UndoResult> redo(const QString &annotator);
+    std::vector<StoreEvent> events(const QString &fingerprint, const QString &trajectory = {});
+
+    qint64 addModelVersion(const ModelVersion &m);
+    std::vector<ModelVersion> modelVersions(const QString &fingerprint);
+    qint64 addRound(const SelectionRound &r);
+    std::vector<SelectionRound> rounds(const QString &fingerprint);
+
+    // Annotations whose save failed for I/O reasons, oldest first; saveUnsavedTo writes them
+    // (with their datasets' registration) into another database and clears the list.
+    std::vector<Annotation> unsaved() const;
+    void saveUnsavedTo(LabelStore &other);
+
+private:
+    QSqlDatabase connection();
+    qint64 datasetId(const QString &fingerprint);
+    qint64 trajectoryId(const QString &fingerprint, const QString &trajectory, TrajectoryRecord *record = nullptr);
+    template <typename Work>
+    auto writeTransaction(const QString &trajectory, Work &&work);
+    void applyState(qint64 trajectoryId, const QString &annotator, const QJsonObject &state);
+    std::optional<UndoResult> revert(const QString &annotator, bool redo);
+
+    QString m_path;
+    QString m_connectionPrefix;
+    mutable std::mutex m_mutex; // guards m_connections and m_unsaved
+    std::vector<QString> m_connections;
+    std::vector<Annotation> m_unsaved;
+};
+
+} // namespace failurespot

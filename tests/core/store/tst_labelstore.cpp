@@ -1,0 +1,292 @@
+#include "store/labelstore.h"
+#include "store/schemamigrator.h"
+#include "store/storeerror.h"
+
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <functional>
+
+using namespace failurespot;
+using Edit = std::function<void(Annotation &)>;
+Q_DECLARE_METATYPE(Edit)
+
+// The label store's contract: validation before any write, durable saves with an event log,
+// undo/redo across trajectories, schema migrations.
+class TestLabelStore : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    int m_counter = 0;
+    const QString m_dataset = QStringLiteral("fp-sample");
+
+    std::unique_ptr<LabelStore> freshStore()
+    {
+        auto store = std::make_unique<LabelStore>(m_dir.filePath(QStringLiteral("labels%1.db").arg(++m_counter)));
+        store->registerDataset(m_dataset, QStringLiteral("/data/sample.h5"), QStringLiteral("pi0"),
+                               {{QStringLiteral("ok"), 0, QStringLiteral("task"), 10, true},
+                                {QStringLiteral("bad"), 0, QStringLiteral("task"), 12, false},
+                                {QStringLiteral("unknown-outcome"), 1, QStringLiteral("task"), 8, std::nullopt}});
+        return store;
+    }
+
+    Annotation failure(int tDev = 4) const
+    {
+        Annotation a;
+        a.dataset = m_dataset;
+        a.trajectory = QStringLiteral("bad");
+        a.outcome = Outcome::Failure;
+        a.status = AnnotationStatus::Labeled;
+        a.tDev = tDev;
+        a.annotator = QStringLiteral("ann");
+        return a;
+    }
+
+private Q_SLOTS:
+    void schemaIsCurrentAndGuarded()
+    {
+        auto store = freshStore();
+        QCOMPARE(store->schemaVersion(), SchemaMigrator::latestVersion());
+        QVERIFY(SchemaMigrator::latestVersion() >= 2);
+    }
+
+    void upgradesAVersionOneDatabase()
+    {
+        // A version-1 database made here, with data, then opened by the current code.
+        const QString path = m_dir.filePath(QStringLiteral("v1.db"));
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("v1"));
+            db.setDatabaseName(path);
+            QVERIFY(db.open());
+            SchemaMigrator::migrate(db, path, 1);
+            QCOMPARE(SchemaMigrator::currentVersion(db), 1);
+            QSqlQuery q(db);
+            QVERIFY(q.exec(QStringLiteral("INSERT INTO datasets (fingerprint, path, registered_at) VALUES ('fp', '/x.h5', 'now')")));
+            QVERIFY(q.exec(QStringLiteral("INSERT INTO trajectories (dataset_id, trajectory_key, length, success) VALUES (1, 'demo_0', 20, 0)")));
+            QVERIFY(q.exec(QStringLiteral("INSERT INTO annotations (trajectory_id, annotator, outcome, t_dev, status, source, created_at, updated_at) "
+                                          "VALUES (1, 'old', 'failure', 7, 'labeled', 'human', '2026-01-01T00:00:00.000Z', '2026-01-01T00:00:00.000Z')")));
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("v1"));
+        LabelStore store(path);
+        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
+        const auto a = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
+        QVERIFY(a);
+        QCOMPARE(a->tDev, 7);
+        QCOMPARE(a->failureMode, QString()); // the column version 2 added
+        Annotation tagged = *a;
+        tagged.failureMode = QStringLiteral("stagnation");
+        QCOMPARE(store.save(tagged).failureMode, QStringLiteral("stagnation"));
+    }
+
+    void refusesANewerSchema()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("future.db"));
+        {
+            LabelStore store(path);
+        }
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("future"));
+            db.setDatabaseName(path);
+            QVERIFY(db.open());
+            QSqlQuery(db).exec(QStringLiteral("INSERT INTO schema_version VALUES (99, 'later')"));
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("future"));
+        try {
+            LabelStore store(path);
+            QFAIL("a newer schema must be refused");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Schema);
+            QVERIFY(e.text().contains(QStringLiteral("newer")));
+        }
+    }
+
+    void savesAndReads()
+    {
+        auto store = freshStore();
+        Annotation a = failure();
+        a.note = QStringLiteral("misses the bowl");
+        a.secondsSpent = 12.5;
+        a.failureMode = QStringLiteral("repeated-grasp");
+        const Annotation stored = store->save(a);
+        QVERIFY(stored.id > 0);
+        QVERIFY(stored.created.isValid());
+        const auto back = store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"));
+        QVERIFY(back);
+        QVERIFY(back->sameLabel(a));
+        QCOMPARE(back->secondsSpent, 12.5);
+        QCOMPARE(store->annotations(m_dataset).size(), size_t(1));
+        QCOMPARE(store->events(m_dataset).size(), size_t(1));
+    }
+
+    void rejectsInvalid_data()
+    {
+        QTest::addColumn<Edit>("edit");
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("words");
+        QTest::newRow("t_dev beyond T") << Edit([](Annotation &a) { a.tDev = 12; }) << "t_dev" << "outside [0, T = 12)";
+        QTest::newRow("negative t_dev") << Edit([](Annotation &a) { a.tDev = -5; }) << "t_dev" << "outside";
+        QTest::newRow("failure with t_rec") << Edit([](Annotation &a) { a.tRec = 8; }) << "t_rec" << "only a recovered success";
+        QTest::newRow("failure without onset") << Edit([](Annotation &a) { a.tDev = -1; }) << "t_dev" << "needs its onset";
+        QTest::newRow("success labeled failure") << Edit([](Annotation &a) { a.trajectory = QStringLiteral("ok"); a.tDev = 2; })
+                                                 << "outcome" << "succeeded";
+        QTest::newRow("failed rollout labeled success") << Edit([](Annotation &a) { a.outcome = Outcome::CleanSuccess; a.tDev = -1; })
+                                                        << "outcome" << "can only be labeled a failure";
+        QTest::newRow("t_rec before t_dev") << Edit([](Annotation &a) {
+            a.trajectory = QStringLiteral("ok");
+            a.outcome = Outcome::Recovered;
+            a.tDev = 6;
+            a.tRec = 3;
+        }) << "t_rec" << "must come after t_dev";
+        QTest::newRow("recovered without t_rec") << Edit([](Annotation &a) {
+            a.trajectory = QStringLiteral("ok");
+            a.outcome = Outcome::Recovered;
+        }) << "t_rec" << "needs its recovery time";
+        QTest::newRow("clean success with onset") << Edit([](Annotation &a) {
+            a.trajectory = QStringLiteral("ok");
+            a.outcome = Outcome::CleanSuccess;
+        }) << "t_dev" << "no failure onset";
+        QTest::newRow("labeled without outcome") << Edit([](Annotation &a) { a.outcome.reset(); }) << "outcome" << "needs an outcome";
+        QTest::newRow("unknown trajectory") << Edit([](Annotation &a) { a.trajectory = QStringLiteral("nope"); }) << "trajectory" << "unknown trajectory";
+        QTest::newRow("no annotator") << Edit([](Annotation &a) { a.annotator.clear(); }) << "annotator" << "needs an annotator";
+        QTest::newRow("unknown failure mode") << Edit([](Annotation &a) { a.failureMode = QStringLiteral("sneezing"); }) << "failure_mode" << "sneezing";
+    }
+    void rejectsInvalid()
+    {
+        QFETCH(Edit, edit);
+        QFETCH(QString, field);
+        QFETCH(QString, words);
+        auto store = freshStore();
+        Annotation a = failure();
+        edit(a);
+        try {
+            store->save(a);
+            QFAIL("the annotation should have been refused");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Validation);
+            QCOMPARE(e.field(), field);
+            QVERIFY2(e.text().contains(words), qPrintable(e.text()));
+            QVERIFY2(e.text().contains(store->path()), qPrintable(e.text()));
+            QVERIFY2(e.text().contains(a.trajectory), qPrintable(e.text()));
+        }
+        QVERIFY(store->annotations(m_dataset).empty()); // nothing written
+        QVERIFY(store->events(m_dataset).empty());
+        QVERIFY(store->unsaved().empty()); // invalid labels are not kept for saving elsewhere
+    }
+
+    void statusWithoutOutcomeIsAllowed()
+    {
+        auto store = freshStore();
+        Annotation a = failure(-1);
+        a.outcome.reset();
+        a.status = AnnotationStatus::Skipped;
+        QCOMPARE(store->save(a).status, AnnotationStatus::Skipped);
+        a.status = AnnotationStatus::Unclear;
+        a.trajectory = QStringLiteral("unknown-outcome");
+        store->save(a);
+        QCOMPARE(store->annotations(m_dataset).size(), size_t(2));
+    }
+
+    void undoRedoAcrossTrajectories()
+    {
+        auto store = freshStore();
+        store->save(failure(4));
+        store->save(failure(6));
+        Annotation ok;
+        ok.dataset = m_dataset;
+        ok.trajectory = QStringLiteral("ok");
+        ok.outcome = Outcome::CleanSuccess;
+        ok.status = AnnotationStatus::Labeled;
+        ok.annotator = QStringLiteral("ann");
+        store->save(ok);
+
+        auto r = store->undo(QStringLiteral("ann"));
+        QVERIFY(r);
+        QCOMPARE(r->trajectory, QStringLiteral("ok"));
+        QVERIFY(!r->state); // it had no annotation before
+        QVERIFY(!store->find(m_dataset, QStringLiteral("ok"), QStringLiteral("ann")));
+
+        r = store->undo(QStringLiteral("ann"));
+        QCOMPARE(r->trajectory, QStringLiteral("bad"));
+        QCOMPARE(r->state->tDev, 4);
+        QCOMPARE(store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"))->tDev, 4);
+
+        r = store->redo(QStringLiteral("ann"));
+        QCOMPARE(r->state->tDev, 6);
+        r = store->redo(QStringLiteral("ann"));
+        QCOMPARE(r->trajectory, QStringLiteral("ok"));
+        QVERIFY(r->state);
+        QVERIFY(!store->redo(QStringLiteral("ann"))); // nothing left to redo
+
+        // A new change ends the redo chain.
+        store->undo(QStringLiteral("ann"));
+        store->save(failure(9));
+        QVERIFY(!store->redo(QStringLiteral("ann")));
+        // Another annotator's history is separate.
+        QVERIFY(!store->undo(QStringLiteral("someone else")));
+        // The log is append-only: 4 saves, 3 undos, 2 redos.
+        QCOMPARE(store->events(m_dataset).size(), size_t(4 + 3 + 2));
+    }
+
+    void modelVersionsAndRounds()
+    {
+        auto store = freshStore();
+        ModelVersion m;
+        m.dataset = m_dataset;
+        m.kind = QStringLiteral("mlp");
+        m.metrics = QJsonObject{{QStringLiteral("auroc"), 0.8}};
+        m.filePath = QStringLiteral("/models/v1.fsmodel");
+        qint64 v1 = 0;
+        try {
+            v1 = store->addModelVersion(m);
+        } catch (const StoreError &e) {
+            QFAIL(qPrintable(e.text()));
+        }
+        m.parent = v1;
+        const qint64 v2 = store->addModelVersion(m);
+        SelectionRound r;
+        r.dataset = m_dataset;
+        r.strategy = QStringLiteral("entropy");
+        r.budget = 2;
+        r.modelVersion = v2;
+        r.queue = {{QStringLiteral("bad"), 0.69}, {QStringLiteral("ok"), 0.4}};
+        store->addRound(r);
+        const auto versions = store->modelVersions(m_dataset);
+        QCOMPARE(versions.size(), size_t(2));
+        QCOMPARE(versions[1].parent, v1);
+        QCOMPARE(versions[0].metrics.value(QStringLiteral("auroc")).toDouble(), 0.8);
+        const auto rounds = store->rounds(m_dataset);
+        QCOMPARE(rounds.size(), size_t(1));
+        QCOMPARE(rounds[0].queue, r.queue);
+        QCOMPARE(rounds[0].modelVersion, v2);
+    }
+
+    void registeringAgainKeepsLabelsAndMovesThePath()
+    {
+        auto store = freshStore();
+        store->save(failure());
+        store->registerDataset(m_dataset, QStringLiteral("/elsewhere/sample.h5"), QStringLiteral("pi0"),
+                               {{QStringLiteral("ok"), 0, QStringLiteral("task"), 10, true}});
+        QCOMPARE(store->datasetPath(m_dataset), QStringLiteral("/elsewhere/sample.h5"));
+        QCOMPARE(store->trajectories(m_dataset).size(), size_t(3));
+        QCOMPARE(store->annotations(m_dataset).size(), size_t(1));
+    }
+
+    void missingFolderIsAClearError()
+    {
+        try {
+            LabelStore store(m_dir.filePath(QStringLiteral("no/such/folder/labels.db")));
+            QFAIL("should throw");
+        } catch (const StoreError &e) {
+            QVERIFY(e.text().contains(QStringLiteral("does not exist")));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLabelStore)
+#include "tst_labelstore.moc"
