@@ -12,6 +12,10 @@ add_executable(failurespot-cli
   cli/traincommand.cpp
   cli/scorecommand.cpp
   cli/contactsheetcommand.cpp
+  cli/selectcommand.cpp
+  cli/bandcommand.cpp
+  cli/metricscommand.cpp
+  cli/labelscommand.cpp
 )
 target_link_libraries(failurespot-cli PRIVATE fs_common core)
 target_include_directories(failurespot-cli PRIVATE cli)

@@ -33,6 +33,11 @@ add_library(core STATIC
   signals/actionsignals.cpp
   signals/weaksupervision.cpp
   eval/auroc.cpp
+  eval/metrics.cpp
+  eval/scoretable.cpp
+  active/selection.cpp
+  active/activelearning.cpp
+  conformal/functionalband.cpp
   model/detectorconfig.cpp
   model/network.cpp
   model/mlpnetwork.cpp
@@ -49,6 +54,12 @@ add_library(core STATIC
   store/schemamigrator.cpp
   store/labelstore.cpp
   store/datasetregistration.cpp
+  store/labelcsv.cpp
+  store/labelexport.cpp
+  store/labelstudioformat.cpp
+  store/elanformat.cpp
+  store/labelimport.cpp
+  store/agreement.cpp
 )
 # The label store's schema steps, compiled in (one place for every backend).
 qt_add_resources(core "schema"

@@ -14,6 +14,10 @@ const std::vector<Command> &commands()
         {QStringLiteral("train"), QStringLiteral("train an MLP or LSTM failure detector (weak, timestamp, trajectory or cumulative labels)"), runTrain},
         {QStringLiteral("score"), QStringLiteral("score every timestep of a rollout file with a model, as CSV"), runScore},
         {QStringLiteral("contact-sheet"), QStringLiteral("PNG of frames from chosen trajectories, onsets outlined"), runContactSheet},
+        {QStringLiteral("select"), QStringLiteral("rank unlabeled trajectories by the model's uncertainty for annotation"), runSelect},
+        {QStringLiteral("band"), QStringLiteral("calibrate the functional conformal band and explain every value"), runBand},
+        {QStringLiteral("metrics"), QStringLiteral("timestamp/trajectory AUROC and alarm metrics over the 15 alphas"), runMetrics},
+        {QStringLiteral("labels"), QStringLiteral("export, import (files or simulated ground truth) and agreement of the label database"), runLabels},
     };
     return list;
 }

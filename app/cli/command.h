@@ -37,5 +37,9 @@ int runSignals(const QStringList &arguments);
 int runTrain(const QStringList &arguments);
 int runScore(const QStringList &arguments);
 int runContactSheet(const QStringList &arguments);
+int runSelect(const QStringList &arguments);
+int runBand(const QStringList &arguments);
+int runMetrics(const QStringList &arguments);
+int runLabels(const QStringList &arguments);
 
 } // namespace failurespot::cli

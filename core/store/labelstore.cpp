@@ -56,6 +56,13 @@ QJsonObject parseJson(const QVariant &v)
     return QJsonDocument::fromJson(v.toString().toUtf8()).object();
 }
 
+// QSQLITE binds a null QString as SQL NULL, which the NOT NULL text columns (path, policy,
+// task) reject; callers such as saveUnsavedTo pass QString() for "no value".
+QString nonNull(const QString &s)
+{
+    return s.isNull() ? QStringLiteral("") : s;
+}
+
 const QStringList kFailureModes = {QStringLiteral("repeated-grasp"), QStringLiteral("stagnation"), QStringLiteral("swinging"),
                                    QStringLiteral("drop"), QStringLiteral("other")};
 
@@ -90,19 +97,22 @@ LabelStore::LabelStore(const QString &path)
 LabelStore::~LabelStore()
 {
     std::lock_guard lock(m_mutex);
-    for (const QString &name : m_connections) {
-        {
-            QSqlDatabase db = QSqlDatabase::database(name, false);
-            if (db.isOpen())
-                db.close();
-        }
+    // removeDatabase alone closes each connection (dropping the last handle deletes its
+    // driver, which closes SQLite). QSqlDatabase::database() would refuse, with a warning, the
+    // connections other threads created, so it is not used here.
+    for (const QString &name : m_connections)
         QSqlDatabase::removeDatabase(name);
-    }
 }
 
 QSqlDatabase LabelStore::connection()
 {
-    const QString name = m_connectionPrefix + QString::number(quintptr(QThread::currentThreadId()));
+    // Keyed by a per-thread serial, not QThread::currentThreadId(): the system reuses the ids
+    // of finished threads, and Qt hands a connection only to the thread that created it (any
+    // other gets an invalid handle), so a new thread with a recycled id failed every query
+    // with "database not open".
+    static std::atomic<quint64> threadSerials{0};
+    thread_local const quint64 threadSerial = threadSerials.fetch_add(1);
+    const QString name = m_connectionPrefix + QString::number(threadSerial);
     if (QSqlDatabase::contains(name))
         return QSqlDatabase::database(name);
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
@@ -164,10 +174,10 @@ void LabelStore::registerDataset(const QString &fingerprint, const QString &data
         qint64 id = 0;
         if (found.next()) {
             id = found.value(0).toLongLong();
-            run(db, QStringLiteral("UPDATE datasets SET path = ? WHERE id = ?"), {datasetPath, id}, m_path);
+            run(db, QStringLiteral("UPDATE datasets SET path = ? WHERE id = ?"), {nonNull(datasetPath), id}, m_path);
         } else {
             id = run(db, QStringLiteral("INSERT INTO datasets (fingerprint, path, policy, registered_at) VALUES (?, ?, ?, ?)"),
-                     {fingerprint, datasetPath, policy, now()}, m_path)
+                     {fingerprint, nonNull(datasetPath), nonNull(policy), now()}, m_path)
                      .lastInsertId()
                      .toLongLong();
         }
@@ -178,7 +188,7 @@ void LabelStore::registerDataset(const QString &fingerprint, const QString &data
             insert.addBindValue(id);
             insert.addBindValue(t.key);
             insert.addBindValue(t.taskId);
-            insert.addBindValue(t.task);
+            insert.addBindValue(nonNull(t.task));
             insert.addBindValue(t.length);
             insert.addBindValue(t.success ? QVariant(int(*t.success)) : QVariant(QMetaType(QMetaType::Int)));
             if (!insert.exec())
@@ -511,8 +521,13 @@ void LabelStore::saveUnsavedTo(LabelStore &other)
     const std::vector<Annotation> pending = unsaved();
     std::set<QString> registered;
     for (const Annotation &a : pending) {
-        if (registered.insert(a.dataset).second)
-            other.registerDataset(a.dataset, datasetPath(a.dataset), QString(), trajectories(a.dataset));
+        if (registered.insert(a.dataset).second) {
+            // Carry the policy over too: the rescue database should describe the dataset fully.
+            QSqlDatabase db = connection();
+            QSqlQuery policy = run(db, QStringLiteral("SELECT policy FROM datasets WHERE fingerprint = ?"), {a.dataset}, m_path);
+            other.registerDataset(a.dataset, datasetPath(a.dataset), policy.next() ? policy.value(0).toString() : QString(),
+                                  trajectories(a.dataset));
+        }
         other.save(a);
     }
     std::lock_guard lock(m_mutex);

@@ -1,9 +1,12 @@
-# End-to-end tests of failurespot-cli: they run the real binary.
-fs_add_test(NAME tst_clidata SOURCES tst_clidata.cpp ../core/data/testfiles.cpp LIBS core)
-target_include_directories(tst_clidata PRIVATE ../core/data)
-target_compile_definitions(tst_clidata PRIVATE FS_CLI="$<TARGET_FILE:failurespot-cli>")
-add_dependencies(tst_clidata failurespot-cli)
-fs_add_test(NAME tst_climodel SOURCES tst_climodel.cpp ../core/data/testfiles.cpp LIBS core)
-target_include_directories(tst_climodel PRIVATE ../core/data)
-target_compile_definitions(tst_climodel PRIVATE FS_CLI="$<TARGET_FILE:failurespot-cli>")
-add_dependencies(tst_climodel failurespot-cli)
+# End-to-end tests of failurespot-cli: they run the real binary (see clirunner.h).
+function(fs_add_cli_test name)
+  fs_add_test(NAME ${name} SOURCES ${name}.cpp ../core/data/testfiles.cpp LIBS core)
+  target_include_directories(${name} PRIVATE ../core/data)
+  target_compile_definitions(${name} PRIVATE FS_CLI="$<TARGET_FILE:failurespot-cli>")
+  add_dependencies(${name} failurespot-cli)
+endfunction()
+
+fs_add_cli_test(tst_clidata)
+fs_add_cli_test(tst_climodel)
+fs_add_cli_test(tst_clilabels)
+fs_add_cli_test(tst_clievaluation)

@@ -3,7 +3,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
+#include "clirunner.h"
+
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -16,19 +17,8 @@ private:
     QTemporaryDir m_dir;
     QString m_sample;
 
-    struct Result
-    {
-        int code = -1;
-        QByteArray out, err;
-    };
-    Result run(const QStringList &arguments)
-    {
-        QProcess process;
-        process.start(QStringLiteral(FS_CLI), arguments);
-        if (!process.waitForFinished(60000))
-            return {};
-        return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
-    }
+    using Result = CliResult;
+    Result run(const QStringList &arguments) { return runCli(arguments); }
 
 private Q_SLOTS:
     void initTestCase()

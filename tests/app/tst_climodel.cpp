@@ -3,7 +3,8 @@
 #include "model/detector.h"
 
 #include <QFile>
-#include <QProcess>
+#include "clirunner.h"
+
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -18,13 +19,10 @@ private:
 
     int run(const QStringList &arguments, QByteArray *err = nullptr)
     {
-        QProcess process;
-        process.start(QStringLiteral(FS_CLI), arguments);
-        if (!process.waitForFinished(120000))
-            return -1;
+        const CliResult r = runCli(arguments);
         if (err)
-            *err = process.readAllStandardError();
-        return process.exitCode();
+            *err = r.err;
+        return r.code;
     }
     static QList<QByteArray> lines(const QString &path)
     {

@@ -1,1 +1,2 @@
 fs_add_test(NAME tst_auroc SOURCES tst_auroc.cpp LIBS core)
+fs_add_test(NAME tst_metrics SOURCES tst_metrics.cpp LIBS core)

@@ -1,0 +1,95 @@
+#include "command.h"
+
+#include "cliprogress.h"
+#include "active/selection.h"
+#include "data/dataerror.h"
+#include "data/datasetfingerprint.h"
+#include "model/detector.h"
+#include "store/labelstore.h"
+#include "store/storeerror.h"
+
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <set>
+
+namespace failurespot::cli {
+
+int runSelect(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Ranks the unlabeled trajectories of FILE by the model's uncertainty and lists the top "
+        "budget for annotation. The budget is a fraction of the trajectories in FILE (the "
+        "experiments apply it to the seen-task training split)."));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("M"), QStringLiteral("model file"));
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file"));
+    const QCommandLineOption budget(QStringLiteral("budget"), QStringLiteral("fraction to select (default 0.15)"), QStringLiteral("X"), QStringLiteral("0.15"));
+    const QCommandLineOption strategy(QStringLiteral("strategy"), QStringLiteral("entropy (default), least-confidence, margin, random or diverse"),
+                                      QStringLiteral("S"), QStringLiteral("entropy"));
+    const QCommandLineOption labels(QStringLiteral("labels"), QStringLiteral("label database: trajectories labeled there are not proposed"), QStringLiteral("DB"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("seed for random (default 0)"), QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
+    parser.addOptions({budget, strategy, labels, seed, json});
+    parser.process(arguments);
+    bool okBudget = false;
+    const double fraction = parser.value(budget).toDouble(&okBudget);
+    const auto chosen = parseStrategy(parser.value(strategy));
+    if (parser.positionalArguments().size() != 2 || !okBudget || fraction < 0 || fraction > 1 || !chosen) {
+        err() << parser.helpText();
+        return Usage;
+    }
+    try {
+        const Detector detector = Detector::load(parser.positionalArguments()[0]);
+        auto dataset = openRolloutDataset(parser.positionalArguments()[1]);
+        std::set<QString> labeled;
+        if (parser.isSet(labels)) {
+            LabelStore store(parser.value(labels));
+            for (const Annotation &a : store.annotations(datasetFingerprint(*dataset)))
+                if (a.status == AnnotationStatus::Labeled)
+                    labeled.insert(a.trajectory);
+        }
+        CliProgress progress(QStringLiteral("select"));
+        auto report = progress.callback();
+        std::vector<Candidate> candidates;
+        for (const TrajectoryInfo &t : dataset->trajectories()) {
+            if (!report(t.index, dataset->size(), QStringLiteral("scoring")))
+                throw Cancelled{};
+            if (labeled.count(t.key))
+                continue;
+            const TrajectoryData d = dataset->loadTrajectory(t.index);
+            candidates.push_back({t.index, detector.score(d.features), d.features.colwise().mean().transpose()});
+        }
+        progress.finish();
+        const int count = selectionBudget(fraction, dataset->size());
+        const auto ranked = selectTrajectories(candidates, count, *chosen, parser.value(seed).toUInt());
+        if (parser.isSet(json)) {
+            QJsonArray list;
+            for (size_t k = 0; k < ranked.size(); ++k)
+                list.append(QJsonObject{{QStringLiteral("rank"), int(k) + 1},
+                                        {QStringLiteral("trajectory"), dataset->trajectory(ranked[k].index).key},
+                                        {QStringLiteral("uncertainty"), ranked[k].uncertainty}});
+            out() << QJsonDocument(QJsonObject{{QStringLiteral("strategy"), strategyName(*chosen)},
+                                               {QStringLiteral("budget"), count},
+                                               {QStringLiteral("already_labeled"), int(labeled.size())},
+                                               {QStringLiteral("queue"), list}})
+                         .toJson(QJsonDocument::Indented);
+        } else {
+            out() << QStringLiteral("%1 of %2 trajectories by %3 (%4 already labeled)\n")
+                         .arg(ranked.size()).arg(dataset->size()).arg(strategyName(*chosen)).arg(labeled.size());
+            for (size_t k = 0; k < ranked.size(); ++k)
+                out() << QStringLiteral("%1  %2  U = %3\n").arg(k + 1, 4).arg(dataset->trajectory(ranked[k].index).key, -12).arg(ranked[k].uncertainty, 0, 'f', 4);
+        }
+        return Ok;
+    } catch (const DataError &e) {
+        return fail(QStringLiteral("select"), e.text());
+    } catch (const StoreError &e) {
+        return fail(QStringLiteral("select"), e.text());
+    } catch (const Cancelled &) {
+        return fail(QStringLiteral("select"), QStringLiteral("cancelled"));
+    }
+}
+
+} // namespace failurespot::cli
