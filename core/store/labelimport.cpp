@@ -12,9 +12,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSqlDatabase>
 
-#include <atomic>
 #include <map>
 
 namespace failurespot {
@@ -31,60 +29,6 @@ ImportProblem problemFrom(int row, const StoreError &e, const QString &database)
         message = message.mid(prefix.size());
     return {row, e.trajectory(), e.field(), message};
 }
-
-// The store sets created/updated to the time of the save; an import keeps the file's times
-// (so export -> import -> export is identical), which LabelStore offers no call for, so they
-// are patched afterwards on a connection of our own.
-class TimePatcher
-{
-public:
-    explicit TimePatcher(const QString &path)
-        : m_path(path)
-        , m_name(QStringLiteral("failurespot-labelimport-%1").arg(s_serial.fetch_add(1)))
-    {
-    }
-    ~TimePatcher()
-    {
-        if (!m_opened)
-            return;
-        {
-            QSqlDatabase db = QSqlDatabase::database(m_name, false);
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(m_name);
-    }
-
-    void patch(qint64 id, const QString &trajectory, const QDateTime &created, const QDateTime &updated)
-    {
-        QSqlDatabase db = open();
-        if (created.isValid())
-            sql::run(db, QStringLiteral("UPDATE annotations SET created_at = ? WHERE id = ?"),
-                     {created.toUTC().toString(Qt::ISODateWithMs), id}, m_path, trajectory);
-        if (updated.isValid())
-            sql::run(db, QStringLiteral("UPDATE annotations SET updated_at = ? WHERE id = ?"),
-                     {updated.toUTC().toString(Qt::ISODateWithMs), id}, m_path, trajectory);
-    }
-
-private:
-    QSqlDatabase open()
-    {
-        if (!m_opened) {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_name);
-            db.setDatabaseName(m_path);
-            db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
-            m_opened = true;
-            if (!db.open())
-                throw StoreError(StoreError::Io, m_path, QString(), QString(), QStringLiteral("cannot open the label database"));
-            return db;
-        }
-        return QSqlDatabase::database(m_name);
-    }
-
-    static inline std::atomic<int> s_serial{0};
-    QString m_path;
-    QString m_name;
-    bool m_opened = false;
-};
 
 // The first field in which two labels differ, for the conflict report.
 QString differingField(const Annotation &a, const Annotation &b)
@@ -277,12 +221,14 @@ LabelImportResult importLabels(LabelStore &store, const std::vector<ImportRow> &
     }
     if (options.rollouts)
         registerRolloutDataset(store, *options.rollouts);
-    TimePatcher times(store.path());
+    // One transaction with the file's times kept, so export -> import -> export is identical
+    // and an I/O failure midway leaves nothing half-imported.
+    std::vector<Annotation> batch;
     for (const Pending &p : pending) {
-        const Annotation stored = store.save(p.annotation);
-        times.patch(stored.id, stored.trajectory, p.annotation.created, p.annotation.updated);
+        batch.push_back(p.annotation);
         ++(p.replaces ? result.replaced : result.added);
     }
+    store.saveAll(batch, true);
     return result;
 }
 

@@ -68,6 +68,14 @@ const QStringList kFailureModes = {QStringLiteral("repeated-grasp"), QStringLite
 
 } // namespace
 
+QString defaultLabelDatabasePath(const QString &datasetPath)
+{
+    QString base = datasetPath;
+    while (base.endsWith(u'/'))
+        base.chop(1);
+    return base + QStringLiteral(".labels.db");
+}
+
 LabelStore::LabelStore(const QString &path)
     : m_path(path)
     , m_connectionPrefix(QStringLiteral("failurespot-store-%1-").arg(g_storeSerial.fetch_add(1)))
@@ -324,32 +332,52 @@ void LabelStore::applyState(qint64 trajectoryId, const QString &annotator, const
         m_path, a.trajectory);
 }
 
+Annotation LabelStore::writeOne(QSqlDatabase &db, qint64 tid, const Annotation &input, bool keepTimes)
+{
+    const std::optional<Annotation> before = find(input.dataset, input.trajectory, input.annotator);
+    Annotation stored = input;
+    const QDateTime at = QDateTime::currentDateTimeUtc();
+    if (!keepTimes || !stored.created.isValid())
+        stored.created = before ? before->created : at;
+    if (!keepTimes || !stored.updated.isValid())
+        stored.updated = at;
+    const QJsonObject after = annotationToJson(stored);
+    applyState(tid, input.annotator, after);
+    run(db, QStringLiteral("INSERT INTO events (trajectory_id, annotator, kind, before_json, after_json, at) VALUES (?, ?, 'save', ?, ?, ?)"),
+        {tid, input.annotator, jsonText(before ? annotationToJson(*before) : QJsonObject()), jsonText(after), now()}, m_path,
+        input.trajectory);
+    // A new change ends the redo chain, as in every editor.
+    run(db, QStringLiteral("UPDATE events SET redoable = 0 WHERE annotator = ? AND undone = 1"), {input.annotator}, m_path);
+    stored.id = find(input.dataset, input.trajectory, input.annotator)->id;
+    return stored;
+}
+
 Annotation LabelStore::save(const Annotation &input)
 {
+    return saveAll({input}, false).front();
+}
+
+std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &inputs, bool keepTimes)
+{
     try {
-        TrajectoryRecord record;
-        const qint64 tid = trajectoryId(input.dataset, input.trajectory, &record);
-        validate(input, record);
-        return writeTransaction(input.trajectory, [&](QSqlDatabase &db) {
-            const std::optional<Annotation> before = find(input.dataset, input.trajectory, input.annotator);
-            Annotation stored = input;
-            const QDateTime at = QDateTime::currentDateTimeUtc();
-            stored.created = before ? before->created : at;
-            stored.updated = at;
-            const QJsonObject after = annotationToJson(stored);
-            applyState(tid, input.annotator, after);
-            run(db, QStringLiteral("INSERT INTO events (trajectory_id, annotator, kind, before_json, after_json, at) VALUES (?, ?, 'save', ?, ?, ?)"),
-                {tid, input.annotator, jsonText(before ? annotationToJson(*before) : QJsonObject()), jsonText(after), now()}, m_path,
-                input.trajectory);
-            // A new change ends the redo chain, as in every editor.
-            run(db, QStringLiteral("UPDATE events SET redoable = 0 WHERE annotator = ? AND undone = 1"), {input.annotator}, m_path);
-            stored.id = find(input.dataset, input.trajectory, input.annotator)->id;
+        // Everything is validated before anything is written, and all of it is written in one
+        // transaction: a batch lands whole or not at all.
+        std::vector<qint64> ids;
+        for (const Annotation &a : inputs) {
+            TrajectoryRecord record;
+            ids.push_back(trajectoryId(a.dataset, a.trajectory, &record));
+            validate(a, record);
+        }
+        return writeTransaction(inputs.size() == 1 ? inputs.front().trajectory : QString(), [&](QSqlDatabase &db) {
+            std::vector<Annotation> stored;
+            for (size_t k = 0; k < inputs.size(); ++k)
+                stored.push_back(writeOne(db, ids[k], inputs[k], keepTimes));
             return stored;
         });
     } catch (const StoreError &e) {
         if (e.kind() == StoreError::ReadOnly || e.kind() == StoreError::Io || e.kind() == StoreError::Busy) {
             std::lock_guard lock(m_mutex);
-            m_unsaved.push_back(input);
+            m_unsaved.insert(m_unsaved.end(), inputs.begin(), inputs.end());
         }
         throw;
     }

@@ -13,6 +13,9 @@
 
 namespace failurespot {
 
+// Where a project's label database lives by default: next to the dataset.
+QString defaultLabelDatabasePath(const QString &datasetPath);
+
 struct TrajectoryRecord
 {
     QString key;
@@ -92,6 +95,9 @@ public:
     void validate(const Annotation &a, const TrajectoryRecord &t) const;
     // Inserts or replaces the annotation of (dataset, trajectory, annotator). Returns it as stored.
     Annotation save(const Annotation &a);
+    // Validates every annotation, then writes all of them in one transaction (all or none).
+    // With keepTimes, valid created/updated times of the inputs are stored as given (imports).
+    std::vector<Annotation> saveAll(const std::vector<Annotation> &annotations, bool keepTimes);
     std::optional<Annotation> find(const QString &fingerprint, const QString &trajectory, const QString &annotator);
     std::vector<Annotation> annotations(const QString &fingerprint);
 
@@ -116,6 +122,7 @@ private:
     template <typename Work>
     auto writeTransaction(const QString &trajectory, Work &&work);
     void applyState(qint64 trajectoryId, const QString &annotator, const QJsonObject &state);
+    Annotation writeOne(QSqlDatabase &db, qint64 trajectoryId, const Annotation &a, bool keepTimes);
     std::optional<UndoResult> revert(const QString &annotator, bool redo);
 
     QString m_path;

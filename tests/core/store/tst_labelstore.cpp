@@ -179,6 +179,22 @@ private Q_SLOTS:
         QVERIFY(store->unsaved().empty()); // invalid labels are not kept for saving elsewhere
     }
 
+    void batchesLandWholeOrNotAtAll()
+    {
+        auto store = freshStore();
+        Annotation good = failure(3);
+        Annotation bad = failure(99); // beyond T
+        bad.annotator = QStringLiteral("other");
+        QVERIFY_THROWS_EXCEPTION(StoreError, store->saveAll({good, bad}, false));
+        QVERIFY(store->annotations(m_dataset).empty());
+        // Imports keep the given times.
+        good.created = QDateTime::fromString(QStringLiteral("2026-01-02T03:04:05.006Z"), Qt::ISODateWithMs);
+        good.updated = good.created.addSecs(60);
+        const auto stored = store->saveAll({good}, true);
+        QCOMPARE(stored.front().created, good.created);
+        QCOMPARE(store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"))->updated, good.updated);
+    }
+
     void statusWithoutOutcomeIsAllowed()
     {
         auto store = freshStore();
