@@ -15,8 +15,11 @@ add_executable(failurespot-cli
   cli/selectcommand.cpp
   cli/bandcommand.cpp
   cli/metricscommand.cpp
+  cli/experimentcommand.cpp
+  cli/experimentfigures.cpp
   cli/labelscommand.cpp
 )
-target_link_libraries(failurespot-cli PRIVATE fs_common core)
+# The CLI links the small figures library (Qt Charts) but never the workbench widgets.
+target_link_libraries(failurespot-cli PRIVATE fs_common core figures)
 target_include_directories(failurespot-cli PRIVATE cli)
 target_compile_definitions(failurespot-cli PRIVATE FS_VERSION="${PROJECT_VERSION}")

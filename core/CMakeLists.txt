@@ -35,6 +35,11 @@ add_library(core STATIC
   eval/auroc.cpp
   eval/metrics.cpp
   eval/scoretable.cpp
+  eval/logpzo.cpp
+  eval/experimentcontext.cpp
+  eval/experimentmethods.cpp
+  eval/experimenttables.cpp
+  eval/experimentrunner.cpp
   active/selection.cpp
   active/activelearning.cpp
   conformal/functionalband.cpp

@@ -1,3 +1,4 @@
+add_subdirectory(figures)
 # The only place that finds Widgets and Charts.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
 add_library(ui STATIC

@@ -17,6 +17,7 @@ const std::vector<Command> &commands()
         {QStringLiteral("select"), QStringLiteral("rank unlabeled trajectories by the model's uncertainty for annotation"), runSelect},
         {QStringLiteral("band"), QStringLiteral("calibrate the functional conformal band and explain every value"), runBand},
         {QStringLiteral("metrics"), QStringLiteral("timestamp/trajectory AUROC and alarm metrics over the 15 alphas"), runMetrics},
+        {QStringLiteral("experiment"), QStringLiteral("the paper's experiments: every baseline, tables, figures (resumable)"), runExperiment},
         {QStringLiteral("labels"), QStringLiteral("export, import (files or simulated ground truth) and agreement of the label database"), runLabels},
     };
     return list;

@@ -40,6 +40,7 @@ int runContactSheet(const QStringList &arguments);
 int runSelect(const QStringList &arguments);
 int runBand(const QStringList &arguments);
 int runMetrics(const QStringList &arguments);
+int runExperiment(const QStringList &arguments);
 int runLabels(const QStringList &arguments);
 
 } // namespace failurespot::cli

@@ -1,6 +1,10 @@
 #include "command.h"
 
+#include <QApplication>
 #include <QCoreApplication>
+
+#include <cstring>
+#include <memory>
 
 using namespace failurespot::cli;
 
@@ -19,7 +23,14 @@ int usage()
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    // Figures are drawn with Qt Charts, which needs a widgets application; every other command
+    // stays a plain core application. Without a display the figures render offscreen.
+    const bool drawsFigures = argc > 1 && (std::strcmp(argv[1], "experiment") == 0 || std::strcmp(argv[1], "figures") == 0);
+    if (drawsFigures && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> application =
+        drawsFigures ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("failurespot-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(FS_VERSION));
     QStringList arguments = QCoreApplication::arguments();

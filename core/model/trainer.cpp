@@ -71,15 +71,19 @@ double validationAuroc(Network &network, const TrainingSet &set, const FeatureSc
 
 } // namespace
 
-FeatureScaler fitScaler(const RowMatrixXf &rows)
+FeatureScaler fitScaler(const RowMatrixXf &rows, const std::vector<int> *subset)
 {
     FeatureScaler s;
-    const double n = std::max<Eigen::Index>(rows.rows(), 1);
-    Eigen::RowVectorXd sum = rows.cast<double>().colwise().sum();
-    const Eigen::RowVectorXd mean = sum / n;
+    const Eigen::Index count = subset ? Eigen::Index(subset->size()) : rows.rows();
+    auto row = [&](Eigen::Index k) { return rows.row(subset ? (*subset)[size_t(k)] : k); };
+    const double n = double(std::max<Eigen::Index>(count, 1));
+    Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(rows.cols());
+    for (Eigen::Index k = 0; k < count; ++k)
+        mean += row(k).cast<double>();
+    mean /= n;
     Eigen::RowVectorXd var = Eigen::RowVectorXd::Zero(rows.cols());
-    for (Eigen::Index r = 0; r < rows.rows(); ++r)
-        var += (rows.row(r).cast<double>() - mean).array().square().matrix();
+    for (Eigen::Index k = 0; k < count; ++k)
+        var += (row(k).cast<double>() - mean).array().square().matrix();
     var /= n;
     s.mean = mean.cast<float>();
     s.inverseStd = (1.0 / var.array().sqrt().max(1e-6)).cast<float>().matrix();
@@ -104,8 +108,16 @@ TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source,
         network->parameters() = start->parameters;
     } else {
         network->initialise(rng);
-        if (options.standardize)
-            best.scaler = fitScaler(*train.features);
+        if (options.standardize) {
+            // Statistics of the training trajectories only: the stacked matrix may also hold
+            // evaluation trajectories, whose statistics must not leak into the model.
+            std::vector<int> rowsOfTraining;
+            for (int i = 0; i < train.trajectories(); ++i)
+                if (train.labeled[size_t(i)])
+                    for (int r = train.offsets[size_t(i)]; r < train.offsets[size_t(i) + 1]; ++r)
+                        rowsOfTraining.push_back(r);
+            best.scaler = fitScaler(*train.features, &rowsOfTraining);
+        }
     }
 
     std::vector<int> trajectories;

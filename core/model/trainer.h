@@ -66,6 +66,7 @@ TrainingResult trainDetector(const DetectorConfig &config, LabelSource source, c
 
 // Mean and inverse standard deviation of the rows (std floored at 1e-6 so constant features
 // do not blow up).
-FeatureScaler fitScaler(const RowMatrixXf &rows);
+// Only the rows listed in `subset` when given (no copy of them is made).
+FeatureScaler fitScaler(const RowMatrixXf &rows, const std::vector<int> *subset = nullptr);
 
 } // namespace failurespot

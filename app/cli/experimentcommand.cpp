@@ -1,0 +1,81 @@
+#include "command.h"
+
+#include "cliprogress.h"
+#include "experimentfigures.h"
+#include "data/dataerror.h"
+#include "eval/experimentrunner.h"
+
+#include <Eigen/Core>
+#include <QCommandLineParser>
+
+#include <atomic>
+
+namespace failurespot::cli {
+
+int runExperiment(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Runs the evaluation protocol (3 seen tasks, 60/40 split of their rollouts, 7 unseen; a 15 % "
+        "timestamp-annotation budget) for every method of the chosen table on every dataset and "
+        "seed. Finished cells are kept in DIR/cells and not recomputed. Writes DIR/results.json, "
+        "DIR/tables.md, DIR/scores/ and DIR/figures/."));
+    parser.addHelpOption();
+    const QCommandLineOption data(QStringLiteral("data"), QStringLiteral("rollout file (repeat for several policies)"), QStringLiteral("FILE"));
+    const QCommandLineOption table(QStringLiteral("table"), QStringLiteral("overall, ablation, scaling or all (default overall)"),
+                                   QStringLiteral("T"), QStringLiteral("overall"));
+    const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
+    const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("threads for the matrix products (default: all cores)"), QStringLiteral("N"));
+    const QCommandLineOption epochs(QStringLiteral("epochs"), QStringLiteral("scale every method's epochs by this factor (default 1)"), QStringLiteral("X"),
+                                    QStringLiteral("1"));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
+    const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
+    parser.addOptions({data, table, seeds, threads, epochs, output, noFigures});
+    parser.process(arguments);
+    ExperimentPlan plan;
+    plan.datasets = parser.values(data);
+    plan.table = parser.value(table);
+    plan.outputDir = parser.value(output);
+    bool okSeeds = false, okEpochs = false;
+    plan.seeds = parser.value(seeds).toInt(&okSeeds);
+    const double scale = parser.value(epochs).toDouble(&okEpochs);
+    if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0) {
+        err() << parser.helpText();
+        return Usage;
+    }
+    if (parser.isSet(threads))
+        Eigen::setNbThreads(std::max(1, parser.value(threads).toInt()));
+    auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
+    plan.options.mlpEpochs = scaled(plan.options.mlpEpochs);
+    plan.options.lstmEpochs = scaled(plan.options.lstmEpochs);
+    plan.options.fineTuneEpochs = scaled(plan.options.fineTuneEpochs);
+    static std::atomic<bool> cancel{false};
+    plan.options.cancel = &cancel;
+    try {
+        CliProgress progress(QStringLiteral("experiment"));
+        auto report = progress.callback();
+        const QJsonObject results = runExperiments(plan, [&](long long done, long long total, const QString &label) {
+            const bool go = report(done, total, label);
+            if (!go)
+                cancel.store(true); // also stops a training in progress between batches
+            return go;
+        });
+        progress.finish();
+        out() << "wrote " << plan.outputDir << "/results.json and tables.md" << Qt::endl;
+        if (!parser.isSet(noFigures)) {
+            QString error;
+            const QStringList written = renderExperimentFigures(results, plan.outputDir, &error);
+            for (const QString &f : written)
+                out() << "figure " << f << "\n";
+            if (!error.isEmpty())
+                err() << "failurespot-cli experiment: figures: " << error << Qt::endl;
+        }
+        return Ok;
+    } catch (const DataError &e) {
+        return fail(QStringLiteral("experiment"), e.text());
+    } catch (const Cancelled &) {
+        return fail(QStringLiteral("experiment"), QStringLiteral("cancelled; finished cells are kept and a rerun resumes"));
+    }
+}
+
+} // namespace failurespot::cli

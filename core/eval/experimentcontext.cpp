@@ -1,0 +1,92 @@
+#include "experimentcontext.h"
+
+#include "metrics.h"
+
+#include "data/dataerror.h"
+#include "signals/weaksupervision.h"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace failurespot {
+
+namespace {
+
+template <typename T>
+void seededShuffle(std::vector<T> &v, std::mt19937 &rng)
+{
+    // Fisher-Yates on raw mt19937 output, identical on every platform (std::shuffle is not).
+    for (size_t i = v.size(); i > 1; --i)
+        std::swap(v[i - 1], v[size_t(rng() % unsigned(i))]);
+}
+
+} // namespace
+
+ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed, int seenTaskCount, double trainFraction)
+{
+    std::map<int, std::vector<int>> byTask;
+    for (const TrajectoryInfo &t : dataset.trajectories())
+        byTask[t.taskId].push_back(t.index);
+    std::vector<int> tasks;
+    for (const auto &[task, members] : byTask)
+        tasks.push_back(task);
+    if (int(tasks.size()) <= seenTaskCount)
+        throw DataError(dataset.info().path, QString(), QStringLiteral("task_id"),
+                        QStringLiteral("the protocol needs more than %1 tasks, the file has %2").arg(seenTaskCount).arg(tasks.size()));
+    std::mt19937 rng(seed * 7919u + 17u);
+    seededShuffle(tasks, rng);
+    ExperimentSplit s;
+    s.seenTasks.assign(tasks.begin(), tasks.begin() + seenTaskCount);
+    s.unseenTasks.assign(tasks.begin() + seenTaskCount, tasks.end());
+    std::sort(s.seenTasks.begin(), s.seenTasks.end());
+    std::sort(s.unseenTasks.begin(), s.unseenTasks.end());
+    for (int task : s.seenTasks) {
+        std::vector<int> members = byTask[task];
+        seededShuffle(members, rng);
+        const size_t cut = size_t(std::floor(trainFraction * double(members.size()) + 0.5));
+        s.train.insert(s.train.end(), members.begin(), members.begin() + long(cut));
+        s.seenEval.insert(s.seenEval.end(), members.begin() + long(cut), members.end());
+    }
+    for (int task : s.unseenTasks)
+        s.unseenEval.insert(s.unseenEval.end(), byTask[task].begin(), byTask[task].end());
+    for (auto *v : {&s.train, &s.seenEval, &s.unseenEval})
+        std::sort(v->begin(), v->end());
+    return s;
+}
+
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress)
+{
+    ExperimentData d;
+    d.dataset = &dataset;
+    std::vector<int> all(size_t(dataset.size()));
+    std::iota(all.begin(), all.end(), 0);
+    d.features = stackFeatures(dataset, all, progress);
+    d.hasTimestampLabels = true;
+    d.hasOverlappingChunks = dataset.info().chunkSize > dataset.info().execSteps;
+    d.actprobeInputs.resize(d.features.rows.rows(), 3);
+    std::vector<std::pair<int, int>> lengths;
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        const TrajectoryData data = dataset.loadTrajectory(t.index);
+        ActionSignals s = signalsForTrajectory(dataset.info(), t, data);
+        const int begin = d.features.offsets[size_t(t.index)];
+        for (int k = 0; k < t.numTimestamps; ++k)
+            d.actprobeInputs.row(begin + k) << s.execMagnitude[k], s.consistency[k], float(k) / 100.0f;
+        d.signals.push_back(std::move(s));
+        d.failed.push_back(t.hasSuccess && !t.success);
+        d.task.push_back(t.taskId);
+        d.tDev.push_back(t.gtTDev);
+        d.hasTimestampLabels = d.hasTimestampLabels && t.hasGroundTruth;
+        lengths.emplace_back(t.taskId, t.numTimestamps);
+    }
+    d.taskMinSteps = taskMinimumSteps(lengths);
+    if (d.hasTimestampLabels) {
+        d.groundTruth.resize(d.features.rows.rows());
+        for (const TrajectoryInfo &t : dataset.trajectories())
+            d.groundTruth.segment(d.features.offsets[size_t(t.index)], t.numTimestamps) =
+                timestepLabels(t.numTimestamps, d.failed[size_t(t.index)], t.gtTDev, t.gtTRec);
+    }
+    return d;
+}
+
+} // namespace failurespot

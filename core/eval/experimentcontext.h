@@ -1,0 +1,44 @@
+#pragma once
+
+#include "data/rolloutdataset.h"
+#include "model/trainingdata.h"
+#include "signals/actionsignals.h"
+
+#include <map>
+#include <vector>
+
+namespace failurespot {
+
+// The evaluation protocol's split of one policy dataset for one seed: 3 seen tasks, 7 unseen;
+// 60 % of each seen task's rollouts train, 40 % are the seen evaluation set (whose successes
+// calibrate the conformal band); every unseen-task rollout is evaluated only.
+struct ExperimentSplit
+{
+    std::vector<int> seenTasks, unseenTasks;
+    std::vector<int> train, seenEval, unseenEval; // dataset trajectory indices, ascending
+};
+
+ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed, int seenTaskCount = 3,
+                                    double trainFraction = 0.6);
+
+// Everything the methods of one dataset share, loaded once: the features of every trajectory
+// stacked in one matrix, the action signals, the ground-truth per-timestep labels (empty when
+// the data has none, as the real pi0 statistics), outcomes and tasks.
+struct ExperimentData
+{
+    const RolloutDataset *dataset = nullptr;
+    StackedFeatures features;                  // all trajectories, in dataset order
+    RowMatrixXf actprobeInputs;                // [r_exec, c, t/100] per row, ActProbe's input
+    std::vector<ActionSignals> signals;        // per trajectory
+    Eigen::VectorXf groundTruth;               // per row, empty without timestamp labels
+    std::vector<int> failed, task, tDev;       // per trajectory
+    std::map<int, int> taskMinSteps;           // shortest rollout per task over the dataset
+    bool hasTimestampLabels = false;
+    bool hasOverlappingChunks = false;         // H > K: STAC applies
+
+    int rows(int trajectory) const { return features.offsets[size_t(trajectory) + 1] - features.offsets[size_t(trajectory)]; }
+};
+
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {});
+
+} // namespace failurespot
