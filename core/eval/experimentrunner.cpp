@@ -199,20 +199,24 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
                     options.seed = unsigned(seed);
                     QString base = method;
                     double pretrain = 1.0, budget = options.budgetFraction;
+                    // Data scaling, as the paper: the fraction of each seen task's rollouts in
+                    // the (pretraining) training split varies, the rest is held out; the main
+                    // configuration is 60 %.
+                    ExperimentSplit cellSplit = split;
                     if (parseScaling(method, pretrain, budget)) {
                         base = QStringLiteral("FailureSpot-MLP");
-                        options.pretrainFraction = pretrain;
                         options.budgetFraction = budget;
+                        cellSplit = makeExperimentSplit(*dataset, unsigned(seed), 3, pretrain);
                     }
                     QElapsedTimer clock;
                     clock.start();
-                    const MethodOutput output = runMethod(base, *data, split, options);
+                    const MethodOutput output = runMethod(base, *data, cellSplit, options);
                     if (options.cancel && options.cancel->load())
                         throw Cancelled{};
-                    cell = evaluateCell(*data, split, output, clock.elapsed() / 1000.0);
+                    cell = evaluateCell(*data, cellSplit, output, clock.elapsed() / 1000.0);
                     if (output.applicable) {
                         out.mkpath(QStringLiteral("scores/%1/%2").arg(name, slug(method)));
-                        writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, split, output);
+                        writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, cellSplit, output);
                     }
                     QDir().mkpath(QFileInfo(cellPath).absolutePath());
                     writeJson(cellPath, cell);

@@ -227,8 +227,9 @@ QString renderTables(const QJsonObject &results, const QString &which)
         }
     }
     if (which == QLatin1String("scaling") || which == QLatin1String("all")) {
-        s << "## Data scaling: unseen timestamp AUROC of FailureSpot-MLP\n\nRows: fraction of the training split used for "
-             "weak pretraining; columns: timestamp-annotation budget.\n\n";
+        s << "## Data scaling: unseen timestamp AUROC of FailureSpot-MLP\n\nRows: fraction of each seen task's rollouts in "
+             "the (weak pretraining) training split, 60 % being the main configuration; columns: timestamp-annotation budget "
+             "(of the seen-task trajectories).\n\n";
         for (const Entry &d : datasets) {
             s << "### " << d.name << "\n\n| pretrain \\ budget | 0 % | 5 % | 10 % | 15 % | 20 % |\n|---|---:|---:|---:|---:|---:|\n";
             for (double p : {0.2, 0.4, 0.6, 0.8}) {

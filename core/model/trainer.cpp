@@ -116,7 +116,8 @@ TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source,
                 if (train.labeled[size_t(i)])
                     for (int r = train.offsets[size_t(i)]; r < train.offsets[size_t(i) + 1]; ++r)
                         rowsOfTraining.push_back(r);
-            best.scaler = fitScaler(*train.features, &rowsOfTraining);
+            if (!rowsOfTraining.empty()) // no rows, no statistics: leave the features as they are
+                best.scaler = fitScaler(*train.features, &rowsOfTraining);
         }
     }
 
