@@ -1,4 +1,5 @@
 #include "logpzo.h"
+#include "model/adamoptimizer.h"
 
 #include "model/trainer.h"
 
@@ -16,25 +17,6 @@ using ConstMatMap = Eigen::Map<const Eigen::MatrixXf>;
 
 constexpr float kPi = 3.14159265358979f;
 
-// The same Adam as the detectors' trainer (kept local: that one is private to trainer.cpp).
-struct Adam
-{
-    Eigen::VectorXf m, v;
-    long long step = 0;
-    void update(Eigen::VectorXf &theta, const Eigen::VectorXf &g, float rate)
-    {
-        if (m.size() != theta.size()) {
-            m = Eigen::VectorXf::Zero(theta.size());
-            v = Eigen::VectorXf::Zero(theta.size());
-        }
-        ++step;
-        const float b1 = 0.9f, b2 = 0.999f, eps = 1e-8f;
-        m = b1 * m + (1.0f - b1) * g;
-        v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
-        const float c1 = 1.0f - std::pow(b1, float(step)), c2 = 1.0f - std::pow(b2, float(step));
-        theta.array() -= rate * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
-    }
-};
 
 RowMatrixXf silu(const RowMatrixXf &z)
 {
@@ -168,7 +150,7 @@ bool LogpZoModel::fit(const RowMatrixXf &rows, const LogpZoOptions &o)
     const int batchRows = std::max(o.batchRows, 1);
     const Eigen::Index f = data.cols();
 
-    Adam adam;
+    AdamOptimizer adam;
     Eigen::VectorXf gradient, tau;
     RowMatrixXf x, z, xTau, target, dV;
     for (int epoch = 0; epoch < o.epochs; ++epoch) {

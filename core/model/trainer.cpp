@@ -1,4 +1,5 @@
 #include "trainer.h"
+#include "adamoptimizer.h"
 
 #include "network.h"
 
@@ -13,24 +14,6 @@ namespace failurespot {
 
 namespace {
 
-struct Adam
-{
-    Eigen::VectorXf m, v;
-    long long step = 0;
-    void update(Eigen::VectorXf &theta, const Eigen::VectorXf &g, float rate)
-    {
-        if (m.size() != theta.size()) {
-            m = Eigen::VectorXf::Zero(theta.size());
-            v = Eigen::VectorXf::Zero(theta.size());
-        }
-        ++step;
-        const float b1 = 0.9f, b2 = 0.999f, eps = 1e-8f;
-        m = b1 * m + (1.0f - b1) * g;
-        v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
-        const float c1 = 1.0f - std::pow(b1, float(step)), c2 = 1.0f - std::pow(b2, float(step));
-        theta.array() -= rate * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
-    }
-};
 
 // Copies the selected rows into a batch and normalises them.
 void gather(const TrainingSet &set, const FeatureScaler &scaler, const std::vector<int> &rows, Batch &batch)
@@ -136,7 +119,7 @@ TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source,
     for (size_t k = 0; k < rows.size(); ++k)
         ownerOfRow[size_t(rows[k])] = rowOwner[k];
 
-    Adam adam;
+    AdamOptimizer adam;
     Batch batch;
     Eigen::VectorXf gradient, dLogits, targets, weights;
     double bestValidation = -std::numeric_limits<double>::infinity();
