@@ -7,7 +7,9 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_library(fs_common INTERFACE)
-target_compile_options(fs_common INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-enum-enum-conversion)
+# GCC 12 reports false "may be used uninitialized" warnings from inside Eigen's AVX-512 packet
+# code, and OpenCV's headers mix enum types; both are third-party noise that would bury ours.
+target_compile_options(fs_common INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-enum-enum-conversion -Wno-maybe-uninitialized)
 target_compile_definitions(fs_common INTERFACE
   QT_NO_CAST_FROM_ASCII
   QT_NO_CONTEXTLESS_CONNECT
