@@ -66,7 +66,7 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
                 const QJsonObject cell = s.value().toObject();
                 applicable = applicable && cell.value(QStringLiteral("applicable")).toBool(true);
                 note = cell.value(QStringLiteral("note")).toString();
-                for (const QString split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
+                for (const QString &split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
                     const QJsonObject part = cell.value(split).toObject();
                     for (const QString &key : kMetricKeys)
                         if (part.contains(key))
@@ -85,7 +85,7 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
             for (const auto &[key, values] : metrics)
                 summaryMetrics.insert(key, summary(values));
             QJsonObject entry{{QStringLiteral("applicable"), applicable}, {QStringLiteral("note"), note}, {QStringLiteral("metrics"), summaryMetrics}};
-            for (const QString split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
+            for (const QString &split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
                 QJsonArray rows;
                 for (size_t k = 0; k < alphaValues.size(); ++k) {
                     QJsonObject row{{QStringLiteral("alpha"), alphaValues[k]}};
