@@ -174,9 +174,11 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
     const long long total = (long long)(plan.datasets.size()) * plan.seeds * methods.size();
     long long done = 0;
     QJsonObject cellsByDataset;
+    QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
     for (const QString &path : plan.datasets) {
         auto dataset = openRolloutDataset(path);
         const QString name = datasetShortName(*dataset);
+        order.append(name);
         std::unique_ptr<ExperimentData> data; // loaded only when a cell must be computed
         QJsonObject cells;
         for (int seed = 0; seed < plan.seeds; ++seed) {
@@ -230,9 +232,6 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
     }
     reportProgress(progress, total, total, QStringLiteral("done"));
     QJsonObject results = aggregateResults(cellsByDataset, plan.seeds);
-    QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
-    for (const QString &path : plan.datasets)
-        order.append(datasetShortName(*openRolloutDataset(path)));
     results.insert(QStringLiteral("dataset_order"), order);
     writeJson(out.filePath(QStringLiteral("results.json")), results);
     QSaveFile tables(out.filePath(QStringLiteral("tables.md")));

@@ -46,6 +46,16 @@ Annotation annotationFromRow(const QSqlQuery &q)
     return a;
 }
 
+// A trajectories row read as (key, task_id, task, length, success) from column `first` on.
+TrajectoryRecord recordFromRow(const QSqlQuery &q, int first)
+{
+    TrajectoryRecord t{q.value(first).toString(), q.value(first + 1).toInt(), q.value(first + 2).toString(),
+                       q.value(first + 3).toInt(), std::nullopt};
+    if (!q.value(first + 4).isNull())
+        t.success = q.value(first + 4).toInt() != 0;
+    return t;
+}
+
 QString jsonText(const QJsonObject &o)
 {
     return o.isEmpty() ? QString() : QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
@@ -213,12 +223,8 @@ std::vector<TrajectoryRecord> LabelStore::trajectories(const QString &fingerprin
                                          "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? ORDER BY t.id"),
                       {fingerprint}, m_path);
     std::vector<TrajectoryRecord> out;
-    while (q.next()) {
-        TrajectoryRecord t{q.value(0).toString(), q.value(1).toInt(), q.value(2).toString(), q.value(3).toInt(), std::nullopt};
-        if (!q.value(4).isNull())
-            t.success = q.value(4).toInt() != 0;
-        out.push_back(t);
-    }
+    while (q.next())
+        out.push_back(recordFromRow(q, 0));
     return out;
 }
 
@@ -252,17 +258,14 @@ qint64 LabelStore::datasetId(const QString &fingerprint)
 qint64 LabelStore::trajectoryId(const QString &fingerprint, const QString &trajectory, TrajectoryRecord *record)
 {
     QSqlDatabase db = connection();
-    QSqlQuery q = run(db, QStringLiteral("SELECT t.id, t.task_id, t.task, t.length, t.success FROM trajectories t "
+    QSqlQuery q = run(db, QStringLiteral("SELECT t.id, t.trajectory_key, t.task_id, t.task, t.length, t.success FROM trajectories t "
                                          "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? AND t.trajectory_key = ?"),
                       {fingerprint, trajectory}, m_path, trajectory);
     if (!q.next())
         throw StoreError(StoreError::Validation, m_path, trajectory, QStringLiteral("trajectory"),
                          QStringLiteral("unknown trajectory in dataset %1").arg(fingerprint));
-    if (record) {
-        *record = TrajectoryRecord{trajectory, q.value(1).toInt(), q.value(2).toString(), q.value(3).toInt(), std::nullopt};
-        if (!q.value(4).isNull())
-            record->success = q.value(4).toInt() != 0;
-    }
+    if (record)
+        *record = recordFromRow(q, 1);
     return q.value(0).toLongLong();
 }
 

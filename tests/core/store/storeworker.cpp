@@ -18,6 +18,7 @@
 // Exit code: 0, or 2 for bad arguments, 3 when an error occurred.
 #include "store/labelstore.h"
 #include "store/storeerror.h"
+#include "storetestlabels.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -28,17 +29,6 @@ using namespace failurespot;
 
 namespace {
 
-Annotation failureLabel(const QString &dataset, const QString &trajectory, const QString &annotator, int tDev)
-{
-    Annotation a;
-    a.dataset = dataset;
-    a.trajectory = trajectory;
-    a.annotator = annotator;
-    a.outcome = Outcome::Failure;
-    a.status = AnnotationStatus::Labeled;
-    a.tDev = tDev;
-    return a;
-}
 
 void printLine(const QString &line, FILE *to = stdout)
 {

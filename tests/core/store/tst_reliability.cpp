@@ -1,5 +1,6 @@
 #include "store/labelstore.h"
 #include "store/storeerror.h"
+#include "storetestlabels.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -46,14 +47,7 @@ private:
 
     static Annotation label(const QString &dataset, const QString &trajectory, const QString &annotator, int tDev)
     {
-        Annotation a;
-        a.dataset = dataset;
-        a.trajectory = trajectory;
-        a.annotator = annotator;
-        a.outcome = Outcome::Failure;
-        a.status = AnnotationStatus::Labeled;
-        a.tDev = tDev;
-        return a;
+        return failureLabel(dataset, trajectory, annotator, tDev);
     }
 
     // Runs `sql` (one row, one column) on a connection of its own, outside LabelStore, so
