@@ -19,6 +19,7 @@ add_library(core STATIC
   data/datasetconversion.cpp
   data/contactsheet.cpp
   data/datasetfingerprint.cpp
+  data/timeaxis.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp
@@ -40,8 +41,10 @@ add_library(core STATIC
   eval/experimentmethods.cpp
   eval/experimenttables.cpp
   eval/experimentrunner.cpp
+  eval/detectionoutcome.cpp
   active/selection.cpp
   active/activelearning.cpp
+  active/workbenchtraining.cpp
   conformal/functionalband.cpp
   model/detectorconfig.cpp
   model/network.cpp

@@ -1,9 +1,9 @@
-add_subdirectory(figures)
-# The only place that finds Widgets and Charts.
+# The only place that finds Widgets and Charts. One static library per folder: panels that do
+# not know each other, and the workbench that hosts and wires them.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
-add_library(ui STATIC
-  datasetwindow.cpp
-  trajectorylistmodel.cpp
-)
-target_include_directories(ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(ui PUBLIC fs_common core Qt6::Widgets Qt6::Charts)
+add_subdirectory(figures)
+add_subdirectory(common)
+add_subdirectory(video)
+add_subdirectory(score)
+add_subdirectory(queue)
+add_subdirectory(workbench)

@@ -5,6 +5,7 @@
 #include "sqlitesupport.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSqlError>
@@ -86,9 +87,10 @@ QString defaultLabelDatabasePath(const QString &datasetPath)
     return base + QStringLiteral(".labels.db");
 }
 
-LabelStore::LabelStore(const QString &path)
+LabelStore::LabelStore(const QString &path, int busyTimeoutMs)
     : m_path(path)
     , m_connectionPrefix(QStringLiteral("failurespot-store-%1-").arg(g_storeSerial.fetch_add(1)))
+    , m_busyTimeoutMs(std::max(0, busyTimeoutMs))
 {
     const QFileInfo file(path);
     if (!file.absoluteDir().exists())
@@ -139,7 +141,7 @@ QSqlDatabase LabelStore::connection()
         m_connections.push_back(name);
     }
     db.setDatabaseName(m_path);
-    db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
+    db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(m_busyTimeoutMs));
     if (!db.open())
         throw StoreError(StoreError::Io, m_path, QString(), QString(),
                          QStringLiteral("cannot open the label database: %1").arg(db.lastError().text()));
@@ -163,6 +165,8 @@ template <typename Work>
 auto LabelStore::writeTransaction(const QString &trajectory, Work &&work)
 {
     QSqlDatabase db = connection();
+    QElapsedTimer waited;
+    waited.start();
     for (int attempt = 0;; ++attempt) {
         try {
             // IMMEDIATE takes the write lock up front, so two writers never deadlock upgrading
@@ -177,7 +181,9 @@ auto LabelStore::writeTransaction(const QString &trajectory, Work &&work)
                 throw;
             }
         } catch (const StoreError &e) {
-            if (e.kind() != StoreError::Busy || attempt >= 20)
+            // SQLite can report busy without waiting (a lock it cannot queue for); retry those
+            // until the writer's time budget is spent.
+            if (e.kind() != StoreError::Busy || waited.elapsed() >= m_busyTimeoutMs)
                 throw;
             std::this_thread::sleep_for(std::chrono::milliseconds(10 * (attempt + 1)));
         }

@@ -75,7 +75,9 @@ struct UndoResult
 class LabelStore
 {
 public:
-    explicit LabelStore(const QString &path);
+    // busyTimeoutMs: how long a write waits for another writer before failing with Busy
+    // (batch tools can wait; the workbench's GUI thread cannot wait long).
+    explicit LabelStore(const QString &path, int busyTimeoutMs = 10000);
     ~LabelStore();
     LabelStore(const LabelStore &) = delete;
     LabelStore &operator=(const LabelStore &) = delete;
@@ -127,6 +129,7 @@ private:
 
     QString m_path;
     QString m_connectionPrefix;
+    int m_busyTimeoutMs;
     mutable std::mutex m_mutex; // guards m_connections and m_unsaved
     std::vector<QString> m_connections;
     std::vector<Annotation> m_unsaved;

@@ -1,2 +1,6 @@
-fs_add_test(NAME tst_datasetwindow SOURCES tst_datasetwindow.cpp LIBS ui)
 fs_add_test(NAME tst_figures SOURCES tst_figures.cpp LIBS figures)
+add_subdirectory(common)
+add_subdirectory(video)
+add_subdirectory(score)
+add_subdirectory(queue)
+add_subdirectory(workbench)

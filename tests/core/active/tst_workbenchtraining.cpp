@@ -1,0 +1,142 @@
+#include "active/selection.h"
+#include "active/workbenchtraining.h"
+#include "data/rolloutdataset.h"
+#include "eval/experimentcontext.h"
+#include "sim/rolloutsimulator.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <set>
+
+using namespace failurespot;
+
+// The workbench's loop on a small simulated dataset: who is held out, weak pretraining,
+// fine-tuning on human labels, the band from held-out successes, cancel and re-scoring.
+class TestWorkbenchTraining : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<RolloutDataset> m_dataset;
+    std::unique_ptr<ExperimentData> m_data;
+    WorkbenchSplit m_split;
+
+    WorkbenchTrainingRequest quick() const
+    {
+        WorkbenchTrainingRequest r;
+        r.hidden = 16;
+        r.pretrainEpochs = 4;
+        r.fineTuneEpochs = 4;
+        return r;
+    }
+
+    HumanLabel truth(int i) const
+    {
+        const TrajectoryInfo &t = m_dataset->trajectory(i);
+        return {i, !t.success, t.gtTDev, t.gtTRec};
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        SimulationOptions o;
+        o.tasks = 3;
+        o.rolloutsPerTask = 24;
+        o.featureDim = 16;
+        o.frameSize = 0;
+        const QString path = m_dir.filePath(QStringLiteral("sim.h5"));
+        RolloutSimulator(o).write(path);
+        m_dataset = openRolloutDataset(path);
+        m_data = std::make_unique<ExperimentData>(loadExperimentData(*m_dataset));
+        m_split = makeWorkbenchSplit(*m_dataset);
+    }
+
+    void splitIsDisjointStableAndStratified()
+    {
+        std::set<int> seen;
+        for (const auto *part : {&m_split.pool, &m_split.validation, &m_split.evaluation})
+            for (int i : *part)
+                QVERIFY2(seen.insert(i).second, "a trajectory is in two parts");
+        QCOMPARE(int(seen.size()), m_dataset->size());
+        const double held = double(m_split.validation.size() + m_split.evaluation.size()) / m_dataset->size();
+        QVERIFY2(held > 0.2 && held < 0.3, qPrintable(QString::number(held)));
+        const WorkbenchSplit again = makeWorkbenchSplit(*m_dataset);
+        QCOMPARE(again.pool, m_split.pool);
+        QCOMPARE(again.evaluation, m_split.evaluation);
+        int successes = 0, failures = 0;
+        for (int i : m_split.evaluation)
+            (m_dataset->trajectory(i).success ? successes : failures)++;
+        QVERIFY(successes >= 4);
+        QVERIFY(failures >= 1);
+    }
+
+    void weakPretrainingScoresEveryTrajectory()
+    {
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, quick());
+        QVERIFY(!m.cancelled);
+        QCOMPARE(m.phase, QStringLiteral("weak pretraining"));
+        QCOMPARE(m.labels, 0);
+        QCOMPARE(int(m.scores.size()), m_dataset->size());
+        QCOMPARE(m.history.size(), size_t(4));
+        for (int i = 0; i < m_dataset->size(); ++i) {
+            QCOMPARE(int(m.scores[size_t(i)].size()), m_dataset->trajectory(i).numTimestamps);
+            QCOMPARE(m.uncertainty[size_t(i)], trajectoryUncertainty(m.scores[size_t(i)], SelectionStrategy::Entropy));
+        }
+        QVERIFY(m.band.has_value());
+        for (int i = 0; i < m_dataset->size(); ++i)
+            QCOMPARE(m.detectedOnset[size_t(i)], m.band->firstAlarm(m.scores[size_t(i)]));
+        // Evaluated on the held-out half against the simulator's ground truth.
+        QCOMPARE(m.evaluationSource, QStringLiteral("ground truth"));
+        QCOMPARE(m.evaluated, int(m_split.evaluation.size()));
+        QVERIFY(m.timestampAuroc >= 0.0 && m.timestampAuroc <= 1.0);
+    }
+
+    void fineTuningUsesOnlyPoolLabels()
+    {
+        const WorkbenchModel pre = trainWorkbenchModel(*m_data, m_split, quick());
+        WorkbenchTrainingRequest r = quick();
+        r.pretrained = pre.pretrained;
+        for (size_t k = 0; k < 6; ++k)
+            r.labels.push_back(truth(m_split.pool[k]));
+        r.labels.push_back(truth(m_split.evaluation.front())); // evaluates, never trains
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, r);
+        QCOMPARE(m.phase, QStringLiteral("fine-tuning"));
+        QCOMPARE(m.labels, 6);
+        QVERIFY(m.pretrained.parameters == pre.pretrained.parameters); // reused, not retrained
+        QVERIFY(m.detector.parameters != pre.pretrained.parameters);
+        QCOMPARE(m.evaluationSource, QStringLiteral("human labels and ground truth"));
+    }
+
+    void scoreOnlyReproducesTheSavedModel()
+    {
+        const WorkbenchModel trained = trainWorkbenchModel(*m_data, m_split, quick());
+        WorkbenchTrainingRequest r;
+        r.scoreOnly = true;
+        r.pretrained = trained.pretrained;
+        r.current = trained.detector;
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, r);
+        QCOMPARE(m.phase, QStringLiteral("loaded"));
+        QVERIFY(m.history.empty());
+        for (size_t i = 0; i < m.scores.size(); ++i)
+            QVERIFY(m.scores[i] == trained.scores[i]);
+    }
+
+    void cancelReturnsPromptly()
+    {
+        std::atomic<bool> cancel{true};
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, quick(), {}, &cancel);
+        QVERIFY(m.cancelled);
+        QVERIFY(m.scores.empty());
+        bool stopped = false;
+        const WorkbenchModel byCallback = trainWorkbenchModel(*m_data, m_split, quick(), [&](const QString &, const TrainingProgress &) {
+            stopped = true;
+            return false;
+        });
+        QVERIFY(stopped);
+        QVERIFY(byCallback.cancelled);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestWorkbenchTraining)
+#include "tst_workbenchtraining.moc"

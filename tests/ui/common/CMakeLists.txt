@@ -1,0 +1,5 @@
+fs_add_test(NAME tst_actionregistry SOURCES tst_actionregistry.cpp testsettings.h LIBS ui_common)
+fs_add_test(NAME tst_workbenchsettings SOURCES tst_workbenchsettings.cpp testsettings.h LIBS ui_common)
+fs_add_test(NAME tst_palette SOURCES tst_palette.cpp LIBS ui_common)
+fs_add_test(NAME tst_preferencesdialog SOURCES tst_preferencesdialog.cpp testsettings.h LIBS ui_common)
+fs_add_test(NAME tst_textinputshortcutguard SOURCES tst_textinputshortcutguard.cpp testsettings.h LIBS ui_common)

@@ -1,0 +1,207 @@
+#include "fakedataset.h"
+#include "frameprefetcher.h"
+#include "playbackcontroller.h"
+#include "videopanel.h"
+
+#include "data/rolloutdataset.h"
+#include "sim/rolloutsimulator.h"
+
+#include <QLabel>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+
+#include <memory>
+
+using namespace failurespot;
+
+namespace {
+
+std::shared_ptr<const RolloutDataset> simulate(const QTemporaryDir &dir, const QString &name, int frameSize)
+{
+    const QString path = dir.filePath(name);
+    SimulationOptions o;
+    o.tasks = 1;
+    o.rolloutsPerTask = 2;
+    o.featureDim = 8;
+    o.frameSize = frameSize;
+    RolloutSimulator(o).write(path);
+    return std::shared_ptr<const RolloutDataset>(openRolloutDataset(path));
+}
+
+// What the integrator does: one prefetcher, one controller, the panel shown in a window.
+struct Rig
+{
+    explicit Rig(std::shared_ptr<const RolloutDataset> dataset, bool show = true)
+        : panel(&playback, &frames)
+    {
+        frames.setDataset(std::move(dataset));
+        frames.setTrajectory(0);
+        playback.setFrameCount(frames.frameCount());
+        panel.resize(640, 480);
+        if (show)
+            panel.show();
+    }
+
+    template<typename T>
+    T *child(const char *name)
+    {
+        return panel.findChild<T *>(QLatin1String(name));
+    }
+
+    PlaybackController playback;
+    FramePrefetcher frames;
+    VideoPanel panel;
+};
+
+} // namespace
+
+class TestVideoPanel : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    std::shared_ptr<const RolloutDataset> m_withFrames;
+    std::shared_ptr<const RolloutDataset> m_withoutFrames;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_withFrames = simulate(m_dir, QStringLiteral("frames.h5"), 64);
+        m_withoutFrames = simulate(m_dir, QStringLiteral("noframes.h5"), 0);
+        QVERIFY(m_withFrames->frameCount(0) > 40);
+        QCOMPARE(m_withoutFrames->frameCount(0), 0);
+    }
+
+    void showsTheFrameAfterSeek_data()
+    {
+        QTest::addColumn<int>("frame");
+        QTest::newRow("first") << 0;
+        QTest::newRow("middle") << 23;
+        QTest::newRow("far away") << 40;
+    }
+
+    void showsTheFrameAfterSeek()
+    {
+        QFETCH(int, frame);
+        Rig rig(m_withFrames, false);
+        QSignalSpy painted(&rig.panel, &VideoPanel::framePainted);
+        rig.panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&rig.panel));
+        rig.playback.seek(frame);
+        QTRY_COMPARE(rig.panel.displayedFrame(), frame);
+        QTRY_VERIFY(painted.contains(QList<QVariant>{frame}));
+        QVERIFY(rig.panel.overlayText().isEmpty());
+        const QString status = rig.child<QLabel>("statusLabel")->text();
+        QVERIFY2(status.startsWith(QStringLiteral("frame %1 / %2").arg(frame).arg(rig.frames.frameCount())),
+                 qPrintable(status));
+    }
+
+    void buttonsAndFrameSpinMoveThePlayhead()
+    {
+        Rig rig(m_withFrames);
+        rig.child<QToolButton>("stepForward10")->click();
+        QCOMPARE(rig.playback.frame(), 10);
+        rig.child<QToolButton>("stepBack1")->click();
+        QCOMPARE(rig.playback.frame(), 9);
+        rig.child<QToolButton>("stepForward1")->click();
+        rig.child<QToolButton>("stepForward1")->click();
+        QCOMPARE(rig.playback.frame(), 11);
+        rig.child<QToolButton>("stepBack10")->click();
+        QCOMPARE(rig.playback.frame(), 1);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 1);
+
+        auto *spin = rig.child<QSpinBox>("frameSpin");
+        QCOMPARE(spin->value(), 1);
+        spin->setValue(33);
+        QCOMPARE(rig.playback.frame(), 33);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 33);
+
+        rig.child<QToolButton>("playButton")->click();
+        QVERIFY(rig.playback.isPlaying());
+        QCOMPARE(rig.child<QToolButton>("playButton")->toolTip(), QStringLiteral("Pause"));
+        rig.child<QToolButton>("playButton")->click();
+        QVERIFY(!rig.playback.isPlaying());
+    }
+
+    void timestampJumpUsesTheMapping()
+    {
+        Rig rig(m_withFrames);
+        // Five env steps per policy query.
+        const int timestamps = (rig.playback.frameCount() + 4) / 5;
+        rig.panel.setTimestampMapping([](int f) { return f / 5; }, [](int t) { return t * 5; }, timestamps);
+        auto *spin = rig.child<QSpinBox>("timestampSpin");
+        QCOMPARE(spin->maximum(), timestamps - 1);
+        spin->setValue(4);
+        QCOMPARE(rig.playback.frame(), 20);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 20);
+        rig.playback.seek(27);
+        QCOMPARE(spin->value(), 5);
+        QCOMPARE(rig.child<QSpinBox>("frameSpin")->value(), 27);
+        const QString status = rig.child<QLabel>("statusLabel")->text();
+        QVERIFY2(status.endsWith(QStringLiteral("t 5 / %1").arg(timestamps)), qPrintable(status));
+    }
+
+    void placeholderWhenTheTrajectoryHasNoFrames()
+    {
+        Rig rig(m_withoutFrames);
+        QCOMPARE(rig.frames.frameCount(), 0);
+        QCOMPARE(rig.panel.overlayText(), QStringLiteral("This trajectory has no frames"));
+        QCOMPARE(rig.panel.displayedFrame(), -1);
+        // The integrator can still drive the playhead over the trajectory's steps.
+        rig.playback.setFrameCount(m_withoutFrames->trajectory(0).numSamples);
+        rig.child<QToolButton>("stepForward10")->click();
+        QCOMPARE(rig.playback.frame(), 10);
+        QCOMPARE(rig.child<QSpinBox>("frameSpin")->value(), 10);
+        QCOMPARE(rig.panel.overlayText(), QStringLiteral("This trajectory has no frames"));
+    }
+
+    void keepsThePreviousImageUntilTheNewOneIsDecoded()
+    {
+        auto fake = std::make_shared<FakeDataset>(1, 100);
+        Rig rig(fake);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 0);
+        fake->hold = true;
+        rig.playback.seek(60); // outside the prefetch window around 0
+        QCOMPARE(rig.panel.displayedFrame(), 0);
+        QVERIFY(rig.panel.overlayText().isEmpty());
+        fake->hold = false;
+        QTRY_COMPARE(rig.panel.displayedFrame(), 60);
+    }
+
+    void decodingErrorShowsOverTheFrame()
+    {
+        auto fake = std::make_shared<FakeDataset>(1, 100);
+        fake->failFrame = 12;
+        Rig rig(fake);
+        rig.playback.seek(12);
+        QTRY_VERIFY(rig.panel.overlayText().startsWith(QStringLiteral("frame 12 could not be decoded: ")));
+        QVERIFY(rig.panel.overlayText().contains(QStringLiteral("corrupt frame 12")));
+        rig.playback.step(1);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 13);
+        QVERIFY(rig.panel.overlayText().isEmpty());
+        // Coming back shows the same error without a new decode.
+        rig.playback.step(-1);
+        QVERIFY(rig.panel.overlayText().contains(QStringLiteral("corrupt frame 12")));
+    }
+
+    void switchingTrajectoryClearsTheOldImage()
+    {
+        auto fake = std::make_shared<FakeDataset>(2, 100);
+        Rig rig(fake);
+        rig.playback.seek(5);
+        QTRY_COMPARE(rig.panel.displayedFrame(), 5);
+        fake->hold = true;
+        rig.frames.setTrajectory(1);
+        QCOMPARE(rig.panel.displayedFrame(), -1);
+        fake->hold = false;
+        QTRY_COMPARE(rig.panel.displayedFrame(), 5);
+    }
+};
+
+QTEST_MAIN(TestVideoPanel)
+#include "tst_videopanel.moc"

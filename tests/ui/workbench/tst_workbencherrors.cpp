@@ -1,0 +1,148 @@
+#include "workbenchtestdata.h"
+
+#include "actionregistry.h"
+#include "queuepanel.h"
+#include "workbenchactions.h"
+#include "queuemodel.h"
+
+#include "data/rolloutdataset.h"
+#include "store/labelstore.h"
+
+#include <QAction>
+#include <QFile>
+#include <QMessageBox>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTableView>
+
+using namespace failurespot;
+using namespace failurespot::testing;
+
+// Bad input never crashes the workbench or loses its state: a corrupt file or a database
+// another process holds shows an error dialog, and the window goes on working.
+class TestWorkbenchErrors : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString m_path;
+
+    static QMessageBox *errorDialog(WorkbenchWindow &window)
+    {
+        for (QMessageBox *box : window.findChildren<QMessageBox *>())
+            if (box->objectName() == QLatin1String("errorDialog") && box->isVisible())
+                return box;
+        return nullptr;
+    }
+
+    static void closeDialogs(WorkbenchWindow &window)
+    {
+        while (QMessageBox *box = errorDialog(window)) {
+            box->close();
+            QCoreApplication::processEvents();
+        }
+    }
+
+    // Another writer holding the database (as a second annotator's tool might).
+    struct Locker
+    {
+        explicit Locker(const QString &path)
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
+            db.setDatabaseName(path);
+            QVERIFY(db.open());
+            QVERIFY(QSqlQuery(db).exec(QStringLiteral("BEGIN EXCLUSIVE")));
+        }
+        ~Locker()
+        {
+            {
+                QSqlDatabase db = QSqlDatabase::database(QStringLiteral("locker"));
+                QSqlQuery(db).exec(QStringLiteral("ROLLBACK"));
+                db.close();
+            }
+            QSqlDatabase::removeDatabase(QStringLiteral("locker"));
+        }
+    };
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        useTestSettings(QStringLiteral("errors"));
+        m_path = simulate(m_dir, 1, 12);
+    }
+
+    void corruptDatasetShowsTheFileAndKeepsWorking()
+    {
+        const QString bad = m_dir.filePath(QStringLiteral("broken.h5"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not an HDF5 file");
+        f.close();
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(!window.openDataset(bad));
+        QTRY_VERIFY(errorDialog(window) != nullptr);
+        QVERIFY2(errorDialog(window)->text().contains(QStringLiteral("broken.h5")), qPrintable(errorDialog(window)->text()));
+        closeDialogs(window);
+        QVERIFY(window.openDataset(m_path));
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        // A second bad open leaves the open project in place.
+        QVERIFY(!window.openDataset(bad));
+        QTRY_VERIFY(errorDialog(window) != nullptr);
+        closeDialogs(window);
+        QVERIFY(window.controller()->session()->datasetPath().endsWith(QFileInfo(m_path).fileName()));
+        QVERIFY(window.controller()->currentTrajectory() >= 0);
+    }
+
+    void lockedDatabaseOnOpen()
+    {
+        {
+            WorkbenchWindow first; // creates and registers the database
+            QVERIFY(first.openDataset(m_path));
+        }
+        WorkbenchWindow window;
+        showActive(window);
+        {
+            Locker lock(defaultLabelDatabasePath(m_path));
+            QVERIFY(!window.openDataset(m_path));
+            QTRY_VERIFY(errorDialog(window) != nullptr);
+            QVERIFY2(errorDialog(window)->text().contains(QStringLiteral("busy")), qPrintable(errorDialog(window)->text()));
+            closeDialogs(window);
+        }
+        QVERIFY(window.openDataset(m_path));
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+    }
+
+    void lockedDatabaseWhileLabeling()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        window.queuePanel()->view()->setFocus();
+        const TrajectoryInfo info = c->session()->dataset()->trajectory(c->currentTrajectory());
+        const Qt::Key outcomeKey = info.success ? Qt::Key_1 : Qt::Key_3;
+        const Outcome outcome = info.success ? Outcome::CleanSuccess : Outcome::Failure;
+        {
+            Locker lock(defaultLabelDatabasePath(m_path));
+            press(window, outcomeKey);
+            QTRY_VERIFY(errorDialog(window) != nullptr);
+            QVERIFY(errorDialog(window)->text().contains(info.key));
+            closeDialogs(window);
+        }
+        // (The offscreen platform does not hand activation back after a dialog, so the action is
+        // triggered directly here; the key path is covered above and in tst_workbenchlabeling.)
+        // Nothing half-written, and the window still labels once the database is free.
+        LabelStore &store = c->session()->store();
+        QVERIFY(!store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester")).has_value());
+        window.actions()->action(info.success ? actions::labelOutcomeClean : actions::labelOutcomeFailure)->trigger();
+        const std::optional<Annotation> stored = store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester"));
+        QVERIFY(stored.has_value());
+        QCOMPARE(*stored->outcome, outcome);
+        QVERIFY(errorDialog(window) == nullptr);
+    }
+};
+
+QTEST_MAIN(TestWorkbenchErrors)
+#include "tst_workbencherrors.moc"

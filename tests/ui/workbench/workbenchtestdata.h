@@ -1,0 +1,58 @@
+#pragma once
+
+// Shared by the workbench tests: isolated settings and small simulated datasets.
+
+#include "workbenchsettings.h"
+#include "workbenchwindow.h"
+#include "workbenchsession.h"
+#include "workbenchcontroller.h"
+
+#include "sim/rolloutsimulator.h"
+
+#include <QApplication>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace failurespot::testing {
+
+// Test mode keeps the real user's settings untouched; each test starts from defaults.
+inline void useTestSettings(const QString &name)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("FailureSpotTests"));
+    QCoreApplication::setApplicationName(name);
+    QSettings().clear();
+    WorkbenchSettings::annotatorName().set(QStringLiteral("tester"));
+    WorkbenchSettings::autoRetrain().set(false);
+}
+
+inline QString simulate(const QTemporaryDir &dir, int tasks, int rollouts, int featureDim = 16, int frameSize = 32)
+{
+    SimulationOptions o;
+    o.tasks = tasks;
+    o.rolloutsPerTask = rollouts;
+    o.featureDim = featureDim;
+    o.frameSize = frameSize;
+    o.threads = 0;
+    const QString path = dir.filePath(QStringLiteral("rollouts-%1x%2-f%3.h5").arg(tasks).arg(rollouts).arg(featureDim));
+    RolloutSimulator(o).write(path);
+    return path;
+}
+
+inline void showActive(WorkbenchWindow &window)
+{
+    window.show();
+    QApplication::setActiveWindow(&window);
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+}
+
+// Sends a key to whatever has the focus, as a keyboard would.
+inline void press(WorkbenchWindow &window, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    QWidget *target = QApplication::focusWidget() ? QApplication::focusWidget() : &window;
+    QTest::keyClick(target, key, modifiers);
+}
+
+} // namespace failurespot::testing

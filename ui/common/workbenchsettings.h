@@ -1,0 +1,53 @@
+#pragma once
+
+#include "palette.h"
+#include "settingvalue.h"
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+namespace failurespot {
+
+// Every setting the workbench keeps between sessions, declared in one place with its key,
+// type and default. Usage: WorkbenchSettings::retrainEvery().get().
+class WorkbenchSettings
+{
+public:
+    WorkbenchSettings() = delete;
+
+    static constexpr int maxRecentFiles = 10;
+
+    // Labeling
+    static SettingValue<QString> annotatorName(); // default: $USER, $USERNAME, else "annotator"
+    static SettingValue<bool> autoRetrain();
+    static SettingValue<int> retrainEvery(); // labels between automatic retrains
+    static SettingValue<bool> delayedMark();
+    static SettingValue<int> reactionTimeMs(); // subtracted from a mark made during playback
+
+    // Model and selection
+    static SettingValue<double> alpha();
+    static SettingValue<double> budgetFraction();
+    static SettingValue<QString> detectorKind(); // "mlp" or "lstm"
+
+    // Playback
+    static SettingValue<double> playbackSpeed();
+    static SettingValue<double> framesPerSecond();
+
+    // Appearance and window
+    static SettingValue<Theme> theme();
+    static SettingValue<QByteArray> windowGeometry();
+    static SettingValue<QByteArray> windowState();
+    static QByteArray splitterState(const QString &name);
+    static void setSplitterState(const QString &name, const QByteArray &state);
+
+    // Most recent first, without duplicates, at most maxRecentFiles; files or folders that no
+    // longer exist are dropped when read.
+    static QStringList recentFiles();
+    static void addRecentFile(const QString &path);
+    static void clearRecentFiles();
+
+    static QString defaultAnnotatorName();
+};
+
+} // namespace failurespot

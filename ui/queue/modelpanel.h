@@ -1,0 +1,82 @@
+#pragma once
+
+#include "store/labelstore.h"
+
+#include <QList>
+#include <QPointF>
+#include <QWidget>
+
+#include <vector>
+
+class QChartView;
+class QLabel;
+class QLineSeries;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTimer;
+class QValueAxis;
+
+namespace failurespot {
+
+// The detector's model versions with their learning curve, and the state of the active-learning
+// loop: the running training job with a live validation curve, and the retrain/cancel buttons.
+class ModelPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    enum VersionColumn { IdColumn, CreatedColumn, KindColumn, PhaseColumn, LabelsColumn,
+                         TimestampAurocColumn, TrajectoryAurocColumn, VersionColumnCount };
+
+    explicit ModelPanel(QWidget *parent = nullptr);
+
+    // Metrics keys: "labels" (int), "phase" (string), "timestamp_auroc" and "trajectory_auroc"
+    // (double; missing or null = not evaluated, shown as a dash and left out of the curve).
+    void setVersions(const std::vector<ModelVersion> &versions);
+    void setHeldOutDescription(const QString &text);
+    void setStatusText(const QString &text);
+
+    void setTrainingRunning(bool running, const QString &phase);
+    void setTrainingProgress(int epoch, int epochs, double validation);
+    bool isTrainingRunning() const { return m_running; }
+
+    QTableWidget *versionTable() const { return m_table; }
+    QLineSeries *timestampAurocSeries() const { return m_timestampSeries; }
+    QLineSeries *trajectoryAurocSeries() const { return m_trajectorySeries; }
+    QLineSeries *validationSeries() const { return m_liveSeries; }
+    QProgressBar *trainingProgressBar() const { return m_progress; }
+    QPushButton *retrainButton() const { return m_retrain; }
+    QPushButton *cancelButton() const { return m_cancel; }
+
+Q_SIGNALS:
+    void retrainRequested();
+    void cancelRequested();
+
+private:
+    QWidget *buildTrainingBox();
+    QChartView *buildLearningCurve();
+    void flushLiveCurve();
+
+    QLabel *m_status = nullptr;
+    QLabel *m_heldOut = nullptr;
+    QTableWidget *m_table = nullptr;
+    QLineSeries *m_timestampSeries = nullptr;
+    QLineSeries *m_trajectorySeries = nullptr;
+    QValueAxis *m_curveX = nullptr;
+    QValueAxis *m_curveY = nullptr;
+
+    QLabel *m_phase = nullptr;
+    QLabel *m_validation = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QPushButton *m_retrain = nullptr;
+    QPushButton *m_cancel = nullptr;
+    QLineSeries *m_liveSeries = nullptr;
+    QValueAxis *m_liveX = nullptr;
+    QValueAxis *m_liveY = nullptr;
+    QList<QPointF> m_livePoints;
+    QTimer *m_liveTimer = nullptr; // coalesces epoch updates into at most ~10 redraws a second
+    bool m_running = false;
+};
+
+} // namespace failurespot

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "eval/detectionoutcome.h"
+#include "store/annotation.h"
+
+#include <QString>
+
+#include <cmath>
+#include <optional>
+
+namespace failurespot {
+
+// One trajectory as the queue and the inspection table show it. Plain values gathered by the
+// workbench session on the GUI thread.
+struct QueueRow
+{
+    int index = -1;                    // dataset trajectory index (stable identity with key)
+    QString key;
+    QString task;
+    QString policy;
+    std::optional<bool> success;       // the rollout's recorded outcome
+    int length = 0;                    // T, timestamps
+    double uncertainty = std::nan(""); // U_i under the current model; NaN before any model
+    int rank = 0;                      // 1-based position by U_i among the queue's rows; 0 = unranked
+    bool inQueue = true;               // false: held out for calibration and evaluation
+    AnnotationStatus status = AnnotationStatus::Unlabeled;
+    QString annotator;
+    DetectionOutcome detection = DetectionOutcome::Unknown;
+    int detectedOnset = -1;            // tau_alpha, -1 = no alarm
+    int annotatedOnset = -1;           // t_dev of the label used for the comparison
+};
+
+} // namespace failurespot

@@ -1,0 +1,15 @@
+# The workbench: the session, the controllers of the labeling loop, and the window that hosts
+# the panels of the other ui libraries.
+add_library(ui STATIC
+  workbenchsession.cpp
+  annotationcontroller.cpp
+  annotationpanel.cpp
+  retrainingworker.cpp
+  retrainingcontroller.cpp
+  workbenchcontroller.cpp
+  welcomepage.cpp
+  workbenchbindings.cpp
+  workbenchwindow.cpp
+)
+target_include_directories(ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ui PUBLIC fs_common core ui_common ui_video ui_score ui_queue Qt6::Widgets Qt6::Charts)

@@ -1,0 +1,223 @@
+#include "annotationcontroller.h"
+
+#include "workbenchsession.h"
+
+#include "data/rolloutdataset.h"
+#include "store/storeerror.h"
+
+namespace failurespot {
+
+AnnotationController::AnnotationController(WorkbenchSession *session, QObject *parent)
+    : QObject(parent), m_session(session)
+{
+}
+
+bool AnnotationController::isComplete(const Annotation &a)
+{
+    if (!a.outcome)
+        return false;
+    switch (*a.outcome) {
+    case Outcome::CleanSuccess: return true;
+    case Outcome::Failure: return a.tDev >= 0;
+    case Outcome::Recovered: return a.tDev >= 0 && a.tRec > a.tDev;
+    }
+    return false;
+}
+
+void AnnotationController::setTrajectory(int index, int suggestion)
+{
+    m_index = index;
+    m_suggestion = suggestion;
+    m_clock.restart();
+    reload();
+}
+
+void AnnotationController::setSuggestion(int suggestion)
+{
+    m_suggestion = suggestion;
+    Q_EMIT annotationShown(m_draft);
+}
+
+void AnnotationController::reload()
+{
+    m_draft = Annotation();
+    if (m_index >= 0) {
+        if (const std::optional<Annotation> stored = m_session->annotation(m_index))
+            m_draft = *stored;
+        m_draft.trajectory = m_session->dataset()->trajectory(m_index).key;
+    }
+    Q_EMIT annotationShown(m_draft);
+}
+
+double AnnotationController::secondsSpent() const
+{
+    return m_draft.secondsSpent + (m_clock.isValid() ? double(m_clock.elapsed()) / 1000.0 : 0.0);
+}
+
+bool AnnotationController::commit(Annotation next)
+{
+    if (m_index < 0)
+        return false;
+    if (next.status != AnnotationStatus::Skipped && next.status != AnnotationStatus::Unclear)
+        next.status = isComplete(next) ? AnnotationStatus::Labeled : AnnotationStatus::Unlabeled;
+    next.secondsSpent = secondsSpent();
+    next.source = AnnotationSource::Human;
+    const bool wasLabeled = m_draft.status == AnnotationStatus::Labeled;
+    try {
+        m_draft = m_session->save(next);
+        m_clock.restart();
+    } catch (const StoreError &e) {
+        if (e.kind() == StoreError::Validation)
+            Q_EMIT error(e.text());
+        else
+            Q_EMIT storeFailed(tr("The change to %1 was not saved, and the label shown is the one still in the "
+                                  "database. Repeat the change once the database is writable again.\n\n%2")
+                                   .arg(next.trajectory, e.text()));
+        Q_EMIT annotationShown(m_draft);
+        return false;
+    }
+    Q_EMIT annotationShown(m_draft);
+    if (!wasLabeled && m_draft.status == AnnotationStatus::Labeled)
+        Q_EMIT labelFinished(m_index);
+    return true;
+}
+
+void AnnotationController::setOutcome(Outcome outcome)
+{
+    Annotation next = m_draft;
+    next.outcome = outcome;
+    if (outcome == Outcome::CleanSuccess) {
+        next.tDev = next.tRec = -1;
+        next.failureMode.clear();
+    } else if (outcome == Outcome::Failure) {
+        next.tRec = -1;
+    }
+    if (next.status == AnnotationStatus::Skipped || next.status == AnnotationStatus::Unclear)
+        next.status = AnnotationStatus::Unlabeled; // choosing an outcome resumes labeling
+    commit(next);
+}
+
+void AnnotationController::markDev(int timestamp)
+{
+    if (m_index < 0)
+        return;
+    Annotation next = m_draft;
+    next.tDev = timestamp;
+    // An onset implies a deviation: a recorded success recovered from it, anything else failed.
+    if (!next.outcome || *next.outcome == Outcome::CleanSuccess) {
+        const TrajectoryInfo &t = m_session->dataset()->trajectory(m_index);
+        next.outcome = t.hasSuccess && t.success ? Outcome::Recovered : Outcome::Failure;
+    }
+    if (next.tRec >= 0 && next.tRec <= timestamp)
+        next.tRec = -1;
+    commit(next);
+}
+
+void AnnotationController::markRec(int timestamp)
+{
+    if (m_index < 0)
+        return;
+    if (m_draft.tDev < 0) {
+        Q_EMIT error(tr("Mark the failure onset (D) before the recovery."));
+        return;
+    }
+    Annotation next = m_draft;
+    next.outcome = Outcome::Recovered;
+    next.tRec = timestamp;
+    commit(next);
+}
+
+void AnnotationController::acceptSuggestion()
+{
+    if (m_suggestion < 0) {
+        Q_EMIT message(tr("The detector raised no alarm on this trajectory: nothing to accept."));
+        return;
+    }
+    markDev(m_suggestion);
+}
+
+void AnnotationController::clearMarks()
+{
+    Annotation next = m_draft;
+    next.tDev = next.tRec = -1;
+    commit(next);
+}
+
+void AnnotationController::toggleSkip()
+{
+    Annotation next = m_draft;
+    next.status = next.status == AnnotationStatus::Skipped ? AnnotationStatus::Unlabeled : AnnotationStatus::Skipped;
+    commit(next);
+}
+
+void AnnotationController::toggleUnclear()
+{
+    Annotation next = m_draft;
+    next.status = next.status == AnnotationStatus::Unclear ? AnnotationStatus::Unlabeled : AnnotationStatus::Unclear;
+    commit(next);
+}
+
+void AnnotationController::setNote(const QString &note)
+{
+    if (m_index < 0 || note == m_draft.note)
+        return;
+    Annotation next = m_draft;
+    next.note = note;
+    commit(next);
+}
+
+bool AnnotationController::finish()
+{
+    if (m_index < 0)
+        return false;
+    // Nothing to write: every change was saved when it was made (with the time spent so far),
+    // and a time-only save would put an empty step into the undo history.
+    if (m_draft.status == AnnotationStatus::Skipped || m_draft.status == AnnotationStatus::Unclear || isComplete(m_draft))
+        return true;
+    if (!m_draft.outcome)
+        Q_EMIT error(tr("Choose the outcome first: 1 clean success, 2 recovered, 3 failure (or S to skip)."));
+    else if (m_draft.tDev < 0)
+        Q_EMIT error(tr("Mark the failure onset with D (or accept the detector's with A)."));
+    else
+        Q_EMIT error(tr("Mark the recovery with R, after the onset."));
+    return false;
+}
+
+void AnnotationController::refreshFromStore(int index)
+{
+    if (index == m_index) {
+        reload();
+    } else {
+        Q_EMIT trajectoryRequested(index);
+    }
+}
+
+void AnnotationController::undo()
+{
+    try {
+        if (const std::optional<int> index = m_session->undo()) {
+            refreshFromStore(*index);
+            Q_EMIT message(tr("Undone (%1).").arg(m_session->dataset()->trajectory(*index).key));
+        } else {
+            Q_EMIT message(tr("Nothing to undo."));
+        }
+    } catch (const StoreError &e) {
+        Q_EMIT storeFailed(e.text());
+    }
+}
+
+void AnnotationController::redo()
+{
+    try {
+        if (const std::optional<int> index = m_session->redo()) {
+            refreshFromStore(*index);
+            Q_EMIT message(tr("Redone (%1).").arg(m_session->dataset()->trajectory(*index).key));
+        } else {
+            Q_EMIT message(tr("Nothing to redo."));
+        }
+    } catch (const StoreError &e) {
+        Q_EMIT storeFailed(e.text());
+    }
+}
+
+} // namespace failurespot

@@ -1,0 +1,69 @@
+#pragma once
+
+#include "store/annotation.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+
+#include <optional>
+
+namespace failurespot {
+
+class WorkbenchSession;
+
+// Edits one trajectory's annotation at a time and writes every change to the store at once.
+// The status follows the content: complete labels (a clean success; a failure with t_dev; a
+// recovered success with t_dev < t_rec) are "labeled", incomplete ones stay "unlabeled" until
+// finished, skip and unclear are explicit. A change the store refuses leaves the previous
+// state in place and reports why.
+class AnnotationController : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit AnnotationController(WorkbenchSession *session, QObject *parent = nullptr);
+
+    // -1 = none. `suggestion` is the detector's onset tau_alpha (-1 = none).
+    void setTrajectory(int index, int suggestion);
+    void setSuggestion(int suggestion);
+    int trajectory() const { return m_index; }
+    const Annotation &current() const { return m_draft; }
+    int suggestion() const { return m_suggestion; }
+    double secondsSpent() const;
+
+    void setOutcome(Outcome outcome);
+    void markDev(int timestamp);
+    void markRec(int timestamp);
+    void acceptSuggestion();
+    void clearMarks();
+    void toggleSkip();
+    void toggleUnclear();
+    void setNote(const QString &note);
+    // True when the annotation is complete (the caller then moves on); otherwise reports why not.
+    bool finish();
+    void undo();
+    void redo();
+
+    static bool isComplete(const Annotation &a);
+
+Q_SIGNALS:
+    void annotationShown(const failurespot::Annotation &annotation);
+    void labelFinished(int index);         // the trajectory just became "labeled"
+    void trajectoryRequested(int index);   // undo/redo changed another trajectory: show it
+    void message(const QString &text);     // one line for the status bar
+    void error(const QString &text);       // a change the rules refuse (status bar)
+    void storeFailed(const QString &text); // the database could not be written (dialog)
+
+private:
+    bool commit(Annotation next);
+    void reload();
+    void refreshFromStore(int index);
+
+    WorkbenchSession *m_session;
+    int m_index = -1;
+    int m_suggestion = -1;
+    Annotation m_draft;
+    QElapsedTimer m_clock; // time on the current trajectory since the last save
+};
+
+} // namespace failurespot

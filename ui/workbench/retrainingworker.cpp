@@ -1,0 +1,71 @@
+#include "retrainingworker.h"
+
+#include "data/dataerror.h"
+#include "data/progress.h"
+#include "data/rolloutdataset.h"
+#include "eval/experimentcontext.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QThread>
+
+#include <omp.h>
+
+#include <cmath>
+#include <exception>
+
+namespace failurespot {
+
+RetrainingWorker::RetrainingWorker() = default;
+
+RetrainingWorker::~RetrainingWorker() = default;
+
+void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>> cancel,
+                           std::shared_ptr<const RolloutDataset> dataset, WorkbenchSplit split,
+                           WorkbenchTrainingRequest request, QString saveDirectory)
+{
+    // Leave a core to the GUI thread: the annotator keeps stepping frames while this trains.
+    omp_set_num_threads(std::max(1, QThread::idealThreadCount() - 1));
+    try {
+        if (m_loadedFor != dataset) {
+            m_data.reset();
+            m_loadedFor.reset();
+            auto data = std::make_unique<ExperimentData>(loadExperimentData(
+                *dataset, [&](long long done, long long total, const QString &) {
+                    Q_EMIT progress(job, QStringLiteral("loading"), int(done), int(total), std::nan(""));
+                    return !cancel->load();
+                }));
+            m_data = std::move(data);
+            m_loadedFor = dataset;
+        }
+        auto model = std::make_shared<WorkbenchModel>(trainWorkbenchModel(
+            *m_data, split, request,
+            [&](const QString &phase, const TrainingProgress &p) {
+                Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);
+                return !cancel->load();
+            },
+            cancel.get()));
+        if (!model->cancelled && !request.scoreOnly && !saveDirectory.isEmpty()) {
+            QDir().mkpath(saveDirectory);
+            const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+            model->detectorFile = saveDirectory + QStringLiteral("/detector-%1.fsdet").arg(stamp);
+            model->detector.save(model->detectorFile);
+            if (!request.pretrained) {
+                model->pretrainedFile = saveDirectory + QStringLiteral("/pretrained-%1.fsdet").arg(stamp);
+                model->pretrained.save(model->pretrainedFile);
+            }
+        }
+        if (model->cancelled)
+            Q_EMIT cancelled(job);
+        else
+            Q_EMIT finished(job, std::move(model));
+    } catch (const Cancelled &) {
+        Q_EMIT cancelled(job);
+    } catch (const DataError &e) {
+        Q_EMIT failed(job, QString::fromUtf8(e.what()));
+    } catch (const std::exception &e) {
+        Q_EMIT failed(job, QStringLiteral("Training failed: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+} // namespace failurespot

@@ -1,0 +1,113 @@
+#include "workbenchbindings.h"
+
+#include "annotationcontroller.h"
+#include "annotationpanel.h"
+#include "workbenchcontroller.h"
+#include "workbenchwindow.h"
+
+#include "actionregistry.h"
+#include "playbackcontroller.h"
+#include "queuepanel.h"
+#include "scorepanel.h"
+#include "workbenchactions.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QInputDialog>
+#include <QLineEdit>
+
+#include <functional>
+
+namespace failurespot {
+
+void bindWorkbenchActions(WorkbenchWindow &window)
+{
+    using namespace actions;
+    ActionRegistry &registry = *window.actions();
+    WorkbenchController *c = window.controller();
+    PlaybackController *playback = c->playback();
+    QueuePanel *queue = window.queuePanel();
+    auto bind = [&](const char *id, std::function<void()> work) {
+        QObject::connect(registry.action(id), &QAction::triggered, &window, [work = std::move(work)] { work(); });
+    };
+    // Labeling actions only make sense with a trajectory in front of the annotator.
+    auto label = [c](const std::function<void(AnnotationController &)> &work) {
+        return [c, work] {
+            if (c->annotation() && c->currentTrajectory() >= 0)
+                work(*c->annotation());
+        };
+    };
+
+    bind(playbackToggle, [playback] { playback->togglePlay(); });
+    bind(playbackStepBack, [playback] { playback->step(-1); });
+    bind(playbackStepForward, [playback] { playback->step(1); });
+    bind(playbackStepBack10, [playback] { playback->step(-10); });
+    bind(playbackStepForward10, [playback] { playback->step(10); });
+    bind(playbackHome, [playback] { playback->home(); });
+    bind(playbackEnd, [playback] { playback->end(); });
+    bind(playbackSlower, [playback] { playback->slower(); });
+    bind(playbackFaster, [playback] { playback->faster(); });
+    bind(playbackJump, [&window, c] {
+        if (c->currentTrajectory() < 0)
+            return;
+        bool ok = false;
+        const int t = QInputDialog::getInt(&window, QObject::tr("Go to timestamp"), QObject::tr("Timestamp t:"),
+                                           c->currentTimestamp(), 0, std::max(0, c->timeAxis().timestampCount() - 1), 1, &ok);
+        if (ok)
+            c->seekTimestamp(t);
+    });
+
+    bind(labelMarkDev, [c] { c->markDev(); });
+    bind(labelMarkRec, [c] { c->markRec(); });
+    bind(labelAcceptSuggestion, label([](AnnotationController &a) { a.acceptSuggestion(); }));
+    bind(labelOutcomeClean, label([](AnnotationController &a) { a.setOutcome(Outcome::CleanSuccess); }));
+    bind(labelOutcomeRecovered, label([](AnnotationController &a) { a.setOutcome(Outcome::Recovered); }));
+    bind(labelOutcomeFailure, label([](AnnotationController &a) { a.setOutcome(Outcome::Failure); }));
+    bind(labelSkip, label([](AnnotationController &a) { a.toggleSkip(); }));
+    bind(labelUnclear, label([](AnnotationController &a) { a.toggleUnclear(); }));
+    bind(labelClearMarks, label([](AnnotationController &a) { a.clearMarks(); }));
+    bind(labelNote, [&window] { window.annotationPanel()->focusNote(); });
+    bind(labelSaveNext, [&window, c, queue] {
+        AnnotationController *a = c->annotation();
+        if (!a || c->currentTrajectory() < 0)
+            return;
+        // Return from the note field arrives here before the field reports editingFinished.
+        a->setNote(window.annotationPanel()->noteEdit()->text());
+        if (!a->finish())
+            return;
+        window.annotationPanel()->noteEdit()->clearFocus();
+        const int next = queue->nextUnlabeled();
+        if (next >= 0)
+            queue->selectTrajectory(next);
+    });
+
+    bind(queueNext, [queue] { queue->selectNext(); });
+    bind(queuePrevious, [queue] { queue->selectPrevious(); });
+    bind(queueSearch, [queue] { queue->focusSearch(); });
+    bind(editUndo, [c] {
+        if (c->annotation())
+            c->annotation()->undo();
+    });
+    bind(editRedo, [c] {
+        if (c->annotation())
+            c->annotation()->redo();
+    });
+    bind(modelRetrain, [c] { c->retrainNow(); });
+    bind(modelCancel, [c] { c->cancelTraining(); });
+
+    QAction *inspection = registry.action(viewInspection);
+    inspection->setCheckable(true);
+    QObject::connect(inspection, &QAction::toggled, &window, [&window](bool on) { window.setInspectionMode(on); });
+    ScorePanel *score = window.scorePanel();
+    bind(viewZoomIn, [score] { score->zoomIn(); });
+    bind(viewZoomOut, [score] { score->zoomOut(); });
+    bind(viewZoomReset, [score] { score->resetZoom(); });
+
+    bind(fileOpen, [&window] { window.chooseFile(); });
+    bind(fileOpenFolder, [&window] { window.chooseFolder(); });
+    bind(fileQuit, [&window] { window.close(); });
+    bind(appPreferences, [&window] { window.showPreferences(); });
+    bind(helpShortcuts, [&window] { window.showShortcuts(); });
+}
+
+} // namespace failurespot

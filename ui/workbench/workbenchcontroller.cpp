@@ -1,0 +1,235 @@
+#include "workbenchcontroller.h"
+
+#include "annotationcontroller.h"
+#include "retrainingcontroller.h"
+#include "workbenchsession.h"
+
+#include "frameprefetcher.h"
+#include "playbackcontroller.h"
+#include "queuemodel.h"
+#include "workbenchsettings.h"
+
+#include "data/dataerror.h"
+#include "data/rolloutdataset.h"
+#include "model/detectorconfig.h"
+#include "store/storeerror.h"
+
+#include <QFileInfo>
+
+#include <cmath>
+
+namespace failurespot {
+
+WorkbenchController::WorkbenchController(QObject *parent)
+    : QObject(parent)
+    , m_playback(new PlaybackController(this))
+    , m_frames(new FramePrefetcher(this))
+    , m_queue(new QueueModel(this))
+    , m_retraining(new RetrainingController(this))
+{
+    reloadSettings();
+    connect(m_playback, &PlaybackController::frameChanged, this, [this](int frame) {
+        Q_EMIT playheadMoved(m_axis.positionOfFrame(frame));
+    });
+    connect(m_retraining, &RetrainingController::started, this, [this](bool scoreOnly) {
+        Q_EMIT trainingStarted(scoreOnly ? tr("Scoring with the saved model") : tr("Training the detector"));
+    });
+    connect(m_retraining, &RetrainingController::progress, this, &WorkbenchController::trainingProgress);
+    connect(m_retraining, &RetrainingController::finished, this, &WorkbenchController::adopt);
+    connect(m_retraining, &RetrainingController::failed, this, [this](const QString &message) {
+        Q_EMIT trainingEnded(tr("Training failed"));
+        Q_EMIT errorOccurred(tr("Training failed"), message);
+    });
+    connect(m_retraining, &RetrainingController::cancelled, this, [this] {
+        Q_EMIT trainingEnded(tr("Training cancelled; the previous model stays"));
+    });
+}
+
+WorkbenchController::~WorkbenchController() = default;
+
+void WorkbenchController::reloadSettings()
+{
+    m_autoRetrain = WorkbenchSettings::autoRetrain().get();
+    m_retrainEvery = std::max(1, WorkbenchSettings::retrainEvery().get());
+    m_delayedMark = WorkbenchSettings::delayedMark().get();
+    m_reactionMs = WorkbenchSettings::reactionTimeMs().get();
+    m_playback->setFramesPerSecond(WorkbenchSettings::framesPerSecond().get());
+    if (m_session) {
+        m_session->setBudgetFraction(WorkbenchSettings::budgetFraction().get());
+        m_session->setAlpha(WorkbenchSettings::alpha().get());
+    }
+}
+
+bool WorkbenchController::open(const QString &path, const QString &databasePath)
+{
+    std::unique_ptr<WorkbenchSession> session;
+    try {
+        session = std::make_unique<WorkbenchSession>(path, WorkbenchSettings::annotatorName().get(), databasePath);
+    } catch (const DataError &e) {
+        Q_EMIT errorOccurred(tr("Cannot open the dataset"), QString::fromUtf8(e.what()));
+        return false;
+    } catch (const StoreError &e) {
+        Q_EMIT errorOccurred(tr("Cannot open the label database"), e.text());
+        return false;
+    }
+    m_retraining->abandon();
+    m_playback->pause();
+    m_current = -1;
+    m_annotation.reset();
+    m_session = std::move(session);
+    reloadSettings();
+    m_annotation = std::make_unique<AnnotationController>(m_session.get());
+    connect(m_annotation.get(), &AnnotationController::labelFinished, this, &WorkbenchController::labelFinished);
+    connect(m_annotation.get(), &AnnotationController::trajectoryRequested, this, &WorkbenchController::setCurrentTrajectory);
+    connect(m_session.get(), &WorkbenchSession::annotationChanged, this, [this](int index) {
+        m_queue->updateRow(m_session->queueRow(index));
+        const auto [labeled, budget] = m_session->budgetProgress();
+        Q_EMIT budgetChanged(labeled, budget);
+    });
+    m_frames->setDataset(m_session->dataset());
+    m_labelsSinceTraining = 0;
+    refreshQueue();
+    Q_EMIT opened(m_session->datasetPath());
+
+    QString problem;
+    std::optional<WorkbenchTrainingRequest> saved = m_session->savedModelRequest(&problem);
+    if (!saved && !problem.isEmpty())
+        Q_EMIT statusMessage(tr("The saved model could not be loaded (%1); pretraining a new one.").arg(problem));
+    startTraining(std::move(saved));
+    return true;
+}
+
+void WorkbenchController::refreshQueue()
+{
+    m_queue->setRows(m_session->queueRows());
+    const auto [labeled, budget] = m_session->budgetProgress();
+    Q_EMIT budgetChanged(labeled, budget);
+}
+
+void WorkbenchController::setCurrentTrajectory(int index)
+{
+    if (!m_session || index == m_current)
+        return;
+    const std::shared_ptr<const RolloutDataset> dataset = m_session->dataset();
+    if (index < 0 || index >= dataset->size()) {
+        m_current = -1;
+        m_annotation->setTrajectory(-1, -1);
+        Q_EMIT trajectoryShown(-1);
+        return;
+    }
+    const TrajectoryInfo &info = dataset->trajectory(index);
+    std::vector<int> envStep;
+    if (info.problems.isEmpty()) {
+        try {
+            envStep = dataset->loadTrajectory(index).envStep;
+        } catch (const DataError &e) {
+            Q_EMIT errorOccurred(tr("Cannot read trajectory %1").arg(info.key), QString::fromUtf8(e.what()));
+        }
+    } else {
+        Q_EMIT statusMessage(tr("%1: %2").arg(info.key, info.problems.first()));
+    }
+    m_playback->pause();
+    m_current = index;
+    m_axis = TimeAxis(std::move(envStep), info.numTimestamps, dataset->frameCount(index));
+    m_frames->setTrajectory(index);
+    m_playback->setFrameCount(m_axis.frameCount());
+    m_playback->seek(0);
+    m_curves = m_session->curves(index);
+    m_annotation->setTrajectory(index, m_curves.detectedOnset);
+    Q_EMIT trajectoryShown(index);
+    Q_EMIT curvesChanged(m_curves);
+    Q_EMIT playheadMoved(m_axis.positionOfFrame(m_playback->frame()));
+}
+
+int WorkbenchController::currentTimestamp() const
+{
+    return m_axis.timestampOfFrame(m_playback->frame());
+}
+
+void WorkbenchController::seekTimestamp(int t)
+{
+    m_playback->seek(m_axis.frameOfTimestamp(t));
+}
+
+int WorkbenchController::markTimestamp() const
+{
+    int frame = m_playback->frame();
+    if (m_delayedMark && m_playback->isPlaying()) {
+        // The key came a reaction time after the event: mark the frame shown back then.
+        const double framesBack = double(m_reactionMs) / 1000.0 * m_playback->framesPerSecond() * m_playback->speed();
+        frame = std::max(0, frame - int(std::lround(framesBack)));
+    }
+    return m_axis.timestampOfFrame(frame);
+}
+
+void WorkbenchController::markDev()
+{
+    if (m_annotation)
+        m_annotation->markDev(markTimestamp());
+}
+
+void WorkbenchController::markRec()
+{
+    if (m_annotation)
+        m_annotation->markRec(markTimestamp());
+}
+
+void WorkbenchController::labelFinished()
+{
+    ++m_labelsSinceTraining;
+    if (m_autoRetrain && m_labelsSinceTraining >= m_retrainEvery)
+        retrainNow();
+}
+
+void WorkbenchController::retrainNow()
+{
+    if (m_session)
+        startTraining();
+}
+
+void WorkbenchController::cancelTraining()
+{
+    m_retraining->cancel();
+}
+
+void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> saved)
+{
+    WorkbenchTrainingRequest request;
+    if (saved) {
+        request = std::move(*saved);
+    } else {
+        DetectorKind kind = DetectorKind::Mlp;
+        parseDetectorKind(WorkbenchSettings::detectorKind().get(), kind);
+        request.kind = kind;
+        if (m_session->model() && m_session->model()->pretrained.config.kind == kind)
+            request.pretrained = m_session->model()->pretrained;
+        request.labels = m_session->humanLabels();
+        m_labelsSinceTraining = 0;
+    }
+    request.alpha = m_session->alpha();
+    m_retraining->start(m_session->dataset(), m_session->split(), request, m_session->modelDirectory());
+}
+
+void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly)
+{
+    try {
+        m_session->adoptModel(std::move(model), !scoreOnly);
+    } catch (const DataError &e) {
+        Q_EMIT errorOccurred(tr("Cannot save the model"), QString::fromUtf8(e.what()));
+    } catch (const StoreError &e) {
+        Q_EMIT errorOccurred(tr("Cannot record the model version"), e.text());
+    }
+    // Re-rank in place: same rows, new U_i and ranks, so the view keeps the annotator where
+    // they are; the current trajectory's curves and suggestion refresh.
+    refreshQueue();
+    if (m_current >= 0) {
+        m_curves = m_session->curves(m_current);
+        m_annotation->setSuggestion(m_curves.detectedOnset);
+        Q_EMIT curvesChanged(m_curves);
+    }
+    const std::shared_ptr<const WorkbenchModel> m = m_session->model();
+    Q_EMIT trainingEnded(m ? tr("Model ready (%1, %2 labels)").arg(m->phase).arg(m->labels) : QString());
+    Q_EMIT modelAdopted();
+}
+
+} // namespace failurespot

@@ -1,0 +1,101 @@
+#pragma once
+
+#include "trajectorycurves.h"
+
+#include "active/workbenchtraining.h"
+#include "data/timeaxis.h"
+
+#include <QObject>
+
+#include <memory>
+#include <optional>
+
+namespace failurespot {
+
+class AnnotationController;
+class FramePrefetcher;
+class PlaybackController;
+class QueueModel;
+class RetrainingController;
+class WorkbenchSession;
+struct WorkbenchModel;
+
+// The active-learning loop behind the window: opens a project, follows the current trajectory
+// (its time axis, frames, curves and label), retrains in the background after every N new
+// labels or on demand, and re-ranks the queue when a model arrives. Panels only talk to it
+// through signals and these methods.
+class WorkbenchController : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit WorkbenchController(QObject *parent = nullptr);
+    ~WorkbenchController() override;
+
+    // Opens a rollout file or folder and its label database; false (with errorOccurred) when
+    // either cannot be opened; the previous project then stays open.
+    bool open(const QString &path, const QString &databasePath = {});
+    bool isOpen() const { return bool(m_session); }
+    WorkbenchSession *session() const { return m_session.get(); }
+
+    PlaybackController *playback() const { return m_playback; }
+    FramePrefetcher *frames() const { return m_frames; }
+    QueueModel *queueModel() const { return m_queue; }
+    AnnotationController *annotation() const { return m_annotation.get(); }
+    RetrainingController *retraining() const { return m_retraining; }
+
+    int currentTrajectory() const { return m_current; }
+    const TimeAxis &timeAxis() const { return m_axis; }
+    int currentTimestamp() const;
+    const TrajectoryCurves &currentCurves() const { return m_curves; }
+
+    void setCurrentTrajectory(int index);
+    void seekTimestamp(int t);
+    // The timestamp a mark made now refers to: the current one, or, with the delayed-mark
+    // option during playback, the one shown the reaction time earlier.
+    int markTimestamp() const;
+    void markDev();
+    void markRec();
+
+    void retrainNow();
+    void cancelTraining();
+    // Settings that change what the loop does (read from WorkbenchSettings).
+    void reloadSettings();
+
+Q_SIGNALS:
+    void opened(const QString &path);
+    void errorOccurred(const QString &title, const QString &text);
+    void statusMessage(const QString &text);
+    void trajectoryShown(int index);
+    void curvesChanged(const failurespot::TrajectoryCurves &curves);
+    void playheadMoved(double timestamp);
+    void modelAdopted();
+    void budgetChanged(int labeled, int budget);
+    void trainingStarted(const QString &what);
+    void trainingProgress(const QString &phase, int epoch, int epochs, double validation);
+    void trainingEnded(const QString &outcome);
+
+private:
+    // With a saved model's request, re-scores it; otherwise trains from the labels so far.
+    void startTraining(std::optional<WorkbenchTrainingRequest> saved = std::nullopt);
+    void adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly);
+    void refreshQueue();
+    void labelFinished();
+
+    std::unique_ptr<WorkbenchSession> m_session;
+    std::unique_ptr<AnnotationController> m_annotation;
+    PlaybackController *m_playback;
+    FramePrefetcher *m_frames;
+    QueueModel *m_queue;
+    RetrainingController *m_retraining;
+    int m_current = -1;
+    TimeAxis m_axis;
+    TrajectoryCurves m_curves;
+    int m_labelsSinceTraining = 0;
+    bool m_autoRetrain = true;
+    int m_retrainEvery = 5;
+    bool m_delayedMark = false;
+    int m_reactionMs = 300;
+};
+
+} // namespace failurespot

@@ -1,0 +1,358 @@
+#include "workbenchsession.h"
+
+#include "active/selection.h"
+#include "data/dataerror.h"
+#include "data/datasetfingerprint.h"
+#include "data/rolloutdataset.h"
+#include "store/datasetregistration.h"
+#include "store/labelstore.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cmath>
+
+namespace failurespot {
+
+namespace {
+
+// How far (in timestamps) an alarm may sit from the annotated onset and still count as on time.
+constexpr int kOnsetTolerance = 5;
+constexpr int kGuiBusyTimeoutMs = 1500;
+
+bool finished(const Annotation &a)
+{
+    return a.status == AnnotationStatus::Labeled && a.outcome.has_value();
+}
+
+HumanLabel toHumanLabel(int index, const Annotation &a)
+{
+    HumanLabel l;
+    l.trajectory = index;
+    l.failed = *a.outcome == Outcome::Failure;
+    l.tDev = *a.outcome == Outcome::CleanSuccess ? -1 : a.tDev;
+    l.tRec = *a.outcome == Outcome::Recovered ? a.tRec : -1;
+    return l;
+}
+
+QJsonValue number(double v)
+{
+    return std::isnan(v) ? QJsonValue() : QJsonValue(v);
+}
+
+} // namespace
+
+WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &annotator, const QString &databasePath,
+                                   QObject *parent)
+    : QObject(parent)
+    , m_datasetPath(QFileInfo(datasetPath).absoluteFilePath())
+    , m_annotator(annotator)
+{
+    m_dataset = std::shared_ptr<const RolloutDataset>(openRolloutDataset(m_datasetPath));
+    // The GUI thread writes every label; if another writer holds the database for long, fail
+    // within a second and a half (the label stays in memory) rather than freeze the window.
+    m_store = std::make_unique<LabelStore>(databasePath.isEmpty() ? defaultLabelDatabasePath(m_datasetPath) : databasePath,
+                                           kGuiBusyTimeoutMs);
+    m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
+    m_split = makeWorkbenchSplit(*m_dataset);
+    m_inQueue.assign(size_t(m_dataset->size()), 0);
+    for (int i : m_split.pool)
+        m_inQueue[size_t(i)] = 1;
+    loadAnnotations();
+    loadLatestRound();
+}
+
+WorkbenchSession::~WorkbenchSession() = default;
+
+bool WorkbenchSession::inQueue(int index) const
+{
+    return index >= 0 && index < int(m_inQueue.size()) && m_inQueue[size_t(index)];
+}
+
+int WorkbenchSession::indexOfKey(const QString &key) const
+{
+    return m_dataset->indexOf(key);
+}
+
+void WorkbenchSession::loadAnnotations()
+{
+    m_mine.clear();
+    m_others.clear();
+    for (Annotation &a : m_store->annotations(m_fingerprint)) {
+        const int index = indexOfKey(a.trajectory);
+        if (index < 0)
+            continue;
+        if (a.annotator == m_annotator) {
+            m_mine[index] = a;
+        } else if (finished(a)) {
+            auto it = m_others.find(index);
+            if (it == m_others.end() || it->second.updated < a.updated)
+                m_others[index] = a;
+        }
+    }
+}
+
+void WorkbenchSession::loadLatestRound()
+{
+    m_roundBudget.clear();
+    const std::vector<SelectionRound> rounds = m_store->rounds(m_fingerprint);
+    if (rounds.empty())
+        return;
+    const SelectionRound &r = rounds.back();
+    for (size_t k = 0; k < r.queue.size() && int(k) < r.budget; ++k)
+        if (const int index = indexOfKey(r.queue[k].first); index >= 0)
+            m_roundBudget.push_back(index);
+}
+
+QString WorkbenchSession::modelDirectory() const
+{
+    return m_store->path() + QStringLiteral(".models");
+}
+
+void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record)
+{
+    m_model = std::move(model);
+    if (record) {
+        // Normally the worker thread has written the files; otherwise (tests, tools) do it here.
+        QString detectorFile = m_model->detectorFile, pretrainedFile = m_model->pretrainedFile;
+        if (detectorFile.isEmpty()) {
+            QDir().mkpath(modelDirectory());
+            const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+            detectorFile = modelDirectory() + QStringLiteral("/detector-%1.fsdet").arg(stamp);
+            m_model->detector.save(detectorFile);
+            if (m_pretrainedPath.isEmpty() || m_model->phase == QLatin1String("weak pretraining")) {
+                pretrainedFile = modelDirectory() + QStringLiteral("/pretrained-%1.fsdet").arg(stamp);
+                m_model->pretrained.save(pretrainedFile);
+            }
+        }
+        if (!pretrainedFile.isEmpty())
+            m_pretrainedPath = pretrainedFile;
+        ModelVersion v;
+        v.dataset = m_fingerprint;
+        v.kind = detectorKindName(m_model->detector.config.kind);
+        v.parent = m_model->phase == QLatin1String("fine-tuning") ? m_modelVersion : 0;
+        v.filePath = detectorFile;
+        v.config = {{QStringLiteral("pretrained"), m_pretrainedPath},
+                    {QStringLiteral("hidden"), m_model->detector.config.kind == DetectorKind::Lstm
+                                                   ? m_model->detector.config.lstmHidden
+                                                   : m_model->detector.config.hiddenLayers.front()}};
+        v.metrics = {{QStringLiteral("phase"), m_model->phase},
+                     {QStringLiteral("labels"), m_model->labels},
+                     {QStringLiteral("timestamp_auroc"), number(m_model->timestampAuroc)},
+                     {QStringLiteral("trajectory_auroc"), number(m_model->trajectoryAuroc)},
+                     {QStringLiteral("evaluated"), m_model->evaluated},
+                     {QStringLiteral("evaluation_source"), m_model->evaluationSource},
+                     {QStringLiteral("band"), m_model->bandNote},
+                     {QStringLiteral("alpha"), m_model->band ? m_model->band->alpha : m_alpha}};
+        m_modelVersion = m_store->addModelVersion(v);
+        startRound();
+    } else {
+        const std::vector<ModelVersion> versions = m_store->modelVersions(m_fingerprint);
+        m_modelVersion = versions.empty() ? 0 : versions.back().id;
+    }
+    Q_EMIT modelChanged();
+}
+
+void WorkbenchSession::startRound()
+{
+    // The round asks for the most uncertain pool trajectories nobody has finished yet.
+    std::vector<std::pair<double, int>> open;
+    for (int i : m_split.pool) {
+        const auto mine = m_mine.find(i);
+        if ((mine != m_mine.end() && finished(mine->second)) || m_others.count(i))
+            continue;
+        open.emplace_back(m_model->uncertainty[size_t(i)], i);
+    }
+    std::stable_sort(open.begin(), open.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    SelectionRound r;
+    r.dataset = m_fingerprint;
+    r.strategy = strategyName(SelectionStrategy::Entropy);
+    r.budget = std::min(int(open.size()), selectionBudget(m_budgetFraction, int(m_split.pool.size())));
+    r.modelVersion = m_modelVersion;
+    for (const auto &[u, i] : open)
+        r.queue.emplace_back(m_dataset->trajectory(i).key, u);
+    m_store->addRound(r);
+    m_roundBudget.clear();
+    for (int k = 0; k < r.budget; ++k)
+        m_roundBudget.push_back(open[size_t(k)].second);
+}
+
+std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QString *problem)
+{
+    const std::vector<ModelVersion> versions = m_store->modelVersions(m_fingerprint);
+    if (versions.empty())
+        return std::nullopt;
+    const ModelVersion &v = versions.back();
+    try {
+        WorkbenchTrainingRequest r;
+        r.scoreOnly = true;
+        r.current = Detector::load(v.filePath);
+        r.pretrained = Detector::load(v.config.value(QStringLiteral("pretrained")).toString());
+        r.kind = r.current->config.kind;
+        r.labels = humanLabels();
+        r.alpha = m_alpha;
+        m_pretrainedPath = v.config.value(QStringLiteral("pretrained")).toString();
+        return r;
+    } catch (const DataError &e) {
+        if (problem)
+            *problem = QString::fromUtf8(e.what());
+        return std::nullopt;
+    }
+}
+
+std::optional<Annotation> WorkbenchSession::annotation(int index) const
+{
+    const auto it = m_mine.find(index);
+    if (it == m_mine.end())
+        return std::nullopt;
+    return it->second;
+}
+
+Annotation WorkbenchSession::save(const Annotation &annotation)
+{
+    Annotation a = annotation;
+    a.dataset = m_fingerprint;
+    a.annotator = m_annotator;
+    const Annotation stored = m_store->save(a);
+    const int index = indexOfKey(stored.trajectory);
+    m_mine[index] = stored;
+    Q_EMIT annotationChanged(index);
+    return stored;
+}
+
+std::optional<int> WorkbenchSession::undo()
+{
+    return applyReverted(m_store->undo(m_annotator));
+}
+
+std::optional<int> WorkbenchSession::redo()
+{
+    return applyReverted(m_store->redo(m_annotator));
+}
+
+std::optional<int> WorkbenchSession::applyReverted(const std::optional<UndoResult> &r)
+{
+    if (!r)
+        return std::nullopt;
+    const int index = indexOfKey(r->trajectory);
+    if (r->state)
+        m_mine[index] = *r->state;
+    else
+        m_mine.erase(index);
+    Q_EMIT annotationChanged(index);
+    return index;
+}
+
+std::vector<HumanLabel> WorkbenchSession::humanLabels() const
+{
+    std::vector<HumanLabel> labels;
+    for (int i = 0; i < m_dataset->size(); ++i) {
+        const auto mine = m_mine.find(i);
+        if (mine != m_mine.end() && finished(mine->second))
+            labels.push_back(toHumanLabel(i, mine->second));
+        else if (const auto other = m_others.find(i); other != m_others.end())
+            labels.push_back(toHumanLabel(i, other->second));
+    }
+    return labels;
+}
+
+int WorkbenchSession::labeledCount() const
+{
+    return int(std::count_if(m_mine.begin(), m_mine.end(), [](const auto &e) { return finished(e.second); }));
+}
+
+QueueRow WorkbenchSession::queueRow(int index) const
+{
+    const TrajectoryInfo &t = m_dataset->trajectory(index);
+    QueueRow row;
+    row.index = index;
+    row.key = t.key;
+    row.task = t.task;
+    row.policy = m_dataset->info().policy;
+    if (t.hasSuccess)
+        row.success = t.success;
+    row.length = t.numTimestamps;
+    row.inQueue = inQueue(index);
+    std::optional<bool> deviated;
+    if (const auto mine = m_mine.find(index); mine != m_mine.end()) {
+        row.status = mine->second.status;
+        row.annotator = mine->second.annotator;
+    } else if (const auto other = m_others.find(index); other != m_others.end()) {
+        row.status = other->second.status;
+        row.annotator = other->second.annotator;
+    }
+    const Annotation *label = nullptr;
+    if (const auto mine = m_mine.find(index); mine != m_mine.end() && finished(mine->second))
+        label = &mine->second;
+    else if (const auto other = m_others.find(index); other != m_others.end())
+        label = &other->second;
+    if (label) {
+        deviated = *label->outcome != Outcome::CleanSuccess;
+        row.annotatedOnset = *label->outcome == Outcome::CleanSuccess ? -1 : label->tDev;
+    } else if (t.hasGroundTruth) {
+        deviated = t.gtTDev >= 0;
+        row.annotatedOnset = t.gtTDev;
+    } else if (t.hasSuccess) {
+        deviated = !t.success;
+    }
+    if (m_model) {
+        row.uncertainty = m_model->uncertainty[size_t(index)];
+        row.detectedOnset = m_model->detectedOnset[size_t(index)];
+        if (m_model->band)
+            row.detection = classifyDetection(deviated, row.annotatedOnset, row.detectedOnset, kOnsetTolerance);
+    }
+    return row;
+}
+
+std::vector<QueueRow> WorkbenchSession::queueRows() const
+{
+    std::vector<QueueRow> rows;
+    rows.reserve(size_t(m_dataset->size()));
+    for (int i = 0; i < m_dataset->size(); ++i)
+        rows.push_back(queueRow(i));
+    if (m_model) {
+        // Rank 1 is the most uncertain queue trajectory; held-out ones stay unranked.
+        std::vector<int> order;
+        for (int i : m_split.pool)
+            order.push_back(i);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows[size_t(a)].uncertainty > rows[size_t(b)].uncertainty; });
+        for (size_t k = 0; k < order.size(); ++k)
+            rows[size_t(order[k])].rank = int(k) + 1;
+    }
+    return rows;
+}
+
+TrajectoryCurves WorkbenchSession::curves(int index) const
+{
+    TrajectoryCurves c;
+    const TrajectoryInfo &t = m_dataset->trajectory(index);
+    c.key = t.key;
+    c.length = t.numTimestamps;
+    c.alpha = m_alpha;
+    if (!m_model)
+        return c;
+    c.scores = m_model->scores[size_t(index)];
+    c.pseudoLabel = m_model->pseudoLabels[size_t(index)];
+    if (m_model->band) {
+        c.alpha = m_model->band->alpha;
+        c.band.resize(c.length);
+        for (int k = 0; k < c.length; ++k)
+            c.band[k] = float(m_model->band->at(k));
+    }
+    c.detectedOnset = m_model->detectedOnset[size_t(index)];
+    return c;
+}
+
+std::pair<int, int> WorkbenchSession::budgetProgress() const
+{
+    int done = 0;
+    for (int i : m_roundBudget) {
+        const auto mine = m_mine.find(i);
+        done += (mine != m_mine.end() && finished(mine->second)) || m_others.count(i);
+    }
+    return {done, int(m_roundBudget.size())};
+}
+
+} // namespace failurespot

@@ -1,0 +1,104 @@
+#pragma once
+
+#include "queuerow.h"
+#include "trajectorycurves.h"
+
+#include "active/workbenchtraining.h"
+#include "store/annotation.h"
+
+#include <QObject>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace failurespot {
+
+class LabelStore;
+struct UndoResult;
+class RolloutDataset;
+
+// The open project: a rollout dataset, its label database, the current model and this
+// annotator's labels. The one place the workbench reads and writes the store; everything it
+// hands out is a plain value for the panels. Lives on the GUI thread.
+class WorkbenchSession : public QObject
+{
+    Q_OBJECT
+
+public:
+    // Opens the dataset and the label database (default: next to the dataset). Throws
+    // DataError or StoreError naming the file.
+    WorkbenchSession(const QString &datasetPath, const QString &annotator, const QString &databasePath = {},
+                     QObject *parent = nullptr);
+    ~WorkbenchSession() override;
+
+    std::shared_ptr<const RolloutDataset> dataset() const { return m_dataset; }
+    LabelStore &store() const { return *m_store; }
+    const QString &datasetPath() const { return m_datasetPath; }
+    const QString &fingerprint() const { return m_fingerprint; }
+    const QString &annotator() const { return m_annotator; }
+    const WorkbenchSplit &split() const { return m_split; }
+    bool inQueue(int index) const;
+
+    // The current model (null before the first one) and its version in the store.
+    std::shared_ptr<const WorkbenchModel> model() const { return m_model; }
+    qint64 modelVersion() const { return m_modelVersion; }
+    // With `record`, writes the detector files next to the dataset, adds a model version and
+    // starts a selection round; otherwise (a saved version re-scored on opening) only shows it.
+    void adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record);
+    // A request that re-scores the newest saved version, when its files are still there.
+    std::optional<WorkbenchTrainingRequest> savedModelRequest(QString *problem = nullptr);
+    // Where trained detectors are kept: next to the label database.
+    QString modelDirectory() const;
+
+    std::optional<Annotation> annotation(int index) const;
+    // Validates and writes at once (StoreError on failure; nothing changes then).
+    Annotation save(const Annotation &annotation);
+    // Undo/redo this annotator's last change, in any trajectory: the trajectory it touched.
+    std::optional<int> undo();
+    std::optional<int> redo();
+
+    // Labels the detector trains on: per trajectory this annotator's finished label, else the
+    // newest finished label of another annotator.
+    std::vector<HumanLabel> humanLabels() const;
+    int labeledCount() const;
+
+    std::vector<QueueRow> queueRows() const;
+    QueueRow queueRow(int index) const;
+    TrajectoryCurves curves(int index) const;
+    // Finished labels among this round's budget, and the budget (0, 0 before the first round).
+    std::pair<int, int> budgetProgress() const;
+    double alpha() const { return m_alpha; }
+    void setBudgetFraction(double fraction) { m_budgetFraction = fraction; }
+    void setAlpha(double alpha) { m_alpha = alpha; }
+
+Q_SIGNALS:
+    void annotationChanged(int index);
+    void modelChanged();
+
+private:
+    void loadAnnotations();
+    std::optional<int> applyReverted(const std::optional<UndoResult> &result);
+    void loadLatestRound();
+    void startRound();
+    int indexOfKey(const QString &key) const;
+
+    QString m_datasetPath;
+    QString m_annotator;
+    std::shared_ptr<const RolloutDataset> m_dataset;
+    std::unique_ptr<LabelStore> m_store;
+    QString m_fingerprint;
+    WorkbenchSplit m_split;
+    std::vector<char> m_inQueue;
+    std::map<int, Annotation> m_mine;   // this annotator's annotations by dataset index
+    std::map<int, Annotation> m_others; // the newest finished label of anyone else
+    std::shared_ptr<const WorkbenchModel> m_model;
+    qint64 m_modelVersion = 0;
+    QString m_pretrainedPath;
+    std::vector<int> m_roundBudget;     // dataset indices this round asks for
+    double m_budgetFraction = 0.15;
+    double m_alpha = 0.1;
+};
+
+} // namespace failurespot

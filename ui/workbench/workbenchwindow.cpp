@@ -1,0 +1,376 @@
+#include "workbenchwindow.h"
+
+#include "annotationcontroller.h"
+#include "annotationpanel.h"
+#include "welcomepage.h"
+#include "workbenchbindings.h"
+#include "workbenchcontroller.h"
+#include "workbenchsession.h"
+
+#include "actionregistry.h"
+#include "modelpanel.h"
+#include "palette.h"
+#include "preferencesdialog.h"
+#include "queuefilterproxy.h"
+#include "queuemodel.h"
+#include "queuepanel.h"
+#include "scorepanel.h"
+#include "videopanel.h"
+#include "workbenchactions.h"
+#include "workbenchsettings.h"
+
+#include "data/rolloutdataset.h"
+#include "store/labelstore.h"
+
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+
+namespace failurespot {
+
+WorkbenchWindow::WorkbenchWindow(QWidget *parent)
+    : QMainWindow(parent), m_actions(new ActionRegistry(this)), m_controller(new WorkbenchController(this))
+{
+    setWindowTitle(tr("FailureSpot Workbench"));
+    setAcceptDrops(true);
+    registerWorkbenchActions(*m_actions);
+    m_actions->loadOverrides();
+    m_actions->addAllTo(this);
+    buildPanels();
+    buildMenus();
+    connectController();
+    bindWorkbenchActions(*this);
+    restoreLayout();
+}
+
+WorkbenchWindow::~WorkbenchWindow() = default;
+
+void WorkbenchWindow::buildPanels()
+{
+    m_pages = new QStackedWidget(this);
+    m_welcome = new WelcomePage(m_pages);
+    m_welcome->setRecentFiles(WorkbenchSettings::recentFiles());
+    connect(m_welcome, &WelcomePage::openFileRequested, this, &WorkbenchWindow::chooseFile);
+    connect(m_welcome, &WelcomePage::openFolderRequested, this, &WorkbenchWindow::chooseFolder);
+    connect(m_welcome, &WelcomePage::recentFileChosen, this, [this](const QString &path) { openDataset(path); });
+
+    m_columns = new QSplitter(Qt::Horizontal, m_pages);
+    m_side = new QTabWidget(m_columns);
+    m_queue = new QueuePanel(m_side);
+    m_queue->setModel(m_controller->queueModel());
+    m_model = new ModelPanel(m_side);
+    m_side->addTab(m_queue, tr("Queue"));
+    m_side->addTab(m_model, tr("Model"));
+    m_centre = new QSplitter(Qt::Vertical, m_columns);
+    m_video = new VideoPanel(m_controller->playback(), m_controller->frames(), m_centre);
+    m_score = new ScorePanel(m_centre);
+    m_centre->addWidget(m_video);
+    m_centre->addWidget(m_score);
+    m_centre->setStretchFactor(0, 1);
+    m_centre->setStretchFactor(1, 1);
+    m_centre->setSizes({480, 380});
+    m_score->setMinimumHeight(220);
+    m_annotation = new AnnotationPanel(m_columns);
+    m_columns->addWidget(m_side);
+    m_columns->addWidget(m_centre);
+    m_columns->addWidget(m_annotation);
+    m_columns->setStretchFactor(0, 3);
+    m_columns->setStretchFactor(1, 5);
+    m_columns->setStretchFactor(2, 2);
+    m_columns->setSizes({520, 700, 300});
+    m_pages->addWidget(m_welcome);
+    m_pages->addWidget(m_columns);
+    setCentralWidget(m_pages);
+
+    m_trainingLabel = new QLabel(this);
+    m_trainingProgress = new QProgressBar(this);
+    m_trainingProgress->setMaximumWidth(220);
+    m_trainingProgress->hide();
+    statusBar()->addPermanentWidget(m_trainingLabel);
+    statusBar()->addPermanentWidget(m_trainingProgress);
+    resize(1500, 900);
+}
+
+void WorkbenchWindow::buildMenus()
+{
+    using namespace actions;
+    auto add = [this](QMenu *menu, std::initializer_list<const char *> ids) {
+        for (const char *id : ids) {
+            if (id)
+                menu->addAction(m_actions->action(id));
+            else
+                menu->addSeparator();
+        }
+    };
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    add(file, {fileOpen, fileOpenFolder});
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    add(file, {nullptr, fileQuit});
+    add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
+    add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset});
+    add(menuBar()->addMenu(tr("&Playback")), {playbackToggle, nullptr, playbackStepBack, playbackStepForward, playbackStepBack10,
+                                              playbackStepForward10, playbackHome, playbackEnd, nullptr, playbackSlower,
+                                              playbackFaster, playbackJump});
+    add(menuBar()->addMenu(tr("&Label")), {labelOutcomeClean, labelOutcomeRecovered, labelOutcomeFailure, nullptr, labelMarkDev,
+                                           labelMarkRec, labelAcceptSuggestion, labelClearMarks, nullptr, labelSkip, labelUnclear,
+                                           labelNote, nullptr, labelSaveNext, queueNext, queuePrevious, queueSearch});
+    add(menuBar()->addMenu(tr("&Model")), {modelRetrain, modelCancel});
+    add(menuBar()->addMenu(tr("&Help")), {helpShortcuts});
+    refreshRecentMenu();
+}
+
+void WorkbenchWindow::refreshRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList recent = WorkbenchSettings::recentFiles();
+    for (const QString &path : recent)
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openDataset(path); })->setToolTip(path);
+    m_recentMenu->setEnabled(!recent.isEmpty());
+    m_welcome->setRecentFiles(recent);
+}
+
+void WorkbenchWindow::connectController()
+{
+    WorkbenchController *c = m_controller;
+    connect(c, &WorkbenchController::errorOccurred, this, &WorkbenchWindow::showError);
+    connect(c, &WorkbenchController::statusMessage, this, [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    connect(c, &WorkbenchController::opened, this, [this](const QString &path) {
+        WorkbenchSettings::addRecentFile(path);
+        refreshRecentMenu();
+        setWindowTitle(tr("%1 — FailureSpot Workbench").arg(QFileInfo(path).fileName()));
+        m_pages->setCurrentWidget(m_columns);
+        m_framePainted = false;
+        m_readyEmitted = false;
+        m_score->clear();
+        m_annotation->showNoTrajectory();
+        refreshModelPanel();
+        // The first trajectory is on screen at once (the video works while the detector
+        // pretrains); when the first model ranks the queue, the top of it is selected unless
+        // the annotator has picked a trajectory meanwhile.
+        m_followTop = true;
+        QTimer::singleShot(0, this, [this] {
+            if (m_queue->currentTrajectory() < 0) {
+                m_queue->selectNext();
+                m_followTop = true;
+            }
+        });
+        connect(m_controller->annotation(), &AnnotationController::annotationShown, this, [this](const Annotation &a) {
+            m_annotation->showAnnotation(a, m_controller->annotation()->suggestion(), m_controller->annotation()->secondsSpent());
+            m_score->setAnnotatedSegment(a.outcome == Outcome::CleanSuccess ? -1 : a.tDev, a.tRec);
+        });
+        connect(m_controller->annotation(), &AnnotationController::error, this,
+                [this](const QString &text) { statusBar()->showMessage(text, 10000); });
+        connect(m_controller->annotation(), &AnnotationController::storeFailed, this,
+                [this](const QString &text) { showError(tr("Label not saved"), text); });
+        connect(m_controller->annotation(), &AnnotationController::message, this,
+                [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    });
+    connect(m_queue, &QueuePanel::currentTrajectoryChanged, this, [this](int index) {
+        m_followTop = false;
+        m_controller->setCurrentTrajectory(index);
+    });
+    connect(c, &WorkbenchController::trajectoryShown, this, [this](int index) {
+        m_framePainted = false;
+        if (index < 0) {
+            m_score->clear();
+            m_annotation->showNoTrajectory();
+            return;
+        }
+        m_queue->selectTrajectory(index);
+        const TrajectoryInfo &t = m_controller->session()->dataset()->trajectory(index);
+        m_annotation->showTrajectory(t.key, t.hasSuccess ? std::optional<bool>(t.success) : std::nullopt, t.numTimestamps);
+        const TimeAxis &axis = m_controller->timeAxis();
+        m_video->setTimestampMapping([axis](int f) { return axis.timestampOfFrame(f); },
+                                     [axis](int ts) { return axis.frameOfTimestamp(ts); }, axis.timestampCount());
+        m_framePainted = !axis.hasFrames();
+        checkReady();
+    });
+    connect(c, &WorkbenchController::curvesChanged, this, [this](const TrajectoryCurves &curves) {
+        m_score->setCurves(curves);
+        checkReady();
+    });
+    connect(c, &WorkbenchController::playheadMoved, m_score, &ScorePanel::setPlayhead);
+    connect(m_score, &ScorePanel::seekRequested, c, &WorkbenchController::seekTimestamp);
+    connect(m_video, &VideoPanel::framePainted, this, [this] {
+        m_framePainted = true;
+        checkReady();
+    });
+    connect(c, &WorkbenchController::budgetChanged, m_queue, &QueuePanel::setBudgetProgress);
+    connect(c, &WorkbenchController::trainingStarted, this, [this](const QString &what) {
+        m_trainingLabel->setText(what);
+        m_trainingProgress->setRange(0, 0);
+        m_trainingProgress->show();
+        m_model->setTrainingRunning(true, what);
+    });
+    connect(c, &WorkbenchController::trainingProgress, this, [this](const QString &phase, int epoch, int epochs, double validation) {
+        m_trainingLabel->setText(phase == QLatin1String("loading") ? tr("Loading features") : phase);
+        m_trainingProgress->setRange(0, std::max(1, epochs));
+        m_trainingProgress->setValue(epoch);
+        if (phase != QLatin1String("loading") && phase != QLatin1String("scoring"))
+            m_model->setTrainingProgress(epoch, epochs, validation);
+    });
+    connect(c, &WorkbenchController::trainingEnded, this, [this](const QString &outcome) {
+        m_trainingProgress->hide();
+        m_trainingLabel->setText(outcome);
+        m_model->setTrainingRunning(false, QString());
+    });
+    connect(c, &WorkbenchController::modelAdopted, this, [this] {
+        refreshModelPanel();
+        if (m_followTop) {
+            m_queue->selectTrajectory(m_queue->proxy()->index(0, 0).data(QueueModel::IndexRole).toInt());
+            m_followTop = false;
+        }
+        checkReady();
+    });
+    connect(m_model, &ModelPanel::retrainRequested, c, &WorkbenchController::retrainNow);
+    connect(m_model, &ModelPanel::cancelRequested, c, &WorkbenchController::cancelTraining);
+}
+
+void WorkbenchWindow::refreshModelPanel()
+{
+    WorkbenchSession *s = m_controller->session();
+    if (!s)
+        return;
+    m_model->setVersions(s->store().modelVersions(s->fingerprint()));
+    const auto model = s->model();
+    const WorkbenchSplit &split = s->split();
+    QString text = tr("Queue: %1 trajectories. Held out (never trained on): %2 for validation, %3 for evaluation.")
+                       .arg(split.pool.size()).arg(split.validation.size()).arg(split.evaluation.size());
+    if (model)
+        text += QLatin1Char(' ') + tr("Band %1. AUROC on %2 evaluation trajectories from %3.")
+                                       .arg(model->bandNote).arg(model->evaluated).arg(model->evaluationSource);
+    m_model->setHeldOutDescription(text);
+    m_model->setStatusText(model ? tr("Current model: %1 on %2 labels.").arg(model->phase).arg(model->labels)
+                                 : tr("No model yet: pretraining on weak labels from the policy's actions…"));
+}
+
+bool WorkbenchWindow::isReady() const
+{
+    return m_controller->session() && m_controller->session()->model() && m_controller->currentTrajectory() >= 0 &&
+           m_score->length() > 0 && m_framePainted;
+}
+
+void WorkbenchWindow::checkReady()
+{
+    if (!m_readyEmitted && isReady()) {
+        m_readyEmitted = true;
+        Q_EMIT ready();
+    }
+}
+
+bool WorkbenchWindow::openDataset(const QString &path, const QString &databasePath)
+{
+    return m_controller->open(path, databasePath);
+}
+
+void WorkbenchWindow::chooseFile()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open rollout file"), QString(),
+                                                      tr("Rollouts (*.h5 *.hdf5 *.jsonl);;All files (*)"));
+    if (!path.isEmpty())
+        openDataset(path);
+}
+
+void WorkbenchWindow::chooseFolder()
+{
+    const QString path = QFileDialog::getExistingDirectory(this, tr("Open rollout folder"));
+    if (!path.isEmpty())
+        openDataset(path);
+}
+
+void WorkbenchWindow::showError(const QString &title, const QString &text)
+{
+    // Window-modal and asynchronous: the error is in front of the annotator, and the event loop
+    // (playback, training) keeps running behind it.
+    auto *box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("errorDialog"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void WorkbenchWindow::showPreferences()
+{
+    PreferencesDialog dialog(m_actions, this);
+    if (dialog.exec() == QDialog::Accepted) {
+        applyTheme(WorkbenchSettings::theme().get());
+        m_controller->reloadSettings();
+    }
+}
+
+void WorkbenchWindow::showShortcuts()
+{
+    QString html = QStringLiteral("<table cellspacing='0' cellpadding='3'>");
+    QString category;
+    for (const QString &id : m_actions->ids()) {
+        if (m_actions->category(id) != category) {
+            category = m_actions->category(id);
+            html += QStringLiteral("<tr><td colspan='2'><b>%1</b></td></tr>").arg(category.toHtmlEscaped());
+        }
+        QStringList keys;
+        for (const QKeySequence &k : m_actions->action(id)->shortcuts())
+            keys << k.toString(QKeySequence::NativeText);
+        html += QStringLiteral("<tr><td>%1</td><td><tt>%2</tt></td></tr>")
+                    .arg(m_actions->action(id)->text().remove(QLatin1Char('&')).toHtmlEscaped(), keys.join(QStringLiteral(", ")).toHtmlEscaped());
+    }
+    html += QStringLiteral("</table><p>Change them in Edit > Preferences.</p>");
+    auto *box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"), html, QMessageBox::Close, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void WorkbenchWindow::setInspectionMode(bool on)
+{
+    m_queue->setMode(on ? QueueFilterProxy::Mode::Inspection : QueueFilterProxy::Mode::Queue);
+    m_side->setTabText(0, on ? tr("Inspection") : tr("Queue"));
+    m_side->setCurrentWidget(m_queue);
+}
+
+void WorkbenchWindow::restoreLayout()
+{
+    restoreGeometry(WorkbenchSettings::windowGeometry().get());
+    restoreState(WorkbenchSettings::windowState().get());
+    m_columns->restoreState(WorkbenchSettings::splitterState(QStringLiteral("columns")));
+    m_centre->restoreState(WorkbenchSettings::splitterState(QStringLiteral("centre")));
+}
+
+void WorkbenchWindow::saveLayout()
+{
+    WorkbenchSettings::windowGeometry().set(saveGeometry());
+    WorkbenchSettings::windowState().set(saveState());
+    WorkbenchSettings::setSplitterState(QStringLiteral("columns"), m_columns->saveState());
+    WorkbenchSettings::setSplitterState(QStringLiteral("centre"), m_centre->saveState());
+}
+
+void WorkbenchWindow::closeEvent(QCloseEvent *event)
+{
+    saveLayout();
+    QMainWindow::closeEvent(event);
+}
+
+void WorkbenchWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (event->mimeData()->hasUrls() && event->mimeData()->urls().first().isLocalFile())
+        event->acceptProposedAction();
+}
+
+void WorkbenchWindow::dropEvent(QDropEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile()) {
+        event->acceptProposedAction();
+        openDataset(urls.first().toLocalFile());
+    }
+}
+
+} // namespace failurespot

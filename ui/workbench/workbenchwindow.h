@@ -1,0 +1,92 @@
+#pragma once
+
+#include <QMainWindow>
+
+class QLabel;
+class QProgressBar;
+class QSplitter;
+class QStackedWidget;
+class QTabWidget;
+
+namespace failurespot {
+
+class ActionRegistry;
+class AnnotationPanel;
+class ModelPanel;
+class QueuePanel;
+class ScorePanel;
+class VideoPanel;
+class WelcomePage;
+class WorkbenchController;
+
+// The annotation workbench. Hosts the panels and wires them to the controller and the action
+// registry; the work itself happens in WorkbenchController and the classes it owns.
+class WorkbenchWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit WorkbenchWindow(QWidget *parent = nullptr);
+    ~WorkbenchWindow() override;
+
+    // Returns false (and shows the error dialog) when the data cannot be opened.
+    bool openDataset(const QString &path, const QString &databasePath = {});
+
+    WorkbenchController *controller() const { return m_controller; }
+    ActionRegistry *actions() const { return m_actions; }
+    QueuePanel *queuePanel() const { return m_queue; }
+    VideoPanel *videoPanel() const { return m_video; }
+    ScorePanel *scorePanel() const { return m_score; }
+    AnnotationPanel *annotationPanel() const { return m_annotation; }
+    ModelPanel *modelPanel() const { return m_model; }
+    // A model has ranked the queue, a trajectory is selected, its curves are drawn and its
+    // first frame (when it has frames) is on screen: what --screenshot waits for.
+    bool isReady() const;
+
+    // What the File, Edit, View and Help actions do (bound in workbenchbindings.cpp).
+    void chooseFile();
+    void chooseFolder();
+    void showPreferences();
+    void showShortcuts();
+    void setInspectionMode(bool on);
+
+Q_SIGNALS:
+    void ready();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+
+private:
+    void buildPanels();
+    void buildMenus();
+    void connectController();
+    void restoreLayout();
+    void saveLayout();
+    void showError(const QString &title, const QString &text);
+    void refreshRecentMenu();
+    void refreshModelPanel();
+    void checkReady();
+
+    ActionRegistry *m_actions;
+    WorkbenchController *m_controller;
+    QStackedWidget *m_pages = nullptr;
+    WelcomePage *m_welcome = nullptr;
+    QSplitter *m_columns = nullptr;
+    QSplitter *m_centre = nullptr;
+    QTabWidget *m_side = nullptr;
+    QueuePanel *m_queue = nullptr;
+    ModelPanel *m_model = nullptr;
+    VideoPanel *m_video = nullptr;
+    ScorePanel *m_score = nullptr;
+    AnnotationPanel *m_annotation = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QLabel *m_trainingLabel = nullptr;
+    QProgressBar *m_trainingProgress = nullptr;
+    bool m_framePainted = false;
+    bool m_readyEmitted = false;
+    bool m_followTop = false; // select the queue's top when the first model arrives
+};
+
+} // namespace failurespot
