@@ -12,3 +12,7 @@ add_executable(bench_store bench_store.cpp)
 target_link_libraries(bench_store PRIVATE fs_common core)
 add_executable(bench_evaluation bench_evaluation.cpp)
 target_link_libraries(bench_evaluation PRIVATE fs_common core)
+# QTest drives the window with real key events.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(bench_workbench bench_workbench.cpp)
+target_link_libraries(bench_workbench PRIVATE fs_common ui Qt6::Test)

@@ -16,6 +16,10 @@
 namespace failurespot {
 
 namespace {
+constexpr int kAntialiasedLength = 400;
+}
+
+namespace {
 
 QList<QPointF> pointsOf(const Eigen::VectorXf &values, int length)
 {
@@ -106,6 +110,9 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
     }
     m_key = curves.key;
     m_length = std::max(0, curves.length);
+    // Antialiasing costs about half of a repaint; above a few hundred steps the curves are
+    // denser than the pixels and gain nothing from it (bench_workbench measures the redraw).
+    m_view->setRenderHint(QPainter::Antialiasing, m_length <= kAntialiasedLength);
     if (m_length == 0) {
         clear();
         return;
