@@ -1,8 +1,12 @@
+#include "actionregistry.h"
 #include "palette.h"
 #include "textinputshortcutguard.h"
+#include "workbenchactions.h"
+#include "workbenchcontroller.h"
 #include "workbenchsettings.h"
 #include "workbenchwindow.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -10,6 +14,46 @@
 #include <cstdio>
 
 using namespace failurespot;
+
+namespace {
+
+// --screenshot: wait until the window is ready (queue ranked, video and curves shown), apply
+// the requested view, optionally retrain once, then save the real window and exit.
+void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QString &trajectory, bool retrain, bool modelTab)
+{
+    auto grab = [&window, out] {
+        // A moment for the last frame to decode and every panel to repaint before the grab.
+        QTimer::singleShot(600, &window, [&window, out] {
+            const bool saved = window.grab().save(out);
+            if (!saved)
+                std::fprintf(stderr, "failurespot: cannot write %s\n", qPrintable(out));
+            QApplication::exit(saved ? 0 : 1);
+        });
+    };
+    auto arrange = [&window, trajectory, modelTab, grab] {
+        if (!trajectory.isEmpty() && !window.showTrajectory(trajectory))
+            std::fprintf(stderr, "failurespot: no trajectory %s\n", qPrintable(trajectory));
+        if (modelTab)
+            window.showModelTab();
+        grab();
+    };
+    auto onReady = [&window, retrain, arrange] {
+        if (!retrain)
+            return arrange();
+        auto *once = new QObject(&window);
+        QObject::connect(window.controller(), &WorkbenchController::modelAdopted, once, [once, arrange] {
+            once->deleteLater();
+            arrange();
+        });
+        window.controller()->retrainNow();
+    };
+    if (window.isReady())
+        QTimer::singleShot(0, &window, onReady);
+    else
+        QObject::connect(&window, &WorkbenchWindow::ready, &window, onReady, Qt::SingleShotConnection);
+}
+
+} // namespace
 
 int main(int argc, char *argv[])
 {
@@ -28,34 +72,39 @@ int main(int argc, char *argv[])
     const QCommandLineOption timeout(QStringLiteral("screenshot-timeout"),
                                      QStringLiteral("give up waiting after SECONDS (default 600)"), QStringLiteral("SECONDS"),
                                      QStringLiteral("600"));
-    parser.addOption(screenshot);
-    parser.addOption(timeout);
+    const QCommandLineOption trajectory(QStringLiteral("trajectory"), QStringLiteral("show this trajectory"), QStringLiteral("KEY"));
+    const QCommandLineOption annotator(QStringLiteral("annotator"),
+                                       QStringLiteral("label as NAME in this run (default: the preferences' name)"),
+                                       QStringLiteral("NAME"));
+    const QCommandLineOption inspection(QStringLiteral("inspection"), QStringLiteral("start in inspection mode"));
+    const QCommandLineOption theme(QStringLiteral("theme"), QStringLiteral("system, light or dark, for this run"),
+                                   QStringLiteral("THEME"));
+    const QCommandLineOption modelTab(QStringLiteral("model-tab"), QStringLiteral("with --screenshot: show the model panel"));
+    const QCommandLineOption retrain(QStringLiteral("retrain"), QStringLiteral("with --screenshot: retrain once before saving"));
+    for (const QCommandLineOption *o : {&screenshot, &timeout, &trajectory, &annotator, &inspection, &theme, &modelTab, &retrain})
+        parser.addOption(*o);
     parser.process(app);
 
-    applyTheme(WorkbenchSettings::theme().get());
+    applyTheme(parser.isSet(theme) ? parseTheme(parser.value(theme)) : WorkbenchSettings::theme().get());
     TextInputShortcutGuard::install(app);
     WorkbenchWindow window;
+    if (parser.isSet(annotator))
+        window.controller()->setAnnotatorOverride(parser.value(annotator));
     window.show();
     const QStringList files = parser.positionalArguments();
     const bool opened = files.isEmpty() || window.openDataset(files.first());
+    if (parser.isSet(inspection))
+        window.actions()->action(actions::viewInspection)->setChecked(true);
+    if (opened && !files.isEmpty() && parser.isSet(trajectory) && !parser.isSet(screenshot)) {
+        const QString key = parser.value(trajectory);
+        QTimer::singleShot(0, &window, [&window, key] { window.showTrajectory(key); });
+    }
     if (parser.isSet(screenshot)) {
         if (!opened || files.isEmpty()) {
             std::fprintf(stderr, "failurespot: --screenshot needs a FILE that opens\n");
             return 1;
         }
-        const QString out = parser.value(screenshot);
-        auto save = [&window, out] {
-            // One more turn of the event loop so the last repaint lands before the grab.
-            QTimer::singleShot(200, &window, [&window, out] {
-                const bool saved = window.grab().save(out);
-                if (!saved)
-                    std::fprintf(stderr, "failurespot: cannot write %s\n", qPrintable(out));
-                QApplication::exit(saved ? 0 : 1);
-            });
-        };
-        if (window.isReady())
-            save();
-        QObject::connect(&window, &WorkbenchWindow::ready, &window, save);
+        scheduleScreenshot(window, parser.value(screenshot), parser.value(trajectory), parser.isSet(retrain), parser.isSet(modelTab));
         QTimer::singleShot(parser.value(timeout).toInt() * 1000, &window, [] {
             std::fprintf(stderr, "failurespot: the window was not ready in time\n");
             QApplication::exit(2);

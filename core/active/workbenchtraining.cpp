@@ -167,6 +167,8 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
             fineTune.failed[size_t(i)] = table.failed(d, i);
             ++m.labels;
         }
+        if (!request.fineTune)
+            m.labels = 0;
         if (m.labels > 0) {
             options.epochs = request.fineTuneEpochs;
             options.seed = request.seed * 1000u + 21u;

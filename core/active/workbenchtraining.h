@@ -43,8 +43,10 @@ struct WorkbenchTrainingRequest
     DetectorKind kind = DetectorKind::Mlp;
     int hidden = 256;
     std::optional<Detector> pretrained; // the weak-pretrained model; none: pretrain first
+    QString pretrainedFile;             // where `pretrained` is saved, if it is (passed through)
     std::optional<Detector> current;    // with scoreOnly: the model to score (a saved version)
     bool scoreOnly = false;
+    bool fineTune = true;               // false: stop after weak pretraining even with labels
     std::vector<HumanLabel> labels;     // every human label so far; pool ones train, held-out ones evaluate
     int pretrainEpochs = 0;             // 0: 30 for the MLP, 12 for the LSTM (the experiments' defaults)
     int fineTuneEpochs = 30;

@@ -155,6 +155,10 @@ QWidget *ModelPanel::buildTrainingBox()
     m_liveX = new QValueAxis(chart);
     m_liveX->setLabelFormat(QStringLiteral("%d"));
     m_liveX->setRange(0, 1);
+    // Whole epochs only: fixed tick counts would label 0.25 steps as "0 0 0 0 1".
+    m_liveX->setTickType(QValueAxis::TicksDynamic);
+    m_liveX->setTickAnchor(0);
+    m_liveX->setTickInterval(1);
     m_liveY = new QValueAxis(chart);
     m_liveY->setRange(0, 1);
     m_liveY->setLabelFormat(QStringLiteral("%.2f"));
@@ -268,6 +272,7 @@ void ModelPanel::setTrainingProgress(int epoch, int epochs, double validation)
         m_livePoints.removeIf([epoch](const QPointF &p) { return p.x() >= epoch; });
     m_livePoints.append(QPointF(epoch, validation));
     m_liveX->setMax(std::max(1, epochs));
+    m_liveX->setTickInterval(std::max(1, epochs / 5));
     if (!m_liveTimer->isActive())
         m_liveTimer->start();
 }

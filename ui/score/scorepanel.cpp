@@ -59,15 +59,15 @@ ScorePanel::ScorePanel(QWidget *parent)
     m_segmentUpper = new QLineSeries(m_chart);
     m_segmentLower = new QLineSeries(m_chart);
     m_segment = new QAreaSeries(m_segmentUpper, m_segmentLower);
-    m_segment->setName(tr("annotated failure"));
+    m_segment->setName(tr("label"));
     addSeries(m_segment);
     m_pseudo = new QLineSeries;
-    m_pseudo->setName(tr("pseudo-label"));
+    m_pseudo->setName(tr("weak"));
     addSeries(m_pseudo);
     m_band = new QLineSeries;
     addSeries(m_band);
     m_score = new QLineSeries;
-    m_score->setName(tr("score p(t)"));
+    m_score->setName(tr("p(t)"));
     addSeries(m_score);
     m_onset = new QLineSeries;
     addSeries(m_onset);
@@ -133,7 +133,7 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
     m_score->replace(scores);
     m_score->setVisible(!scores.isEmpty());
     m_band->replace(band);
-    m_band->setName(tr("band (α = %1)").arg(curves.alpha, 0, 'f', 2));
+    m_band->setName(tr("band α=%1").arg(curves.alpha, 0, 'f', 2));
     m_band->setVisible(!band.isEmpty());
     const QList<QPointF> pseudo = pointsOf(curves.pseudoLabel, m_length);
     m_pseudo->replace(pseudo);
@@ -150,7 +150,7 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
 
     const bool hasOnset = curves.detectedOnset >= 0 && curves.detectedOnset < m_length;
     m_onset->replace(hasOnset ? verticalLine(curves.detectedOnset) : QList<QPointF>());
-    m_onset->setName(tr("detected onset τ = %1").arg(curves.detectedOnset));
+    m_onset->setName(tr("τ = %1").arg(curves.detectedOnset));
     m_onset->setVisible(hasOnset);
 
     m_playhead = std::clamp(m_playhead, 0.0, double(m_length - 1));

@@ -22,6 +22,10 @@ RetrainingController::RetrainingController(QObject *parent) : QObject(parent), m
         Q_EMIT finished(std::move(model), m_scoreOnly);
         launchPending();
     });
+    connect(m_worker, &RetrainingWorker::intermediate, this, [this](quint64 job, std::shared_ptr<const WorkbenchModel> model) {
+        if (job == m_job)
+            Q_EMIT finished(std::move(model), false);
+    });
     connect(m_worker, &RetrainingWorker::failed, this, [this](quint64 job, const QString &message) {
         if (job != m_job)
             return;

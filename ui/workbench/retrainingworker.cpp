@@ -38,23 +38,19 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
             m_data = std::move(data);
             m_loadedFor = dataset;
         }
-        auto model = std::make_shared<WorkbenchModel>(trainWorkbenchModel(
-            *m_data, split, request,
-            [&](const QString &phase, const TrainingProgress &p) {
-                Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);
-                return !cancel->load();
-            },
-            cancel.get()));
-        if (!model->cancelled && !request.scoreOnly && !saveDirectory.isEmpty()) {
-            QDir().mkpath(saveDirectory);
-            const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
-            model->detectorFile = saveDirectory + QStringLiteral("/detector-%1.fsdet").arg(stamp);
-            model->detector.save(model->detectorFile);
-            if (!request.pretrained) {
-                model->pretrainedFile = saveDirectory + QStringLiteral("/pretrained-%1.fsdet").arg(stamp);
-                model->pretrained.save(model->pretrainedFile);
-            }
+        if (!request.scoreOnly && !request.pretrained && !request.labels.empty()) {
+            // With labels but no pretrained model yet, the weak-only model is a version of its
+            // own: the learning curve then starts at zero labels.
+            WorkbenchTrainingRequest weakOnly = request;
+            weakOnly.fineTune = false;
+            std::shared_ptr<WorkbenchModel> weak = train(job, *cancel, split, weakOnly, saveDirectory);
+            if (weak->cancelled)
+                return Q_EMIT cancelled(job);
+            Q_EMIT intermediate(job, weak);
+            request.pretrained = weak->pretrained;
+            request.pretrainedFile = weak->pretrainedFile;
         }
+        std::shared_ptr<WorkbenchModel> model = train(job, *cancel, split, request, saveDirectory);
         if (model->cancelled)
             Q_EMIT cancelled(job);
         else
@@ -66,6 +62,31 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
     } catch (const std::exception &e) {
         Q_EMIT failed(job, QStringLiteral("Training failed: %1").arg(QString::fromUtf8(e.what())));
     }
+}
+
+std::shared_ptr<WorkbenchModel> RetrainingWorker::train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchSplit &split,
+                                                        const WorkbenchTrainingRequest &request, const QString &saveDirectory)
+{
+    auto model = std::make_shared<WorkbenchModel>(trainWorkbenchModel(
+        *m_data, split, request,
+        [&](const QString &phase, const TrainingProgress &p) {
+            Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);
+            return !cancel.load();
+        },
+        &cancel));
+    if (!model->cancelled && !request.scoreOnly && !saveDirectory.isEmpty()) {
+        QDir().mkpath(saveDirectory);
+        const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+        model->detectorFile = saveDirectory + QStringLiteral("/detector-%1.fsdet").arg(stamp);
+        model->detector.save(model->detectorFile);
+        if (request.pretrained) {
+            model->pretrainedFile = request.pretrainedFile;
+        } else {
+            model->pretrainedFile = saveDirectory + QStringLiteral("/pretrained-%1.fsdet").arg(stamp);
+            model->pretrained.save(model->pretrainedFile);
+        }
+    }
+    return model;
 }
 
 } // namespace failurespot

@@ -31,11 +31,17 @@ public:
 
 Q_SIGNALS:
     void progress(quint64 job, const QString &phase, int epoch, int epochs, double validation);
+    // A model on the way (the weak-pretrained one before fine-tuning): the job goes on.
+    void intermediate(quint64 job, std::shared_ptr<const failurespot::WorkbenchModel> model);
     void finished(quint64 job, std::shared_ptr<const failurespot::WorkbenchModel> model);
     void failed(quint64 job, const QString &message);
     void cancelled(quint64 job);
 
 private:
+    // Trains (or scores) one request and saves a trained model's files.
+    std::shared_ptr<WorkbenchModel> train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchSplit &split,
+                                          const WorkbenchTrainingRequest &request, const QString &saveDirectory);
+
     std::shared_ptr<const RolloutDataset> m_loadedFor;
     std::unique_ptr<ExperimentData> m_data;
 };

@@ -64,7 +64,8 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
 {
     std::unique_ptr<WorkbenchSession> session;
     try {
-        session = std::make_unique<WorkbenchSession>(path, WorkbenchSettings::annotatorName().get(), databasePath);
+        const QString annotator = m_annotatorOverride.isEmpty() ? WorkbenchSettings::annotatorName().get() : m_annotatorOverride;
+        session = std::make_unique<WorkbenchSession>(path, annotator, databasePath);
     } catch (const DataError &e) {
         Q_EMIT errorOccurred(tr("Cannot open the dataset"), QString::fromUtf8(e.what()));
         return false;
@@ -201,8 +202,10 @@ void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> 
         DetectorKind kind = DetectorKind::Mlp;
         parseDetectorKind(WorkbenchSettings::detectorKind().get(), kind);
         request.kind = kind;
-        if (m_session->model() && m_session->model()->pretrained.config.kind == kind)
+        if (m_session->model() && m_session->model()->pretrained.config.kind == kind) {
             request.pretrained = m_session->model()->pretrained;
+            request.pretrainedFile = m_session->pretrainedPath();
+        }
         request.labels = m_session->humanLabels();
         m_labelsSinceTraining = 0;
     }
@@ -227,8 +230,8 @@ void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, boo
         m_annotation->setSuggestion(m_curves.detectedOnset);
         Q_EMIT curvesChanged(m_curves);
     }
-    const std::shared_ptr<const WorkbenchModel> m = m_session->model();
-    Q_EMIT trainingEnded(m ? tr("Model ready (%1, %2 labels)").arg(m->phase).arg(m->labels) : QString());
+    if (!m_retraining->isRunning()) // an intermediate model: the job goes on
+        Q_EMIT trainingEnded(tr("Model ready: %1").arg(m_session->modelDescription()));
     Q_EMIT modelAdopted();
 }
 

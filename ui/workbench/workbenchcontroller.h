@@ -61,6 +61,8 @@ public:
     void cancelTraining();
     // Settings that change what the loop does (read from WorkbenchSettings).
     void reloadSettings();
+    // Labels are saved under this name instead of the settings' annotator (for this run only).
+    void setAnnotatorOverride(const QString &name) { m_annotatorOverride = name; }
 
 Q_SIGNALS:
     void opened(const QString &path);
@@ -96,6 +98,7 @@ private:
     int m_retrainEvery = 5;
     bool m_delayedMark = false;
     int m_reactionMs = 300;
+    QString m_annotatorOverride;
 };
 
 } // namespace failurespot

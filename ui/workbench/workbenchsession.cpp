@@ -179,6 +179,19 @@ void WorkbenchSession::startRound()
         m_roundBudget.push_back(open[size_t(k)].second);
 }
 
+QString WorkbenchSession::modelDescription() const
+{
+    if (!m_model)
+        return tr("no model yet");
+    for (const ModelVersion &v : m_store->modelVersions(m_fingerprint))
+        if (v.id == m_modelVersion)
+            return tr("version %1: %2 on %3 labels")
+                .arg(v.id)
+                .arg(v.metrics.value(QStringLiteral("phase")).toString())
+                .arg(v.metrics.value(QStringLiteral("labels")).toInt());
+    return tr("%1 on %2 labels (not recorded)").arg(m_model->phase).arg(m_model->labels);
+}
+
 std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QString *problem)
 {
     const std::vector<ModelVersion> versions = m_store->modelVersions(m_fingerprint);

@@ -44,6 +44,9 @@ public:
     // The current model (null before the first one) and its version in the store.
     std::shared_ptr<const WorkbenchModel> model() const { return m_model; }
     qint64 modelVersion() const { return m_modelVersion; }
+    const QString &pretrainedPath() const { return m_pretrainedPath; }
+    // "version 3: fine-tuning on 12 labels", from the store's record of the current version.
+    QString modelDescription() const;
     // With `record`, writes the detector files next to the dataset, adds a model version and
     // starts a selection round; otherwise (a saved version re-scored on opening) only shows it.
     void adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record);

@@ -251,7 +251,7 @@ void WorkbenchWindow::refreshModelPanel()
         text += QLatin1Char(' ') + tr("Band %1. AUROC on %2 evaluation trajectories from %3.")
                                        .arg(model->bandNote).arg(model->evaluated).arg(model->evaluationSource);
     m_model->setHeldOutDescription(text);
-    m_model->setStatusText(model ? tr("Current model: %1 on %2 labels.").arg(model->phase).arg(model->labels)
+    m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }
 
@@ -327,6 +327,23 @@ void WorkbenchWindow::showShortcuts()
     auto *box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"), html, QMessageBox::Close, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
+}
+
+bool WorkbenchWindow::showTrajectory(const QString &key)
+{
+    WorkbenchSession *s = m_controller->session();
+    const int index = s ? s->dataset()->indexOf(key) : -1;
+    if (index < 0)
+        return false;
+    if (!s->inQueue(index))
+        m_actions->action(actions::viewInspection)->setChecked(true); // held out: only inspection lists it
+    m_queue->selectTrajectory(index);
+    return true;
+}
+
+void WorkbenchWindow::showModelTab()
+{
+    m_side->setCurrentWidget(m_model);
 }
 
 void WorkbenchWindow::setInspectionMode(bool on)

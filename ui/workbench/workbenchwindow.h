@@ -49,6 +49,9 @@ public:
     void showPreferences();
     void showShortcuts();
     void setInspectionMode(bool on);
+    // Shows a trajectory by key (false when the open dataset has none of that name).
+    bool showTrajectory(const QString &key);
+    void showModelTab();
 
 Q_SIGNALS:
     void ready();

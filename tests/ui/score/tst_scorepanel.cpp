@@ -56,7 +56,7 @@ void TestScorePanel::setCurvesFillsEverySeries()
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::Score).size(), 250);
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::Band).size(), 250);
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::PseudoLabel).size(), 250);
-    QCOMPARE(m_panel->seriesPointCount(QStringLiteral("band (α = 0.10)")), 250);
+    QCOMPARE(m_panel->seriesPointCount(QStringLiteral("band α=0.10")), 250);
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::Score).last(), QPointF(249.0, 1.0));
     QCOMPARE(m_panel->visibleRange(), std::make_pair(0.0, 249.0));
     QVERIFY(!m_panel->isCurveVisible(ScorePanel::Curve::Onset));
@@ -72,7 +72,7 @@ void TestScorePanel::alarmsAreWhereScoreReachesBand()
         expected.append(QPointF(t, curves.scores[t]));
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::Alarms), expected);
 
-    const QString onsetName = QStringLiteral("detected onset τ = 2");
+    const QString onsetName = QStringLiteral("τ = 2");
     QCOMPARE(m_panel->curveName(ScorePanel::Curve::Onset), onsetName);
     QCOMPARE(m_panel->curvePoints(ScorePanel::Curve::Onset),
              QList<QPointF>({QPointF(2, 0), QPointF(2, 1)}));

@@ -92,7 +92,8 @@ private Q_SLOTS:
         ticker.stop();
         qInfo("retraining took %lld ms, %d ticks, longest GUI gap %lld ms ending at %lld ms", clock.elapsed(), ticks,
               longestGap, longestAt);
-        QCOMPARE(adopted.count(), 1);
+        // A new kind starts from weak pretraining, which is a version of its own.
+        QCOMPARE(adopted.count(), 2);
         QVERIFY2(ticks > 20, "training finished too fast to measure anything");
         QVERIFY2(longestGap < 100, qPrintable(QStringLiteral("the GUI thread stalled for %1 ms").arg(longestGap)));
 
@@ -101,7 +102,7 @@ private Q_SLOTS:
         QCOMPARE(model->phase, QStringLiteral("fine-tuning"));
         QCOMPARE(model->detector.config.kind, DetectorKind::Lstm);
         QCOMPARE(model->labels, 8);
-        QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versionsBefore + 1);
+        QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versionsBefore + 2);
         double previous = std::numeric_limits<double>::infinity();
         for (int row = 0; row < queue->proxy()->rowCount(); ++row) {
             const int index = queue->proxy()->index(row, 0).data(QueueModel::IndexRole).toInt();

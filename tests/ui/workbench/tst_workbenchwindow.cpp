@@ -1,0 +1,127 @@
+#include "workbenchtestdata.h"
+
+#include "actionregistry.h"
+#include "modelpanel.h"
+#include "playbackcontroller.h"
+#include "queuefilterproxy.h"
+#include "queuemodel.h"
+#include "queuepanel.h"
+#include "welcomepage.h"
+#include "workbenchactions.h"
+
+#include "data/rolloutdataset.h"
+
+#include <QAction>
+#include <QMimeData>
+#include <QStackedWidget>
+#include <QTableWidget>
+#include <QUrl>
+
+using namespace failurespot;
+using namespace failurespot::testing;
+
+// The window around the loop: the first-run page, drag and drop, recent files, the inspection
+// mode over every trajectory, the model panel, and the delayed mark during playback.
+class TestWorkbenchWindow : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString m_path;
+
+    static bool showsWelcome(WorkbenchWindow &window)
+    {
+        auto *pages = qobject_cast<QStackedWidget *>(window.centralWidget());
+        return pages && qobject_cast<WelcomePage *>(pages->currentWidget()) != nullptr;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        useTestSettings(QStringLiteral("window"));
+        m_path = simulate(m_dir, 2, 12);
+    }
+
+    void firstRunExplainsThenADropOpens()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(showsWelcome(window));
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(m_path)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&window, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&window, &drop);
+        QVERIFY(window.controller()->isOpen());
+        QVERIFY(!showsWelcome(window));
+        QCOMPARE(WorkbenchSettings::recentFiles().value(0), QFileInfo(m_path).absoluteFilePath());
+        // The first trajectory is on screen before any model exists.
+        QTRY_VERIFY(window.controller()->currentTrajectory() >= 0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+    }
+
+    void inspectionListsEveryTrajectoryAndFiltersByOutcome()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path));
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        WorkbenchSession *s = window.controller()->session();
+        QueueFilterProxy *proxy = window.queuePanel()->proxy();
+        QCOMPARE(proxy->rowCount(), int(s->split().pool.size()));
+        window.actions()->action(actions::viewInspection)->setChecked(true);
+        QCOMPARE(proxy->rowCount(), s->dataset()->size());
+        // Filter by one detection outcome: every row shown has it, and the counts add up.
+        int total = 0;
+        for (DetectionOutcome o : {DetectionOutcome::CorrectSilence, DetectionOutcome::FalseAlarm, DetectionOutcome::MissedFailure,
+                                   DetectionOutcome::EarlyOnset, DetectionOutcome::LateOnset, DetectionOutcome::OnTime,
+                                   DetectionOutcome::Unknown}) {
+            proxy->setDetectionFilter(o);
+            for (int row = 0; row < proxy->rowCount(); ++row)
+                QCOMPARE(DetectionOutcome(proxy->index(row, 0).data(QueueModel::DetectionRole).toInt()), o);
+            total += proxy->rowCount();
+        }
+        QCOMPARE(total, s->dataset()->size());
+        proxy->setDetectionFilter(std::nullopt);
+        // A held-out trajectory is reachable in inspection and shown with its curves.
+        const int heldOut = s->split().evaluation.front();
+        QVERIFY(window.showTrajectory(s->dataset()->trajectory(heldOut).key));
+        QCOMPARE(window.controller()->currentTrajectory(), heldOut);
+    }
+
+    void modelPanelListsTheVersion()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("versions.db"))));
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        QTRY_COMPARE(window.modelPanel()->versionTable()->rowCount(), 1);
+    }
+
+    void delayedMarkGoesBackTheReactionTime()
+    {
+        WorkbenchSettings::delayedMark().set(true);
+        WorkbenchSettings::reactionTimeMs().set(500);
+        WorkbenchSettings::framesPerSecond().set(20.0);
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("delayed.db"))));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        PlaybackController *p = c->playback();
+        p->seek(60);
+        QCOMPARE(c->markTimestamp(), c->timeAxis().timestampOfFrame(60)); // paused: no delay
+        p->play();
+        QTRY_VERIFY(p->frame() > 70);
+        const int frame = p->frame();
+        // 500 ms at 20 fps and 1x speed is 10 frames earlier.
+        QCOMPARE(c->markTimestamp(), c->timeAxis().timestampOfFrame(frame - 10));
+        p->pause();
+        WorkbenchSettings::delayedMark().set(false);
+    }
+};
+
+QTEST_MAIN(TestWorkbenchWindow)
+#include "tst_workbenchwindow.moc"
