@@ -35,6 +35,24 @@ const std::array<std::pair<AnnotationSource, const char *>, 3> kSources = {{
 } // namespace
 
 QString outcomeName(Outcome outcome) { return print(outcome, kOutcomes); }
+
+const QStringList &failureModeNames()
+{
+    static const QStringList names = {QStringLiteral("repeated-grasp"), QStringLiteral("stagnation"), QStringLiteral("swinging"),
+                                      QStringLiteral("drop"), QStringLiteral("other")};
+    return names;
+}
+
+QString failureModeTitle(const QString &mode)
+{
+    if (mode == QLatin1String("repeated-grasp"))
+        return QStringLiteral("repeated ineffective actions");
+    if (mode == QLatin1String("swinging"))
+        return QStringLiteral("large-amplitude motion");
+    if (mode == QLatin1String("drop"))
+        return QStringLiteral("missed or dropped object");
+    return mode;
+}
 std::optional<Outcome> parseOutcome(const QString &name) { return parse(name, kOutcomes); }
 QString statusName(AnnotationStatus status) { return print(status, kStatuses); }
 std::optional<AnnotationStatus> parseStatus(const QString &name) { return parse(name, kStatuses); }

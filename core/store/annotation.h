@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -17,6 +18,12 @@ QString statusName(AnnotationStatus status);      // "unlabeled", "labeled", "sk
 std::optional<AnnotationStatus> parseStatus(const QString &name);
 QString sourceName(AnnotationSource source);      // "human", "simulated", "imported"
 std::optional<AnnotationSource> parseSource(const QString &name);
+
+// The failure modes an annotation may carry (the ids stored and exported), in display order,
+// and their titles: "repeated-grasp" is "repeated ineffective actions", "swinging" is
+// "large-amplitude motion", "drop" is "missed or dropped object".
+const QStringList &failureModeNames();
+QString failureModeTitle(const QString &mode);
 
 // One annotator's label of one trajectory. Timestamps are 0-based indices; -1 = no value.
 struct Annotation

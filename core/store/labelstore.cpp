@@ -74,8 +74,7 @@ QString nonNull(const QString &s)
     return s.isNull() ? QStringLiteral("") : s;
 }
 
-const QStringList kFailureModes = {QStringLiteral("repeated-grasp"), QStringLiteral("stagnation"), QStringLiteral("swinging"),
-                                   QStringLiteral("drop"), QStringLiteral("other")};
+const QStringList &kFailureModes = failureModeNames();
 
 } // namespace
 

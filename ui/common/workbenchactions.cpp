@@ -71,6 +71,9 @@ void registerWorkbenchActions(ActionRegistry &registry)
     labeling(labelClearMarks, "Clear t_dev and t_rec", keys({Qt::Key_Backspace}));
     labeling(labelNote, "Edit the note", keys({Qt::Key_N}));
     labeling(labelSaveNext, "Save and next", keys({Qt::Key_Return, Qt::Key_Enter}));
+    // Next to D on the keyboard: the mode is set right after the onset.
+    labeling(labelNextMode, "Next failure mode", keys({Qt::Key_F}));
+    labeling(labelAcceptMode, "Accept the suggested failure mode", keys({Qt::Key_G}));
 
     const Registrar queue{registry, tr("Queue")};
     queue(queueNext, "Next trajectory", keys({Qt::Key_PageDown}));

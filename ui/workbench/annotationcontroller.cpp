@@ -166,6 +166,37 @@ void AnnotationController::setNote(const QString &note)
     commit(next);
 }
 
+void AnnotationController::setFailureMode(const QString &mode)
+{
+    if (m_index < 0 || mode == m_draft.failureMode)
+        return;
+    Annotation next = m_draft;
+    next.failureMode = mode;
+    commit(next);
+}
+
+void AnnotationController::nextFailureMode()
+{
+    const QStringList &modes = failureModeNames();
+    const int at = int(modes.indexOf(m_draft.failureMode)); // -1 for none
+    setFailureMode(at + 1 < int(modes.size()) ? modes[at + 1] : QString());
+}
+
+void AnnotationController::setModeSuggestion(const QString &mode)
+{
+    m_modeSuggestion = mode;
+    Q_EMIT annotationShown(m_draft);
+}
+
+void AnnotationController::acceptModeSuggestion()
+{
+    if (m_modeSuggestion.isEmpty()) {
+        Q_EMIT message(tr("No failure mode is suggested for this trajectory."));
+        return;
+    }
+    setFailureMode(m_modeSuggestion);
+}
+
 bool AnnotationController::finish()
 {
     if (m_index < 0)

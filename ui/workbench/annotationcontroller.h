@@ -39,6 +39,13 @@ public:
     void toggleSkip();
     void toggleUnclear();
     void setNote(const QString &note);
+    // The failure mode ("" = none): cycles none -> each mode -> none; the suggestion comes
+    // from the clustering of failed trajectories (empty = none).
+    void setFailureMode(const QString &mode);
+    void nextFailureMode();
+    void setModeSuggestion(const QString &mode);
+    const QString &modeSuggestion() const { return m_modeSuggestion; }
+    void acceptModeSuggestion();
     // True when the annotation is complete (the caller then moves on); otherwise reports why not.
     bool finish();
     void undo();
@@ -62,6 +69,7 @@ private:
     WorkbenchSession *m_session;
     int m_index = -1;
     int m_suggestion = -1;
+    QString m_modeSuggestion;
     Annotation m_draft;
     QElapsedTimer m_clock; // time on the current trajectory since the last save
 };

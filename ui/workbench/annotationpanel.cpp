@@ -1,6 +1,7 @@
 #include "annotationpanel.h"
 
 #include <QButtonGroup>
+#include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -29,6 +30,9 @@ AnnotationPanel::AnnotationPanel(QWidget *parent)
     , m_tRec(new QLabel(this))
     , m_suggestion(new QLabel(this))
     , m_accept(new QPushButton(tr("Accept (A)"), this))
+    , m_mode(new QComboBox(this))
+    , m_modeSuggestion(new QLabel(this))
+    , m_acceptMode(new QPushButton(tr("Accept (G)"), this))
     , m_note(new QLineEdit(this))
     , m_status(new QLabel(this))
     , m_skip(new QPushButton(tr("Skip (S)"), this))
@@ -68,6 +72,16 @@ AnnotationPanel::AnnotationPanel(QWidget *parent)
     times->addRow(tr("Recovery t_rec"), row(m_tRec, markRec));
     times->addRow(tr("Detector onset τ"), row(m_suggestion, m_accept));
     times->addRow(QString(), clear);
+    // The mode right below the onset it belongs to; F cycles it, G takes the suggestion.
+    m_mode->addItem(tr("none"), QString());
+    for (const QString &mode : failureModeNames())
+        m_mode->addItem(failureModeTitle(mode), mode);
+    m_mode->setFocusPolicy(Qt::NoFocus);
+    m_mode->setToolTip(tr("Failure mode (F cycles)"));
+    times->addRow(tr("Failure mode"), m_mode);
+    times->addRow(tr("Suggested mode"), row(m_modeSuggestion, m_acceptMode));
+    connect(m_mode, &QComboBox::activated, this, [this](int i) { Q_EMIT failureModeChosen(m_mode->itemData(i).toString()); });
+    connect(m_acceptMode, &QPushButton::clicked, this, &AnnotationPanel::acceptModeRequested);
     connect(markDev, &QPushButton::clicked, this, &AnnotationPanel::markDevRequested);
     connect(markRec, &QPushButton::clicked, this, &AnnotationPanel::markRecRequested);
     connect(m_accept, &QPushButton::clicked, this, &AnnotationPanel::acceptSuggestionRequested);
@@ -123,12 +137,20 @@ void AnnotationPanel::showAnnotation(const Annotation &a, int suggestion, double
     m_tDev->setText(timeText(a.tDev));
     m_tRec->setText(timeText(a.tRec));
     m_suggestion->setText(suggestion < 0 ? tr("no alarm") : timeText(suggestion));
+    m_mode->setCurrentIndex(std::max(0, m_mode->findData(a.failureMode)));
+    m_mode->setEnabled(a.outcome != Outcome::CleanSuccess);
     m_accept->setEnabled(suggestion >= 0);
     if (!m_note->hasFocus())
         m_note->setText(a.note);
     m_status->setText(tr("Status: <b>%1</b> · %2 s on this trajectory")
                           .arg(statusName(a.status))
                           .arg(secondsSpent, 0, 'f', 0));
+}
+
+void AnnotationPanel::showModeSuggestion(const QString &mode)
+{
+    m_modeSuggestion->setText(mode.isEmpty() ? tr("none") : failureModeTitle(mode));
+    m_acceptMode->setEnabled(!mode.isEmpty());
 }
 
 void AnnotationPanel::showNoTrajectory()

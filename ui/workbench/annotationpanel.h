@@ -7,6 +7,7 @@
 #include <optional>
 
 class QButtonGroup;
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -26,6 +27,7 @@ public:
     // recordedSuccess: the rollout's own outcome, which limits the choices (nullopt = unknown).
     void showTrajectory(const QString &key, std::optional<bool> recordedSuccess, int timestamps);
     void showAnnotation(const Annotation &annotation, int suggestion, double secondsSpent);
+    void showModeSuggestion(const QString &mode); // "" = none
     void showNoTrajectory();
     void focusNote();
     QLineEdit *noteEdit() const { return m_note; }
@@ -39,6 +41,8 @@ Q_SIGNALS:
     void skipRequested();
     void unclearRequested();
     void noteEdited(const QString &note);
+    void failureModeChosen(const QString &mode);
+    void acceptModeRequested();
     void finishRequested();
 
 private:
@@ -48,6 +52,9 @@ private:
     QLabel *m_tRec;
     QLabel *m_suggestion;
     QPushButton *m_accept;
+    QComboBox *m_mode;
+    QLabel *m_modeSuggestion;
+    QPushButton *m_acceptMode;
     QLineEdit *m_note;
     QLabel *m_status;
     QPushButton *m_skip;

@@ -67,6 +67,8 @@ void bindWorkbenchActions(WorkbenchWindow &window)
     bind(labelUnclear, label([](AnnotationController &a) { a.toggleUnclear(); }));
     bind(labelClearMarks, label([](AnnotationController &a) { a.clearMarks(); }));
     bind(labelNote, [&window] { window.annotationPanel()->focusNote(); });
+    bind(labelNextMode, label([](AnnotationController &a) { a.nextFailureMode(); }));
+    bind(labelAcceptMode, label([](AnnotationController &a) { a.acceptModeSuggestion(); }));
     bind(labelSaveNext, [&window, c, queue] {
         AnnotationController *a = c->annotation();
         if (!a || c->currentTrajectory() < 0)
@@ -79,6 +81,32 @@ void bindWorkbenchActions(WorkbenchWindow &window)
         const int next = queue->nextUnlabeled();
         if (next >= 0)
             queue->selectTrajectory(next);
+    });
+
+    // The annotation panel's buttons are the same commands as the keys.
+    AnnotationPanel *panel = window.annotationPanel();
+    auto forward = [&](auto signal, const char *id) {
+        QObject::connect(panel, signal, registry.action(id), &QAction::trigger);
+    };
+    forward(&AnnotationPanel::markDevRequested, labelMarkDev);
+    forward(&AnnotationPanel::markRecRequested, labelMarkRec);
+    forward(&AnnotationPanel::acceptSuggestionRequested, labelAcceptSuggestion);
+    forward(&AnnotationPanel::clearMarksRequested, labelClearMarks);
+    forward(&AnnotationPanel::skipRequested, labelSkip);
+    forward(&AnnotationPanel::unclearRequested, labelUnclear);
+    forward(&AnnotationPanel::finishRequested, labelSaveNext);
+    forward(&AnnotationPanel::acceptModeRequested, labelAcceptMode);
+    QObject::connect(panel, &AnnotationPanel::outcomeChosen, &window, [c](Outcome o) {
+        if (c->annotation() && c->currentTrajectory() >= 0)
+            c->annotation()->setOutcome(o);
+    });
+    QObject::connect(panel, &AnnotationPanel::noteEdited, &window, [c](const QString &note) {
+        if (c->annotation())
+            c->annotation()->setNote(note);
+    });
+    QObject::connect(panel, &AnnotationPanel::failureModeChosen, &window, [c](const QString &mode) {
+        if (c->annotation())
+            c->annotation()->setFailureMode(mode);
     });
 
     bind(queueNext, [queue] { queue->selectNext(); });

@@ -167,6 +167,7 @@ void WorkbenchWindow::connectController()
         });
         connect(m_controller->annotation(), &AnnotationController::annotationShown, this, [this](const Annotation &a) {
             m_annotation->showAnnotation(a, m_controller->annotation()->suggestion(), m_controller->annotation()->secondsSpent());
+            m_annotation->showModeSuggestion(m_controller->annotation()->modeSuggestion());
             m_score->setAnnotatedSegment(a.outcome == Outcome::CleanSuccess ? -1 : a.tDev, a.tRec);
         });
         connect(m_controller->annotation(), &AnnotationController::error, this,

@@ -100,6 +100,40 @@ private Q_SLOTS:
         QVERIFY(store.find(fp, info.key, QStringLiteral("tester"))->sameLabel(*states[1]));
     }
 
+    void modeKeysTagTheFailure()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("modes.db"))));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(c->session()->model() != nullptr && c->currentTrajectory() >= 0, 60000);
+        // A failed rollout, so every mode is allowed.
+        int failed = -1;
+        for (int i : c->session()->split().pool)
+            if (!c->session()->dataset()->trajectory(i).success) {
+                failed = i;
+                break;
+            }
+        QVERIFY(failed >= 0);
+        window.queuePanel()->selectTrajectory(failed);
+        window.queuePanel()->view()->setFocus();
+        press(window, Qt::Key_End);
+        press(window, Qt::Key_D);
+        press(window, Qt::Key_F); // repeated-grasp
+        press(window, Qt::Key_F); // stagnation
+        const QString key = c->session()->dataset()->trajectory(failed).key;
+        auto stored = [&] { return c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester")); };
+        QCOMPARE(stored()->failureMode, QStringLiteral("stagnation"));
+        QCOMPARE(stored()->status, AnnotationStatus::Labeled);
+        for (int k = 0; k < 4; ++k) // swinging, drop, other, none
+            press(window, Qt::Key_F);
+        QVERIFY(stored()->failureMode.isEmpty());
+        // The panel's Mark button is the same command as D.
+        press(window, Qt::Key_Home);
+        Q_EMIT window.annotationPanel()->markDevRequested();
+        QCOMPARE(stored()->tDev, 0);
+    }
+
     void bareKeysTypeIntoTheNote()
     {
         WorkbenchWindow window;
