@@ -42,6 +42,11 @@ add_library(core STATIC
   eval/experimenttables.cpp
   eval/experimentrunner.cpp
   eval/detectionoutcome.cpp
+  eval/modefeatures.cpp
+  eval/clusteragreement.cpp
+  eval/modeclustering.cpp
+  eval/permodemetrics.cpp
+  eval/modediscovery.cpp
   active/selection.cpp
   active/activelearning.cpp
   active/workbenchtraining.cpp

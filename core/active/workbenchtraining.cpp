@@ -75,6 +75,64 @@ bool anyLabeled(const TrainingSet &set)
     return std::any_of(set.labeled.begin(), set.labeled.end(), [](char c) { return c != 0; });
 }
 
+// Failure modes of the current model: discovery after each onset (the annotator's, else the
+// detected one), then the per-mode table over every trajectory the detector was not fine-tuned
+// on whose labels are known (tag, else the simulator's mode, else the suggestion).
+void analyseModes(const ExperimentData &d, const WorkbenchSplit &split, const LabelTable &table,
+                  const WorkbenchTrainingRequest &request, WorkbenchModel &m)
+{
+    const int n = int(d.failed.size());
+    std::vector<char> trainedOn(size_t(n), 0);
+    if (m.labels > 0 || m.phase == QLatin1String("loaded")) // a loaded version was tuned on the labels there are
+        for (int i : split.pool)
+            trainedOn[size_t(i)] = table.human.count(i) > 0;
+    ModeDiscoveryInput input;
+    input.signals = &d.signals;
+    input.seed = request.seed;
+    for (int i = 0; i < n; ++i) {
+        const auto human = table.human.find(i);
+        const bool labeled = human != table.human.end();
+        input.deviated.push_back(labeled ? (human->second.failed || human->second.tDev >= 0) : d.failed[size_t(i)] != 0);
+        input.onset.push_back(labeled && human->second.tDev >= 0 ? human->second.tDev : m.detectedOnset[size_t(i)]);
+        input.tag.push_back(labeled ? human->second.mode : QString());
+    }
+    m.modes = discoverModes(*d.dataset, input);
+    m.suggestedMode = m.modes.suggestionByTrajectory;
+    if (!m.band) {
+        m.perModeNote = QStringLiteral("no band, so no alarms to count");
+        return;
+    }
+    std::vector<EvaluatedTrajectory> evaluated;
+    std::vector<QString> modes;
+    for (int i = 0; i < n; ++i) {
+        const auto human = table.human.find(i);
+        if (trainedOn[size_t(i)] || !table.known(d, i))
+            continue;
+        EvaluatedTrajectory t;
+        t.key = d.dataset->trajectory(i).key;
+        t.task = d.task[size_t(i)];
+        t.failed = table.failed(d, i);
+        t.tDev = human != table.human.end() ? human->second.tDev : d.tDev[size_t(i)];
+        t.scores = m.scores[size_t(i)];
+        t.labels = table.labels(d, i);
+        const bool deviates = t.failed || t.tDev >= 0;
+        QString mode;
+        if (deviates) {
+            mode = human != table.human.end() ? human->second.mode : QString();
+            const QString &truth = d.dataset->trajectory(i).gtMode;
+            if (mode.isEmpty() && !truth.isEmpty() && truth != QLatin1String("none"))
+                mode = truth;
+            if (mode.isEmpty())
+                mode = m.suggestedMode[size_t(i)];
+            if (mode.isEmpty())
+                mode = QStringLiteral("other");
+        }
+        evaluated.push_back(std::move(t));
+        modes.push_back(mode);
+    }
+    m.perMode = perModeMetrics(evaluated, modes, *m.band);
+}
+
 } // namespace
 
 WorkbenchSplit makeWorkbenchSplit(const RolloutDataset &dataset, double heldOutFraction)
@@ -247,6 +305,7 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
                          : anyHuman           ? QStringLiteral("human labels")
                          : anyTruth           ? QStringLiteral("ground truth")
                                               : QStringLiteral("recorded outcomes");
+    analyseModes(d, split, table, request, m);
     return m;
 }
 

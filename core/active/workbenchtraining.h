@@ -1,6 +1,8 @@
 #pragma once
 
 #include "conformal/functionalband.h"
+#include "eval/modediscovery.h"
+#include "eval/permodemetrics.h"
 #include "model/detector.h"
 #include "model/trainer.h"
 
@@ -36,6 +38,7 @@ struct HumanLabel
     bool failed = false;
     int tDev = -1;
     int tRec = -1;
+    QString mode;   // failure mode tag, "" = none
 };
 
 struct WorkbenchTrainingRequest
@@ -71,6 +74,12 @@ struct WorkbenchModel
     double timestampAuroc = 0.0, trajectoryAuroc = 0.0; // NaN when the evaluation half lacks a class
     int evaluated = 0;                   // evaluation trajectories with labels
     QString evaluationSource;            // "human labels", "ground truth", "human labels and ground truth", "recorded outcomes"
+    // Failure modes: a suggestion per trajectory ("" for trajectories not clustered), the
+    // clustering behind it, and how the detector does per mode on what it was not trained on.
+    std::vector<QString> suggestedMode;
+    ModeDiscovery modes;
+    std::vector<ModeMetrics> perMode;
+    QString perModeNote;
     std::vector<TrainingProgress> history;
     bool cancelled = false;
     // Where the caller saved the detectors, when it did (the workbench does it on its worker

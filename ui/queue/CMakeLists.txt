@@ -4,6 +4,7 @@ add_library(ui_queue STATIC
   queuefilterproxy.cpp
   queuepanel.cpp
   modelpanel.cpp
+  modetable.cpp
 )
 target_include_directories(ui_queue PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ui_queue PUBLIC fs_common core Qt6::Widgets Qt6::Charts)

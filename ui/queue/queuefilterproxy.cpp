@@ -68,6 +68,15 @@ void QueueFilterProxy::setDetectionFilter(std::optional<DetectionOutcome> outcom
         invalidateFilter();
 }
 
+void QueueFilterProxy::setModeFilter(const QString &mode)
+{
+    if (mode == m_modeFilter)
+        return;
+    m_modeFilter = mode;
+    if (m_mode == Mode::Inspection)
+        invalidateFilter();
+}
+
 bool QueueFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex &sourceParent) const
 {
     const auto *model = qobject_cast<const QueueModel *>(sourceModel());
@@ -77,6 +86,8 @@ bool QueueFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex &source
     if (m_mode == Mode::Queue && !r.inQueue)
         return false;
     if (m_mode == Mode::Inspection && m_detection && r.detection != *m_detection)
+        return false;
+    if (m_mode == Mode::Inspection && !m_modeFilter.isEmpty() && (r.mode.isEmpty() ? r.suggestedMode : r.mode) != m_modeFilter)
         return false;
     if (m_status && r.status != *m_status)
         return false;

@@ -32,6 +32,9 @@ public:
     void setSearchText(const QString &text); // substring of key, task or annotator
     QString searchText() const { return m_search; }
     void setDetectionFilter(std::optional<DetectionOutcome> outcome); // Inspection mode only
+    // Failure mode (the label's, else the suggestion); empty = all. Inspection mode only.
+    void setModeFilter(const QString &mode);
+    const QString &modeFilter() const { return m_modeFilter; }
     std::optional<DetectionOutcome> detectionFilter() const { return m_detection; }
 
 protected:
@@ -44,6 +47,7 @@ private:
     QString m_task;
     QString m_search;
     std::optional<DetectionOutcome> m_detection;
+    QString m_modeFilter;
     QCollator m_collator;
 };
 

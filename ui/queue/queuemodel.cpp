@@ -38,7 +38,8 @@ bool QueueModel::sameRow(const QueueRow &a, const QueueRow &b)
     return sameU && a.index == b.index && a.key == b.key && a.task == b.task && a.policy == b.policy &&
            a.success == b.success && a.length == b.length && a.rank == b.rank && a.inQueue == b.inQueue &&
            a.status == b.status && a.annotator == b.annotator && a.detection == b.detection &&
-           a.detectedOnset == b.detectedOnset && a.annotatedOnset == b.annotatedOnset;
+           a.detectedOnset == b.detectedOnset && a.annotatedOnset == b.annotatedOnset && a.mode == b.mode &&
+           a.suggestedMode == b.suggestedMode;
 }
 
 void QueueModel::setRows(std::vector<QueueRow> rows)
@@ -122,6 +123,9 @@ QVariant QueueModel::displayValue(const QueueRow &r, int column) const
     case DetectionColumn: return r.detection == DetectionOutcome::Unknown ? kNone : detectionOutcomeName(r.detection);
     case DetectedOnsetColumn: return onsetText(r.detectedOnset);
     case AnnotatedOnsetColumn: return onsetText(r.annotatedOnset);
+    case ModeColumn: return !r.mode.isEmpty() ? failureModeTitle(r.mode)
+                            : !r.suggestedMode.isEmpty() ? tr("%1 (suggested)").arg(failureModeTitle(r.suggestedMode))
+                                                         : kNone;
     case ColumnCount: break;
     }
     return {};
@@ -142,6 +146,7 @@ QVariant QueueModel::sortValue(const QueueRow &r, int column) const
     case DetectionColumn: return int(r.detection);
     case DetectedOnsetColumn: return onsetSort(r.detectedOnset);
     case AnnotatedOnsetColumn: return onsetSort(r.annotatedOnset);
+    case ModeColumn: return r.mode.isEmpty() ? r.suggestedMode : r.mode;
     case ColumnCount: break;
     }
     return {};
@@ -209,6 +214,7 @@ QVariant QueueModel::headerData(int section, Qt::Orientation orientation, int ro
     case DetectionColumn: return tr("Detection");
     case DetectedOnsetColumn: return tr("\u03c4 alarm");
     case AnnotatedOnsetColumn: return tr("t_dev");
+    case ModeColumn: return tr("Mode");
     case ColumnCount: break;
     }
     return {};

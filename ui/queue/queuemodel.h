@@ -30,6 +30,7 @@ public:
         DetectionColumn,
         DetectedOnsetColumn,
         AnnotatedOnsetColumn,
+        ModeColumn,
         ColumnCount
     };
     enum Role { SortRole = Qt::UserRole + 1, IndexRole, KeyRole, StatusRole, InQueueRole, DetectionRole, UncertaintyRole };

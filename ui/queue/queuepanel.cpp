@@ -93,6 +93,14 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     connect(m_taskCombo, &QComboBox::currentIndexChanged, this,
             [this] { m_proxy->setTaskFilter(m_taskCombo->currentData().toString()); });
 
+    m_modeCombo = new QComboBox(bar);
+    m_modeCombo->setObjectName(QStringLiteral("modeFilter"));
+    m_modeCombo->addItem(tr("All modes"), QString());
+    for (const QString &mode : failureModeNames())
+        m_modeCombo->addItem(failureModeTitle(mode), mode);
+    connect(m_modeCombo, &QComboBox::currentIndexChanged, this,
+            [this] { m_proxy->setModeFilter(m_modeCombo->currentData().toString()); });
+
     m_detectionCombo = new QComboBox(bar);
     m_detectionCombo->setObjectName(QStringLiteral("detectionFilter"));
     m_detectionCombo->addItem(tr("All outcomes"), -1);
@@ -123,6 +131,7 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     layout->addWidget(m_statusCombo);
     layout->addWidget(m_taskCombo, 1);
     layout->addWidget(m_detectionCombo);
+    layout->addWidget(m_modeCombo);
     layout->addStretch();
     layout->addWidget(m_budget);
 }
@@ -161,7 +170,7 @@ void QueuePanel::applyColumnWidths()
         return;
     m_columnsSized = true;
     const int ch = fontMetrics().horizontalAdvance(QLatin1Char('0'));
-    const int widths[QueueModel::ColumnCount] = {4, 9, 20, 7, 5, 5, 6, 11, 8, 15, 6, 6};
+    const int widths[QueueModel::ColumnCount] = {4, 9, 20, 7, 5, 5, 6, 11, 8, 15, 6, 6, 22};
     for (int c = 0; c < QueueModel::ColumnCount; ++c)
         header->resizeSection(c, widths[c] * ch + 16);
     // Instructions are long: they elide, with the whole text in the tooltip, so the status and
@@ -183,6 +192,7 @@ void QueuePanel::setMode(QueueFilterProxy::Mode mode)
 {
     m_proxy->setMode(mode);
     m_detectionCombo->setVisible(mode == QueueFilterProxy::Mode::Inspection);
+    m_modeCombo->setVisible(mode == QueueFilterProxy::Mode::Inspection);
     applyColumnVisibility();
 }
 
@@ -190,7 +200,8 @@ void QueuePanel::applyColumnVisibility()
 {
     // The detector's verdict stays out of the annotators' view so it cannot anchor their labels.
     const bool inspection = m_proxy->mode() == QueueFilterProxy::Mode::Inspection;
-    for (int c : {QueueModel::DetectionColumn, QueueModel::DetectedOnsetColumn, QueueModel::AnnotatedOnsetColumn})
+    for (int c : {QueueModel::DetectionColumn, QueueModel::DetectedOnsetColumn, QueueModel::AnnotatedOnsetColumn,
+                  QueueModel::ModeColumn})
         m_view->setColumnHidden(c, !inspection);
     // One dataset is one policy: the column only earns its width when comparing in inspection.
     m_view->setColumnHidden(QueueModel::PolicyColumn, !inspection);

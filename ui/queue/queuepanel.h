@@ -60,6 +60,7 @@ private:
     QComboBox *m_statusCombo = nullptr;
     QComboBox *m_taskCombo = nullptr;
     QComboBox *m_detectionCombo = nullptr;
+    QComboBox *m_modeCombo = nullptr;
     QLineEdit *m_search = nullptr;
     QWidget *m_budget = nullptr;
     QLabel *m_budgetLabel = nullptr;

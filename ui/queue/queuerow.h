@@ -28,6 +28,8 @@ struct QueueRow
     DetectionOutcome detection = DetectionOutcome::Unknown;
     int detectedOnset = -1;            // tau_alpha, -1 = no alarm
     int annotatedOnset = -1;           // t_dev of the label used for the comparison
+    QString mode;                      // failure mode of that label (its tag, else the simulator's), "" = none
+    QString suggestedMode;             // what discovery suggests for a failure, "" = none
 };
 
 } // namespace failurespot

@@ -137,9 +137,16 @@ void WorkbenchController::setCurrentTrajectory(int index)
     m_playback->seek(0);
     m_curves = m_session->curves(index);
     m_annotation->setTrajectory(index, m_curves.detectedOnset);
+    m_annotation->setModeSuggestion(suggestedMode(index));
     Q_EMIT trajectoryShown(index);
     Q_EMIT curvesChanged(m_curves);
     Q_EMIT playheadMoved(m_axis.positionOfFrame(m_playback->frame()));
+}
+
+QString WorkbenchController::suggestedMode(int index) const
+{
+    const auto model = m_session ? m_session->model() : nullptr;
+    return model && index >= 0 && index < int(model->suggestedMode.size()) ? model->suggestedMode[size_t(index)] : QString();
 }
 
 int WorkbenchController::currentTimestamp() const
@@ -228,6 +235,7 @@ void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, boo
     if (m_current >= 0) {
         m_curves = m_session->curves(m_current);
         m_annotation->setSuggestion(m_curves.detectedOnset);
+        m_annotation->setModeSuggestion(suggestedMode(m_current));
         Q_EMIT curvesChanged(m_curves);
     }
     if (!m_retraining->isRunning()) // an intermediate model: the job goes on

@@ -47,6 +47,8 @@ public:
     int currentTrajectory() const { return m_current; }
     const TimeAxis &timeAxis() const { return m_axis; }
     int currentTimestamp() const;
+    // Discovery's failure mode for a failed trajectory under the current model ("" = none).
+    QString suggestedMode(int index) const;
     const TrajectoryCurves &currentCurves() const { return m_curves; }
 
     void setCurrentTrajectory(int index);

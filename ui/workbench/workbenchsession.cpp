@@ -34,6 +34,7 @@ HumanLabel toHumanLabel(int index, const Annotation &a)
     l.failed = *a.outcome == Outcome::Failure;
     l.tDev = *a.outcome == Outcome::CleanSuccess ? -1 : a.tDev;
     l.tRec = *a.outcome == Outcome::Recovered ? a.tRec : -1;
+    l.mode = a.failureMode;
     return l;
 }
 
@@ -304,15 +305,19 @@ QueueRow WorkbenchSession::queueRow(int index) const
     if (label) {
         deviated = *label->outcome != Outcome::CleanSuccess;
         row.annotatedOnset = *label->outcome == Outcome::CleanSuccess ? -1 : label->tDev;
+        row.mode = label->failureMode;
     } else if (t.hasGroundTruth) {
         deviated = t.gtTDev >= 0;
         row.annotatedOnset = t.gtTDev;
+        if (t.gtMode != QLatin1String("none"))
+            row.mode = t.gtMode;
     } else if (t.hasSuccess) {
         deviated = !t.success;
     }
     if (m_model) {
         row.uncertainty = m_model->uncertainty[size_t(index)];
         row.detectedOnset = m_model->detectedOnset[size_t(index)];
+        row.suggestedMode = m_model->suggestedMode[size_t(index)];
         if (m_model->band)
             row.detection = classifyDetection(deviated, row.annotatedOnset, row.detectedOnset, kOnsetTolerance);
     }

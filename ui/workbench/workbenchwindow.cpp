@@ -9,6 +9,7 @@
 
 #include "actionregistry.h"
 #include "modelpanel.h"
+#include "modetable.h"
 #include "palette.h"
 #include "preferencesdialog.h"
 #include "queuefilterproxy.h"
@@ -67,10 +68,18 @@ void WorkbenchWindow::buildPanels()
 
     m_columns = new QSplitter(Qt::Horizontal, m_pages);
     m_side = new QTabWidget(m_columns);
-    m_queue = new QueuePanel(m_side);
+    // The queue, with the per-mode table under it in inspection mode.
+    m_queueColumn = new QSplitter(Qt::Vertical, m_side);
+    m_queue = new QueuePanel(m_queueColumn);
     m_queue->setModel(m_controller->queueModel());
+    m_modeTable = new ModeTable(m_queueColumn);
+    m_modeTable->hide();
+    m_queueColumn->addWidget(m_queue);
+    m_queueColumn->addWidget(m_modeTable);
+    m_queueColumn->setStretchFactor(0, 3);
+    m_queueColumn->setStretchFactor(1, 1);
     m_model = new ModelPanel(m_side);
-    m_side->addTab(m_queue, tr("Queue"));
+    m_side->addTab(m_queueColumn, tr("Queue"));
     m_side->addTab(m_model, tr("Model"));
     m_centre = new QSplitter(Qt::Vertical, m_columns);
     m_video = new VideoPanel(m_controller->playback(), m_controller->frames(), m_centre);
@@ -252,6 +261,19 @@ void WorkbenchWindow::refreshModelPanel()
         text += QLatin1Char(' ') + tr("Band %1. AUROC on %2 evaluation trajectories from %3.")
                                        .arg(model->bandNote).arg(model->evaluated).arg(model->evaluationSource);
     m_model->setHeldOutDescription(text);
+    if (model) {
+        const ModeDiscovery &d = model->modes;
+        QStringList clusters;
+        for (int k = 0; k < d.clustering.k; ++k)
+            clusters << tr("%1 (%2)").arg(failureModeTitle(d.clustering.names[size_t(k)]))
+                            .arg(std::count(d.clustering.assignment.begin(), d.clustering.assignment.end(), k));
+        QString summary = tr("%1 failures in %2 clusters: %3.").arg(d.trajectories.size()).arg(d.clustering.k).arg(clusters.join(QStringLiteral(", ")));
+        if (d.tagged > 0)
+            summary += QLatin1Char(' ') + tr("Against %1 tags: purity %2, ARI %3.").arg(d.tagged).arg(d.purity, 0, 'f', 2).arg(d.adjustedRand, 0, 'f', 2);
+        summary += QLatin1Char(' ') + (model->perModeNote.isEmpty() ? tr("Per mode, on trajectories the model was not tuned on:")
+                                                                     : model->perModeNote);
+        m_modeTable->setMetrics(model->perMode, summary);
+    }
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }
@@ -351,7 +373,8 @@ void WorkbenchWindow::setInspectionMode(bool on)
 {
     m_queue->setMode(on ? QueueFilterProxy::Mode::Inspection : QueueFilterProxy::Mode::Queue);
     m_side->setTabText(0, on ? tr("Inspection") : tr("Queue"));
-    m_side->setCurrentWidget(m_queue);
+    m_side->setCurrentWidget(m_queueColumn);
+    m_modeTable->setVisible(on);
 }
 
 void WorkbenchWindow::restoreLayout()

@@ -13,6 +13,7 @@ namespace failurespot {
 class ActionRegistry;
 class AnnotationPanel;
 class ModelPanel;
+class ModeTable;
 class QueuePanel;
 class ScorePanel;
 class VideoPanel;
@@ -39,6 +40,7 @@ public:
     ScorePanel *scorePanel() const { return m_score; }
     AnnotationPanel *annotationPanel() const { return m_annotation; }
     ModelPanel *modelPanel() const { return m_model; }
+    ModeTable *modeTable() const { return m_modeTable; }
     // A model has ranked the queue, a trajectory is selected, its curves are drawn and its
     // first frame (when it has frames) is on screen: what --screenshot waits for.
     bool isReady() const;
@@ -81,6 +83,8 @@ private:
     QTabWidget *m_side = nullptr;
     QueuePanel *m_queue = nullptr;
     ModelPanel *m_model = nullptr;
+    ModeTable *m_modeTable = nullptr;
+    QSplitter *m_queueColumn = nullptr;
     VideoPanel *m_video = nullptr;
     ScorePanel *m_score = nullptr;
     AnnotationPanel *m_annotation = nullptr;

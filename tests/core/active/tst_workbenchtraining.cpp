@@ -1,5 +1,6 @@
 #include "active/selection.h"
 #include "active/workbenchtraining.h"
+#include "store/annotation.h"
 #include "data/rolloutdataset.h"
 #include "eval/experimentcontext.h"
 #include "sim/rolloutsimulator.h"
@@ -34,7 +35,7 @@ class TestWorkbenchTraining : public QObject
     HumanLabel truth(int i) const
     {
         const TrajectoryInfo &t = m_dataset->trajectory(i);
-        return {i, !t.success, t.gtTDev, t.gtTRec};
+        return {i, !t.success, t.gtTDev, t.gtTRec, t.gtMode == QLatin1String("none") ? QString() : t.gtMode};
     }
 
 private Q_SLOTS:
@@ -90,6 +91,34 @@ private Q_SLOTS:
         QCOMPARE(m.evaluationSource, QStringLiteral("ground truth"));
         QCOMPARE(m.evaluated, int(m_split.evaluation.size()));
         QVERIFY(m.timestampAuroc >= 0.0 && m.timestampAuroc <= 1.0);
+    }
+
+    void failuresGetModeSuggestionsAndAPerModeTable()
+    {
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, quick());
+        QCOMPARE(int(m.suggestedMode.size()), m_dataset->size());
+        for (int i = 0; i < m_dataset->size(); ++i) {
+            const bool failed = !m_dataset->trajectory(i).success;
+            QCOMPARE(!m.suggestedMode[size_t(i)].isEmpty(), failed); // every failure, nothing else
+            if (failed)
+                QVERIFY(failureModeNames().contains(m.suggestedMode[size_t(i)]));
+        }
+        QVERIFY(!m.perMode.empty());
+        int counted = 0;
+        for (const ModeMetrics &mm : m.perMode)
+            counted += mm.count;
+        int deviating = 0; // every trajectory deviates or not by the simulator's ground truth
+        for (const TrajectoryInfo &t : m_dataset->trajectories())
+            deviating += t.gtTDev >= 0;
+        QCOMPARE(counted, deviating);
+        // A tag on a failure wins over the cluster's name for the members of its cluster.
+        WorkbenchTrainingRequest r = quick();
+        r.pretrained = m.pretrained;
+        r.fineTune = false;
+        const int failed = m.modes.trajectories.front();
+        r.labels.push_back({failed, true, std::max(0, m_dataset->trajectory(failed).gtTDev), -1, QStringLiteral("other")});
+        const WorkbenchModel tagged = trainWorkbenchModel(*m_data, m_split, r);
+        QCOMPARE(tagged.suggestedMode[size_t(failed)], QStringLiteral("other"));
     }
 
     void fineTuningUsesOnlyPoolLabels()

@@ -1,7 +1,10 @@
 #include "workbenchtestdata.h"
 
 #include "actionregistry.h"
+#include "annotationpanel.h"
+#include "annotationcontroller.h"
 #include "modelpanel.h"
+#include "modetable.h"
 #include "playbackcontroller.h"
 #include "queuefilterproxy.h"
 #include "queuemodel.h"
@@ -13,6 +16,7 @@
 
 #include <QAction>
 #include <QMimeData>
+#include <QPushButton>
 #include <QStackedWidget>
 #include <QTableWidget>
 #include <QUrl>
@@ -89,6 +93,46 @@ private Q_SLOTS:
         const int heldOut = s->split().evaluation.front();
         QVERIFY(window.showTrajectory(s->dataset()->trajectory(heldOut).key));
         QCOMPARE(window.controller()->currentTrajectory(), heldOut);
+    }
+
+    void untaggedFailureShowsTheSuggestedMode()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        // Enough held-out successes for a band, so the per-mode table has alarms to count.
+        QVERIFY(window.openDataset(simulate(m_dir, 3, 24), m_dir.filePath(QStringLiteral("suggest.db"))));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        int failed = -1;
+        for (int i : c->session()->split().pool)
+            if (!c->session()->dataset()->trajectory(i).success) {
+                failed = i;
+                break;
+            }
+        QVERIFY(failed >= 0);
+        window.queuePanel()->selectTrajectory(failed);
+        const QString suggestion = c->annotation()->modeSuggestion();
+        QVERIFY2(failureModeNames().contains(suggestion), qPrintable(suggestion));
+        QCOMPARE(suggestion, c->session()->model()->suggestedMode[size_t(failed)]);
+        // G takes it; a success has none to take.
+        window.actions()->action(actions::labelOutcomeFailure)->trigger();
+        window.actions()->action(actions::labelAcceptMode)->trigger();
+        const QString key = c->session()->dataset()->trajectory(failed).key;
+        QCOMPARE(c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode, suggestion);
+        for (int i : c->session()->split().pool)
+            if (c->session()->dataset()->trajectory(i).success) {
+                window.queuePanel()->selectTrajectory(i);
+                QVERIFY(c->annotation()->modeSuggestion().isEmpty());
+                break;
+            }
+        // Inspection mode shows the per-mode table and filters by mode.
+        window.actions()->action(actions::viewInspection)->setChecked(true);
+        QVERIFY(window.modeTable()->isVisible());
+        QVERIFY(window.modeTable()->table()->rowCount() > 0);
+        window.queuePanel()->proxy()->setModeFilter(suggestion);
+        QVERIFY(window.queuePanel()->proxy()->rowCount() > 0);
+        for (int row = 0; row < window.queuePanel()->proxy()->rowCount(); ++row)
+            QVERIFY(window.queuePanel()->proxy()->index(row, QueueModel::ModeColumn).data(QueueModel::SortRole).toString() == suggestion);
     }
 
     void modelPanelListsTheVersion()
