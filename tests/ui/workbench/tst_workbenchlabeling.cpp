@@ -108,12 +108,7 @@ private Q_SLOTS:
         WorkbenchController *c = window.controller();
         QTRY_VERIFY_WITH_TIMEOUT(c->session()->model() != nullptr && c->currentTrajectory() >= 0, 60000);
         // A failed rollout, so every mode is allowed.
-        int failed = -1;
-        for (int i : c->session()->split().pool)
-            if (!c->session()->dataset()->trajectory(i).success) {
-                failed = i;
-                break;
-            }
+        const int failed = firstInQueue(*c->session(), false);
         QVERIFY(failed >= 0);
         window.queuePanel()->selectTrajectory(failed);
         window.queuePanel()->view()->setFocus();

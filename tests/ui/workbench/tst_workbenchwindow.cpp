@@ -103,12 +103,7 @@ private Q_SLOTS:
         QVERIFY(window.openDataset(simulate(m_dir, 3, 24), m_dir.filePath(QStringLiteral("suggest.db"))));
         WorkbenchController *c = window.controller();
         QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
-        int failed = -1;
-        for (int i : c->session()->split().pool)
-            if (!c->session()->dataset()->trajectory(i).success) {
-                failed = i;
-                break;
-            }
+        const int failed = firstInQueue(*c->session(), false);
         QVERIFY(failed >= 0);
         window.queuePanel()->selectTrajectory(failed);
         const QString suggestion = c->annotation()->modeSuggestion();

@@ -7,6 +7,7 @@
 #include "workbenchsession.h"
 #include "workbenchcontroller.h"
 
+#include "data/rolloutdataset.h"
 #include "sim/rolloutsimulator.h"
 
 #include <QApplication>
@@ -46,6 +47,15 @@ inline void showActive(WorkbenchWindow &window)
     window.show();
     QApplication::setActiveWindow(&window);
     QVERIFY(QTest::qWaitForWindowActive(&window));
+}
+
+// The first queue trajectory recorded as a success (or as a failure), -1 when none.
+inline int firstInQueue(const WorkbenchSession &session, bool success)
+{
+    for (int i : session.split().pool)
+        if (session.dataset()->trajectory(i).success == success)
+            return i;
+    return -1;
 }
 
 // Sends a key to whatever has the focus, as a keyboard would.
