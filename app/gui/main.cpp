@@ -105,8 +105,11 @@ int main(int argc, char *argv[])
             return 1;
         }
         scheduleScreenshot(window, parser.value(screenshot), parser.value(trajectory), parser.isSet(retrain), parser.isSet(modelTab));
-        QTimer::singleShot(parser.value(timeout).toInt() * 1000, &window, [] {
-            std::fprintf(stderr, "failurespot: the window was not ready in time\n");
+        // Not ready in time (a dataset that cannot be trained on, say): save what the window
+        // shows anyway, so the state can be seen, and report it with exit status 2.
+        QTimer::singleShot(parser.value(timeout).toInt() * 1000, &window, [&window, out = parser.value(screenshot)] {
+            std::fprintf(stderr, "failurespot: the window was not ready in time; saving it as it is\n");
+            window.grab().save(out);
             QApplication::exit(2);
         });
     }

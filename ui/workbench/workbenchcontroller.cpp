@@ -37,7 +37,7 @@ WorkbenchController::WorkbenchController(QObject *parent)
     connect(m_retraining, &RetrainingController::progress, this, &WorkbenchController::trainingProgress);
     connect(m_retraining, &RetrainingController::finished, this, &WorkbenchController::adopt);
     connect(m_retraining, &RetrainingController::failed, this, [this](const QString &message) {
-        Q_EMIT trainingEnded(tr("Training failed"));
+        Q_EMIT trainingEnded(tr("Training failed: %1").arg(message));
         Q_EMIT errorOccurred(tr("Training failed"), message);
     });
     connect(m_retraining, &RetrainingController::cancelled, this, [this] {

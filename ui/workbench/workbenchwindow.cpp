@@ -232,8 +232,11 @@ void WorkbenchWindow::connectController()
     });
     connect(c, &WorkbenchController::trainingEnded, this, [this](const QString &outcome) {
         m_trainingProgress->hide();
-        m_trainingLabel->setText(outcome);
+        m_trainingLabel->setText(QFontMetrics(m_trainingLabel->font()).elidedText(outcome, Qt::ElideRight, 600));
+        m_trainingLabel->setToolTip(outcome);
         m_model->setTrainingRunning(false, QString());
+        if (!m_controller->session() || !m_controller->session()->model())
+            m_model->setStatusText(outcome); // e.g. why no model could be trained on this data
     });
     connect(c, &WorkbenchController::modelAdopted, this, [this] {
         refreshModelPanel();
