@@ -8,6 +8,7 @@ add_library(ui STATIC
   retrainingcontroller.cpp
   workbenchcontroller.cpp
   welcomepage.cpp
+  modelsummary.cpp
   workbenchbindings.cpp
   workbenchwindow.cpp
 )

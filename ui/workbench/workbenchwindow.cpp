@@ -2,6 +2,7 @@
 
 #include "annotationcontroller.h"
 #include "annotationpanel.h"
+#include "modelsummary.h"
 #include "welcomepage.h"
 #include "workbenchbindings.h"
 #include "workbenchcontroller.h"
@@ -256,27 +257,10 @@ void WorkbenchWindow::refreshModelPanel()
     if (!s)
         return;
     m_model->setVersions(s->store().modelVersions(s->fingerprint()));
+    m_model->setHeldOutDescription(heldOutDescription(*s));
     const auto model = s->model();
-    const WorkbenchSplit &split = s->split();
-    QString text = tr("Queue: %1 trajectories. Held out (never trained on): %2 for validation, %3 for evaluation.")
-                       .arg(split.pool.size()).arg(split.validation.size()).arg(split.evaluation.size());
     if (model)
-        text += QLatin1Char(' ') + tr("Band %1. AUROC on %2 evaluation trajectories from %3.")
-                                       .arg(model->bandNote).arg(model->evaluated).arg(model->evaluationSource);
-    m_model->setHeldOutDescription(text);
-    if (model) {
-        const ModeDiscovery &d = model->modes;
-        QStringList clusters;
-        for (int k = 0; k < d.clustering.k; ++k)
-            clusters << tr("%1 (%2)").arg(failureModeTitle(d.clustering.names[size_t(k)]))
-                            .arg(std::count(d.clustering.assignment.begin(), d.clustering.assignment.end(), k));
-        QString summary = tr("%1 failures in %2 clusters: %3.").arg(d.trajectories.size()).arg(d.clustering.k).arg(clusters.join(QStringLiteral(", ")));
-        if (d.tagged > 0)
-            summary += QLatin1Char(' ') + tr("Against %1 tags: purity %2, ARI %3.").arg(d.tagged).arg(d.purity, 0, 'f', 2).arg(d.adjustedRand, 0, 'f', 2);
-        summary += QLatin1Char(' ') + (model->perModeNote.isEmpty() ? tr("Per mode, on trajectories the model was not tuned on:")
-                                                                     : model->perModeNote);
-        m_modeTable->setMetrics(model->perMode, summary);
-    }
+        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model));
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }
@@ -336,20 +320,7 @@ void WorkbenchWindow::showPreferences()
 
 void WorkbenchWindow::showShortcuts()
 {
-    QString html = QStringLiteral("<table cellspacing='0' cellpadding='3'>");
-    QString category;
-    for (const QString &id : m_actions->ids()) {
-        if (m_actions->category(id) != category) {
-            category = m_actions->category(id);
-            html += QStringLiteral("<tr><td colspan='2'><b>%1</b></td></tr>").arg(category.toHtmlEscaped());
-        }
-        QStringList keys;
-        for (const QKeySequence &k : m_actions->action(id)->shortcuts())
-            keys << k.toString(QKeySequence::NativeText);
-        html += QStringLiteral("<tr><td>%1</td><td><tt>%2</tt></td></tr>")
-                    .arg(m_actions->action(id)->text().remove(QLatin1Char('&')).toHtmlEscaped(), keys.join(QStringLiteral(", ")).toHtmlEscaped());
-    }
-    html += QStringLiteral("</table><p>Change them in Edit > Preferences.</p>");
+    const QString html = shortcutsHtml(*m_actions);
     auto *box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"), html, QMessageBox::Close, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
