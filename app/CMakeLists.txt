@@ -18,6 +18,7 @@ add_executable(failurespot-cli
   cli/experimentcommand.cpp
   cli/experimentfigures.cpp
   cli/labelscommand.cpp
+  cli/labelsmigrate.cpp
 )
 # The CLI links the small figures library (Qt Charts) but never the workbench widgets.
 target_link_libraries(failurespot-cli PRIVATE fs_common core figures)

@@ -64,8 +64,10 @@ add_library(core STATIC
   store/annotationcodec.cpp
   store/storeerror.cpp
   store/sqlitesupport.cpp
+  store/storebackend.cpp
   store/schemamigrator.cpp
   store/labelstore.cpp
+  store/storemigration.cpp
   store/datasetregistration.cpp
   store/labelcsv.cpp
   store/labelexport.cpp

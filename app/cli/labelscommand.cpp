@@ -1,4 +1,5 @@
 #include "command.h"
+#include "labelsmigrate.h"
 
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
@@ -6,6 +7,7 @@
 #include "store/agreement.h"
 #include "store/labelexport.h"
 #include "store/labelimport.h"
+#include "store/storebackend.h"
 #include "store/storeerror.h"
 
 #include <QCommandLineParser>
@@ -21,19 +23,22 @@ const QString kCommand = QStringLiteral("labels");
 QString usage()
 {
     return QStringLiteral(
-        "Usage: failurespot-cli labels <export|import|agreement> DB ...\n"
+        "Usage: failurespot-cli labels <export|import|agreement|migrate> ...\n"
         "  labels export DB --format csv|json|label-studio|elan -o FILE [--dataset FINGERPRINT]\n"
         "  labels import DB FILE [--format csv|json] [--dataset ROLLOUTS.h5] [--annotator NAME] [--force] [--dry-run]\n"
         "  labels import DB --from-ground-truth ROLLOUTS.h5 [--annotator simulated] [--force] [--dry-run]\n"
         "  labels agreement DB [--dataset FINGERPRINT] [--json]\n"
+        "  labels migrate --from DB1 --to DB2 [--force]\n"
+        "DB is a SQLite file or postgresql://user@host:port/dbname (password: PGPASSWORD or ~/.pgpass).\n"
         "Run 'failurespot-cli labels <subcommand> --help' for details; formats in docs/labels.md.\n");
 }
 
 // Export and agreement read an existing database; opening a missing path would create an
-// empty one and report "no labels" instead of the typo.
+// empty one and report "no labels" instead of the typo. A server database's existence is the
+// server's to report (connecting to a missing one fails with its name).
 bool databaseExists(const QString &path)
 {
-    return QFileInfo::exists(path);
+    return StoreBackend::isServerLocation(path) || QFileInfo::exists(path);
 }
 
 int runExport(const QStringList &arguments)
@@ -212,6 +217,8 @@ int runLabels(const QStringList &arguments)
             return runImport(rest);
         if (sub == QLatin1String("agreement"))
             return runAgreement(rest);
+        if (sub == QLatin1String("migrate"))
+            return runLabelsMigrate(rest);
     } catch (const StoreError &e) {
         return fail(kCommand, e.text());
     } catch (const DataError &e) {

@@ -4,9 +4,7 @@
 #include "schemamigrator.h"
 #include "sqlitesupport.h"
 
-#include <QDir>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QJsonDocument>
 #include <QSqlError>
 #include <QThread>
@@ -88,13 +86,11 @@ QString defaultLabelDatabasePath(const QString &datasetPath)
 
 LabelStore::LabelStore(const QString &path, int busyTimeoutMs)
     : m_path(path)
+    , m_backend(StoreBackend::forLocation(path))
     , m_connectionPrefix(QStringLiteral("failurespot-store-%1-").arg(g_storeSerial.fetch_add(1)))
     , m_busyTimeoutMs(std::max(0, busyTimeoutMs))
 {
-    const QFileInfo file(path);
-    if (!file.absoluteDir().exists())
-        throw StoreError(StoreError::Io, path, QString(), QString(),
-                         QStringLiteral("the folder %1 does not exist").arg(file.absolutePath()));
+    m_backend.checkLocation();
     QSqlDatabase db = connection();
     // Two processes creating the same new database race on the first migration; the loser
     // sees the winner's tables and simply re-reads the version.
@@ -134,23 +130,9 @@ QSqlDatabase LabelStore::connection()
     const QString name = m_connectionPrefix + QString::number(threadSerial);
     if (QSqlDatabase::contains(name))
         return QSqlDatabase::database(name);
-    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-    {
-        std::lock_guard lock(m_mutex);
-        m_connections.push_back(name);
-    }
-    db.setDatabaseName(m_path);
-    db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(m_busyTimeoutMs));
-    if (!db.open())
-        throw StoreError(StoreError::Io, m_path, QString(), QString(),
-                         QStringLiteral("cannot open the label database: %1").arg(db.lastError().text()));
-    QSqlQuery q(db);
-    // WAL lets readers run while one writer commits; FULL makes every commit durable.
-    if (q.exec(QStringLiteral("PRAGMA journal_mode=WAL")) && q.next() && q.value(0).toString() != QLatin1String("wal")
-        && QFileInfo(m_path).isWritable())
-        throw StoreError(StoreError::Io, m_path, QString(), QString(), QStringLiteral("cannot switch the database to WAL"));
-    q.exec(QStringLiteral("PRAGMA synchronous=FULL"));
-    q.exec(QStringLiteral("PRAGMA foreign_keys=ON"));
+    QSqlDatabase db = m_backend.open(name, m_busyTimeoutMs);
+    std::lock_guard lock(m_mutex);
+    m_connections.push_back(name);
     return db;
 }
 
@@ -168,20 +150,18 @@ auto LabelStore::writeTransaction(const QString &trajectory, Work &&work)
     waited.start();
     for (int attempt = 0;; ++attempt) {
         try {
-            // IMMEDIATE takes the write lock up front, so two writers never deadlock upgrading
-            // from a read lock; the busy timeout then queues them.
-            run(db, QStringLiteral("BEGIN IMMEDIATE"), {}, m_path, trajectory);
+            m_backend.beginWrite(db, m_path, trajectory);
             try {
                 auto result = work(db);
-                run(db, QStringLiteral("COMMIT"), {}, m_path, trajectory);
+                StoreBackend::commit(db, m_path, trajectory);
                 return result;
             } catch (...) {
-                QSqlQuery(db).exec(QStringLiteral("ROLLBACK"));
+                StoreBackend::rollback(db);
                 throw;
             }
         } catch (const StoreError &e) {
-            // SQLite can report busy without waiting (a lock it cannot queue for); retry those
-            // until the writer's time budget is spent.
+            // SQLite can report busy without waiting (a lock it cannot queue for), PostgreSQL a
+            // lock timeout or serialization failure; retry those until the time budget is spent.
             if (e.kind() != StoreError::Busy || waited.elapsed() >= m_busyTimeoutMs)
                 throw;
             std::this_thread::sleep_for(std::chrono::milliseconds(10 * (attempt + 1)));
@@ -199,14 +179,12 @@ void LabelStore::registerDataset(const QString &fingerprint, const QString &data
             id = found.value(0).toLongLong();
             run(db, QStringLiteral("UPDATE datasets SET path = ? WHERE id = ?"), {nonNull(datasetPath), id}, m_path);
         } else {
-            id = run(db, QStringLiteral("INSERT INTO datasets (fingerprint, path, policy, registered_at) VALUES (?, ?, ?, ?)"),
-                     {fingerprint, nonNull(datasetPath), nonNull(policy), now()}, m_path)
-                     .lastInsertId()
-                     .toLongLong();
+            id = insertId(db, QStringLiteral("INSERT INTO datasets (fingerprint, path, policy, registered_at) VALUES (?, ?, ?, ?)"),
+                          {fingerprint, nonNull(datasetPath), nonNull(policy), now()}, m_path);
         }
         QSqlQuery insert(db);
-        insert.prepare(QStringLiteral("INSERT OR IGNORE INTO trajectories (dataset_id, trajectory_key, task_id, task, length, success) "
-                                      "VALUES (?, ?, ?, ?, ?, ?)"));
+        insert.prepare(QStringLiteral("INSERT INTO trajectories (dataset_id, trajectory_key, task_id, task, length, success) "
+                                      "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (dataset_id, trajectory_key) DO NOTHING"));
         for (const TrajectoryRecord &t : trajectories) {
             insert.addBindValue(id);
             insert.addBindValue(t.key);
@@ -215,7 +193,7 @@ void LabelStore::registerDataset(const QString &fingerprint, const QString &data
             insert.addBindValue(t.length);
             insert.addBindValue(t.success ? QVariant(int(*t.success)) : QVariant(QMetaType(QMetaType::Int)));
             if (!insert.exec())
-                throw toStoreError(insert.lastError(), m_path, t.key);
+                throw failure(db, insert, m_path, t.key);
         }
         return 0;
     });
@@ -414,7 +392,7 @@ std::vector<Annotation> LabelStore::annotations(const QString &fingerprint)
                   .arg(kAnnotationColumns));
     q.addBindValue(fingerprint);
     if (!q.exec())
-        throw toStoreError(q.lastError(), m_path, QString());
+        throw failure(db, q, m_path, QString());
     std::vector<Annotation> out;
     while (q.next())
         out.push_back(annotationFromRow(q));
@@ -482,16 +460,14 @@ qint64 LabelStore::addModelVersion(const ModelVersion &m)
 {
     const qint64 dataset = m.dataset.isEmpty() ? 0 : datasetId(m.dataset);
     return writeTransaction(QString(), [&](QSqlDatabase &db) {
-        return run(db, QStringLiteral("INSERT INTO model_versions (dataset_id, kind, parent_id, config_json, metrics_json, file_path, created_at) "
-                                      "VALUES (?, ?, ?, ?, ?, ?, ?)"),
+        return insertId(db, QStringLiteral("INSERT INTO model_versions (dataset_id, kind, parent_id, config_json, metrics_json, file_path, created_at) "
+                                           "VALUES (?, ?, ?, ?, ?, ?, ?)"),
                    {dataset ? QVariant(dataset) : QVariant(QMetaType(QMetaType::LongLong)), m.kind,
                     m.parent ? QVariant(m.parent) : QVariant(QMetaType(QMetaType::LongLong)),
                     QString::fromUtf8(QJsonDocument(m.config).toJson(QJsonDocument::Compact)),
                     QString::fromUtf8(QJsonDocument(m.metrics).toJson(QJsonDocument::Compact)),
-                    m.filePath, now()},
-                   m_path)
-            .lastInsertId()
-            .toLongLong();
+                    nonNull(m.filePath), now()},
+                   m_path);
     });
 }
 
@@ -515,11 +491,9 @@ qint64 LabelStore::addRound(const SelectionRound &r)
     for (const auto &[key, u] : r.queue)
         ids.push_back(trajectoryId(r.dataset, key));
     return writeTransaction(QString(), [&](QSqlDatabase &db) {
-        const qint64 id = run(db, QStringLiteral("INSERT INTO rounds (dataset_id, strategy, budget, model_version_id, created_at) VALUES (?, ?, ?, ?, ?)"),
-                              {dataset, r.strategy, r.budget, r.modelVersion ? QVariant(r.modelVersion) : QVariant(QMetaType(QMetaType::LongLong)), now()},
-                              m_path)
-                              .lastInsertId()
-                              .toLongLong();
+        const qint64 id = insertId(db, QStringLiteral("INSERT INTO rounds (dataset_id, strategy, budget, model_version_id, created_at) VALUES (?, ?, ?, ?, ?)"),
+                                   {dataset, r.strategy, r.budget, r.modelVersion ? QVariant(r.modelVersion) : QVariant(QMetaType(QMetaType::LongLong)), now()},
+                                   m_path);
         for (size_t k = 0; k < ids.size(); ++k)
             run(db, QStringLiteral("INSERT INTO round_entries (round_id, rank, trajectory_id, uncertainty) VALUES (?, ?, ?, ?)"),
                 {id, int(k) + 1, ids[k], r.queue[k].second}, m_path);

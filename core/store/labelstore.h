@@ -1,6 +1,7 @@
 #pragma once
 
 #include "annotation.h"
+#include "storebackend.h"
 
 #include <QJsonObject>
 #include <QSqlDatabase>
@@ -66,9 +67,10 @@ struct UndoResult
     std::optional<Annotation> state;
 };
 
-// The project's label database (SQLite through Qt Sql). Every save is validated first, then
-// written with its event in one durable transaction (WAL, synchronous=FULL): an acknowledged
-// label survives a crash. Each thread gets its own connection; writers wait for each other
+// The project's label database: a SQLite file, or a PostgreSQL database shared by a team
+// (location "postgresql://user@host:port/dbname", see storebackend.h). Every save is validated
+// first, then written with its event in one durable transaction: an acknowledged label survives
+// a crash. Each thread gets its own connection; writers wait for each other
 // (busy timeout and retries) instead of failing with "database is locked". A save that fails
 // for I/O reasons (read-only file, full disk) keeps the annotation in memory (unsaved()) so it
 // can be written elsewhere. Errors are StoreError.
@@ -77,12 +79,15 @@ class LabelStore
 public:
     // busyTimeoutMs: how long a write waits for another writer before failing with Busy
     // (batch tools can wait; the workbench's GUI thread cannot wait long).
-    explicit LabelStore(const QString &path, int busyTimeoutMs = 10000);
+    // `location`: a SQLite file path or a postgresql:// URL (no password: PGPASSWORD/~/.pgpass).
+    explicit LabelStore(const QString &location, int busyTimeoutMs = 10000);
     ~LabelStore();
     LabelStore(const LabelStore &) = delete;
     LabelStore &operator=(const LabelStore &) = delete;
 
+    // The location as given (for PostgreSQL the URL, which never holds a password).
     const QString &path() const { return m_path; }
+    const StoreBackend &backend() const { return m_backend; }
     int schemaVersion();
 
     // Idempotent: adds the dataset and any trajectories not yet known; a known fingerprint at a
@@ -117,8 +122,11 @@ public:
     std::vector<Annotation> unsaved() const;
     void saveUnsavedTo(LabelStore &other);
 
-private:
+    // This thread's connection, for whole-database tools in core/store (storemigration.cpp);
+    // everything else goes through the typed calls above.
     QSqlDatabase connection();
+
+private:
     qint64 datasetId(const QString &fingerprint);
     qint64 trajectoryId(const QString &fingerprint, const QString &trajectory, TrajectoryRecord *record = nullptr);
     template <typename Work>
@@ -128,6 +136,7 @@ private:
     std::optional<UndoResult> revert(const QString &annotator, bool redo);
 
     QString m_path;
+    StoreBackend m_backend;
     QString m_connectionPrefix;
     int m_busyTimeoutMs;
     mutable std::mutex m_mutex; // guards m_connections and m_unsaved

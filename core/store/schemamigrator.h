@@ -7,8 +7,9 @@ namespace failurespot {
 
 // Brings a database to a schema version by applying the numbered SQL files in
 // resources/schema (compiled in), each step in its own transaction, rolled back on error. The
-// version lives in the schema_version table. The SQL is kept in one place so SQLite and, later,
-// PostgreSQL run the same steps.
+// version lives in the schema_version table. The SQL is kept in one place for SQLite and
+// PostgreSQL: the files use the common subset plus {{PLACEHOLDERS}} that StoreBackend::dialect
+// replaces per engine. Each step runs under the database's writer lock.
 class SchemaMigrator
 {
 public:

@@ -1,5 +1,7 @@
 #include "sqlitesupport.h"
 
+#include "storebackend.h"
+
 #include <QDateTime>
 #include <QSqlError>
 #include <QTimeZone>
@@ -45,14 +47,40 @@ StoreError toStoreError(const QSqlError &error, const QString &database, const Q
 QSqlQuery run(QSqlDatabase &db, const QString &sql, std::initializer_list<QVariant> values,
               const QString &database, const QString &trajectory)
 {
-    QSqlQuery q(db);
-    if (!q.prepare(sql))
-        throw toStoreError(q.lastError(), database, trajectory);
-    for (const QVariant &v : values)
-        q.addBindValue(v);
-    if (!q.exec())
-        throw toStoreError(q.lastError(), database, trajectory);
-    return q;
+    for (int attempt = 0;; ++attempt) {
+        QSqlQuery q(db);
+        // Without values the statement runs unprepared: QPSQL prepares on the server, which
+        // cannot PREPARE BEGIN or COMMIT.
+        if (values.size() == 0 ? q.exec(sql) : q.prepare(sql)) {
+            for (const QVariant &v : values)
+                q.addBindValue(v);
+            if (values.size() == 0 || q.exec())
+                return q;
+        }
+        const QSqlError error = q.lastError();
+        if (attempt == 0 && StoreBackend::connectionLost(db, error) && !StoreBackend::inTransaction(db)) {
+            q = QSqlQuery();
+            db.close();
+            if (db.open())
+                continue;
+        }
+        throw StoreBackend::errorFor(db, error, database, trajectory);
+    }
+}
+
+qint64 insertId(QSqlDatabase &db, const QString &sql, std::initializer_list<QVariant> values,
+                const QString &database, const QString &trajectory)
+{
+    QSqlQuery q = run(db, sql + QStringLiteral(" RETURNING id"), values, database, trajectory);
+    const qint64 id = q.next() ? q.value(0).toLongLong() : 0;
+    // An unfinished statement would keep SQLite from committing.
+    q.finish();
+    return id;
+}
+
+StoreError failure(const QSqlDatabase &db, const QSqlQuery &q, const QString &database, const QString &trajectory)
+{
+    return StoreBackend::errorFor(db, q.lastError(), database, trajectory);
 }
 
 QString now()

@@ -1,13 +1,15 @@
 -- Label store schema, version 1. Applied in one transaction by core/store/schemamigrator.cpp.
+-- Written in the SQL both engines share; {{AUTOINCREMENT_PK}} and {{REAL}} are replaced per
+-- engine by StoreBackend::dialect (core/store/storebackend.cpp).
 CREATE TABLE datasets (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     fingerprint TEXT NOT NULL UNIQUE,
     path TEXT NOT NULL,
     policy TEXT NOT NULL DEFAULT '',
     registered_at TEXT NOT NULL
 );
 CREATE TABLE trajectories (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     dataset_id INTEGER NOT NULL REFERENCES datasets(id) ON DELETE CASCADE,
     trajectory_key TEXT NOT NULL,
     task_id INTEGER NOT NULL DEFAULT -1,
@@ -17,7 +19,7 @@ CREATE TABLE trajectories (
     UNIQUE (dataset_id, trajectory_key)
 );
 CREATE TABLE annotations (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     trajectory_id INTEGER NOT NULL REFERENCES trajectories(id) ON DELETE CASCADE,
     annotator TEXT NOT NULL,
     outcome TEXT,
@@ -25,7 +27,7 @@ CREATE TABLE annotations (
     t_rec INTEGER,
     status TEXT NOT NULL,
     note TEXT NOT NULL DEFAULT '',
-    seconds_spent REAL NOT NULL DEFAULT 0,
+    seconds_spent {{REAL}} NOT NULL DEFAULT 0,
     source TEXT NOT NULL,
     created_at TEXT NOT NULL,
     updated_at TEXT NOT NULL,
@@ -33,7 +35,7 @@ CREATE TABLE annotations (
 );
 -- Append-only: every change with the values before and after (JSON), for undo, redo and audit.
 CREATE TABLE events (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     trajectory_id INTEGER NOT NULL REFERENCES trajectories(id) ON DELETE CASCADE,
     annotator TEXT NOT NULL,
     kind TEXT NOT NULL,
@@ -46,7 +48,7 @@ CREATE TABLE events (
 );
 CREATE INDEX events_by_annotator ON events(annotator, id);
 CREATE TABLE model_versions (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     dataset_id INTEGER REFERENCES datasets(id) ON DELETE SET NULL,
     kind TEXT NOT NULL,
     parent_id INTEGER REFERENCES model_versions(id),
@@ -56,7 +58,7 @@ CREATE TABLE model_versions (
     created_at TEXT NOT NULL
 );
 CREATE TABLE rounds (
-    id INTEGER PRIMARY KEY,
+    id {{AUTOINCREMENT_PK}},
     dataset_id INTEGER NOT NULL REFERENCES datasets(id) ON DELETE CASCADE,
     strategy TEXT NOT NULL,
     budget INTEGER NOT NULL,
@@ -67,6 +69,6 @@ CREATE TABLE round_entries (
     round_id INTEGER NOT NULL REFERENCES rounds(id) ON DELETE CASCADE,
     rank INTEGER NOT NULL,
     trajectory_id INTEGER NOT NULL REFERENCES trajectories(id) ON DELETE CASCADE,
-    uncertainty REAL NOT NULL,
+    uncertainty {{REAL}} NOT NULL,
     PRIMARY KEY (round_id, rank)
 );

@@ -10,3 +10,7 @@ fs_add_cli_test(tst_clidata)
 fs_add_cli_test(tst_climodel)
 fs_add_cli_test(tst_clilabels)
 fs_add_cli_test(tst_clievaluation)
+# labels migrate against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
+fs_add_cli_test(tst_climigrate)
+target_sources(tst_climigrate PRIVATE ../core/store/pgtestserver.cpp)
+target_include_directories(tst_climigrate PRIVATE ../core/store)

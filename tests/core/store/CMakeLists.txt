@@ -1,4 +1,7 @@
-fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp LIBS core)
+# tst_labelstore runs on SQLite and on a throwaway PostgreSQL server (pgtestserver.h).
+fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_storebackend SOURCES tst_storebackend.cpp LIBS core)
+fs_add_test(NAME tst_storemigration SOURCES tst_storemigration.cpp pgtestserver.cpp LIBS core)
 # Reliability: crash, concurrency, read-only and full-disk tests drive storeworker as a child.
 add_executable(storeworker storeworker.cpp)
 target_link_libraries(storeworker PRIVATE fs_common core)

@@ -1,5 +1,7 @@
+#include "pgtestserver.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
+#include "store/storebackend.h"
 #include "store/storeerror.h"
 
 #include <QSqlDatabase>
@@ -8,25 +10,48 @@
 #include <QTest>
 
 #include <functional>
+#include <memory>
+#include <thread>
 
 using namespace failurespot;
 using Edit = std::function<void(Annotation &)>;
 Q_DECLARE_METATYPE(Edit)
 
-// The label store's contract: validation before any write, durable saves with an event log,
-// undo/redo across trajectories, schema migrations.
+// The label store's contract, on both backends (every test runs once per row of
+// initTestCase_data: "sqlite" and "postgresql"): validation before any write, durable saves with
+// an event log, undo/redo across trajectories, schema migrations, the writer lock.
 class TestLabelStore : public QObject
 {
     Q_OBJECT
 
 private:
     QTemporaryDir m_dir;
+    std::unique_ptr<PgTestServer> m_server; // one per executable; a fresh database per store
+    bool m_postgres = false;                // the current global row
     int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-sample");
 
+    // A new, empty database of the current backend.
+    QString freshLocation()
+    {
+        ++m_counter;
+        if (!m_postgres)
+            return m_dir.filePath(QStringLiteral("labels%1.db").arg(m_counter));
+        const QString url = m_server->createDatabase(QStringLiteral("t%1").arg(m_counter));
+        if (url.isEmpty())
+            qFatal("%s", qPrintable(m_server->error()));
+        return url;
+    }
+
+    // A connection of its own, outside LabelStore (closed by the caller's removeDatabase).
+    static QSqlDatabase rawConnection(const QString &location, const QString &name)
+    {
+        return StoreBackend::forLocation(location).open(name, 1000);
+    }
+
     std::unique_ptr<LabelStore> freshStore()
     {
-        auto store = std::make_unique<LabelStore>(m_dir.filePath(QStringLiteral("labels%1.db").arg(++m_counter)));
+        auto store = std::make_unique<LabelStore>(freshLocation());
         store->registerDataset(m_dataset, QStringLiteral("/data/sample.h5"), QStringLiteral("pi0"),
                                {{QStringLiteral("ok"), 0, QStringLiteral("task"), 10, true},
                                 {QStringLiteral("bad"), 0, QStringLiteral("task"), 12, false},
@@ -47,6 +72,27 @@ private:
     }
 
 private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_server = std::make_unique<PgTestServer>();
+    }
+
+    void initTestCase_data()
+    {
+        QTest::addColumn<bool>("postgres");
+        QTest::newRow("sqlite") << false;
+        QTest::newRow("postgresql") << true;
+    }
+
+    void init()
+    {
+        QFETCH_GLOBAL(bool, postgres);
+        m_postgres = postgres;
+        if (m_postgres && !m_server->isRunning())
+            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
+    }
+
     void schemaIsCurrentAndGuarded()
     {
         auto store = freshStore();
@@ -57,11 +103,9 @@ private Q_SLOTS:
     void upgradesAVersionOneDatabase()
     {
         // A version-1 database made here, with data, then opened by the current code.
-        const QString path = m_dir.filePath(QStringLiteral("v1.db"));
+        const QString path = freshLocation();
         {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("v1"));
-            db.setDatabaseName(path);
-            QVERIFY(db.open());
+            QSqlDatabase db = rawConnection(path, QStringLiteral("v1"));
             SchemaMigrator::migrate(db, path, 1);
             QCOMPARE(SchemaMigrator::currentVersion(db), 1);
             QSqlQuery q(db);
@@ -85,15 +129,13 @@ private Q_SLOTS:
 
     void refusesANewerSchema()
     {
-        const QString path = m_dir.filePath(QStringLiteral("future.db"));
+        const QString path = freshLocation();
         {
             LabelStore store(path);
         }
         {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("future"));
-            db.setDatabaseName(path);
-            QVERIFY(db.open());
-            QSqlQuery(db).exec(QStringLiteral("INSERT INTO schema_version VALUES (99, 'later')"));
+            QSqlDatabase db = rawConnection(path, QStringLiteral("future"));
+            QVERIFY(QSqlQuery(db).exec(QStringLiteral("INSERT INTO schema_version VALUES (99, 'later')")));
             db.close();
         }
         QSqlDatabase::removeDatabase(QStringLiteral("future"));
@@ -295,12 +337,110 @@ private Q_SLOTS:
 
     void missingFolderIsAClearError()
     {
+        if (m_postgres)
+            QSKIP("SQLite only: a file's folder (see missingServerDatabaseIsAClearError)");
         try {
             LabelStore store(m_dir.filePath(QStringLiteral("no/such/folder/labels.db")));
             QFAIL("should throw");
         } catch (const StoreError &e) {
             QVERIFY(e.text().contains(QStringLiteral("does not exist")));
         }
+    }
+
+    void missingServerDatabaseIsAClearError()
+    {
+        if (!m_postgres)
+            QSKIP("PostgreSQL only");
+        const QString url = m_server->urlOf(QStringLiteral("no_such_db"));
+        try {
+            LabelStore store(url);
+            QFAIL("should throw");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Io);
+            QVERIFY2(e.text().contains(url), qPrintable(e.text()));
+            QVERIFY2(e.text().contains(QStringLiteral("no_such_db")), qPrintable(e.text()));
+        }
+    }
+
+    // Another writer holds the one writer lock longer than the store's busy timeout: the save
+    // fails as Busy, names the database, writes nothing and keeps the label for elsewhere.
+    void busyWriterTimesOut()
+    {
+        auto store = freshStore();
+        const QString location = store->path();
+        LabelStore impatient(location, 200);
+        {
+            QSqlDatabase holder = rawConnection(location, QStringLiteral("holder"));
+            StoreBackend::forLocation(location).beginWrite(holder, location);
+            try {
+                impatient.save(failure());
+                QFAIL("the save should have timed out");
+            } catch (const StoreError &e) {
+                QCOMPARE(e.kind(), StoreError::Busy);
+                QVERIFY2(e.text().contains(location), qPrintable(e.text()));
+            }
+            StoreBackend::rollback(holder);
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("holder"));
+        QCOMPARE(impatient.unsaved().size(), size_t(1));
+        QVERIFY(store->annotations(m_dataset).empty());
+        QCOMPARE(impatient.save(failure()).tDev, 4); // the lock is free again
+    }
+
+    // Two threads (a connection each) and a second store write at once: every save lands
+    // with its event, none fails with a lock error.
+    void concurrentWritersQueue()
+    {
+        auto store = freshStore();
+        LabelStore second(store->path());
+        constexpr int kSaves = 20;
+        std::atomic<int> errors{0};
+        const auto writer = [&](LabelStore *target, const QString &annotator) {
+            for (int k = 0; k < kSaves; ++k) {
+                Annotation a = failure(k % 10);
+                a.annotator = annotator;
+                try {
+                    target->save(a);
+                } catch (const StoreError &e) {
+                    qWarning("%s", e.what());
+                    ++errors;
+                }
+            }
+        };
+        std::thread one(writer, store.get(), QStringLiteral("one"));
+        std::thread two(writer, store.get(), QStringLiteral("two"));
+        writer(&second, QStringLiteral("three"));
+        one.join();
+        two.join();
+        QCOMPARE(errors.load(), 0);
+        QCOMPARE(store->events(m_dataset).size(), size_t(3 * kSaves));
+        QCOMPARE(store->annotations(m_dataset).size(), size_t(3));
+        QCOMPARE(store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("two"))->tDev, (kSaves - 1) % 10);
+    }
+
+    // The server goes away and comes back (an administrator's restart): while it is down a
+    // save fails as Io and keeps the label; afterwards the same store reconnects by itself.
+    void survivesAServerRestart()
+    {
+        if (!m_postgres)
+            QSKIP("PostgreSQL only");
+        auto store = freshStore();
+        store->save(failure(3));
+        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
+        try {
+            store->save(failure(5));
+            QFAIL("a save with the server down must fail");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Io);
+            QVERIFY2(e.text().contains(store->path()), qPrintable(e.text()));
+        }
+        QCOMPARE(store->unsaved().size(), size_t(1));
+        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
+        QCOMPARE(store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"))->tDev, 3);
+        QCOMPARE(store->save(failure(6)).tDev, 6);
+        LabelStore rescue(m_dir.filePath(QStringLiteral("rescue.db")));
+        store->saveUnsavedTo(rescue);
+        QCOMPARE(rescue.find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"))->tDev, 5);
     }
 };
 
