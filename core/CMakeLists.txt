@@ -47,6 +47,8 @@ add_library(core STATIC
   eval/modeclustering.cpp
   eval/permodemetrics.cpp
   eval/modediscovery.cpp
+  eval/modeanalysis.cpp
+  eval/modeanalysisreport.cpp
   active/selection.cpp
   active/activelearning.cpp
   active/workbenchtraining.cpp

@@ -19,6 +19,7 @@ const std::vector<Command> &commands()
         {QStringLiteral("metrics"), QStringLiteral("timestamp/trajectory AUROC and alarm metrics over the 15 alphas"), runMetrics},
         {QStringLiteral("experiment"), QStringLiteral("the paper's experiments: every baseline, tables, figures (resumable)"), runExperiment},
         {QStringLiteral("labels"), QStringLiteral("export, import (files or simulated ground truth) and agreement of the label database"), runLabels},
+        {QStringLiteral("modes"), QStringLiteral("failure modes per policy and every detector's detection rate and delay per mode"), runModes},
     };
     return list;
 }

@@ -42,5 +42,6 @@ int runBand(const QStringList &arguments);
 int runMetrics(const QStringList &arguments);
 int runExperiment(const QStringList &arguments);
 int runLabels(const QStringList &arguments);
+int runModes(const QStringList &arguments);
 
 } // namespace failurespot::cli

@@ -25,7 +25,8 @@ int main(int argc, char *argv[])
 {
     // Figures are drawn with Qt Charts, which needs a widgets application; every other command
     // stays a plain core application. Without a display the figures render offscreen.
-    const bool drawsFigures = argc > 1 && (std::strcmp(argv[1], "experiment") == 0 || std::strcmp(argv[1], "figures") == 0);
+    const bool drawsFigures = argc > 1 && (std::strcmp(argv[1], "experiment") == 0 || std::strcmp(argv[1], "figures") == 0 ||
+                                          std::strcmp(argv[1], "modes") == 0);
     if (drawsFigures && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
         qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");

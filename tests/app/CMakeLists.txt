@@ -10,6 +10,9 @@ fs_add_cli_test(tst_clidata)
 fs_add_cli_test(tst_climodel)
 fs_add_cli_test(tst_clilabels)
 fs_add_cli_test(tst_clievaluation)
+fs_add_cli_test(tst_climodes)
+find_package(Qt6 REQUIRED COMPONENTS Gui) # QImage checks the PNGs decode
+target_link_libraries(tst_climodes PRIVATE Qt6::Gui)
 # labels migrate against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
 fs_add_cli_test(tst_climigrate)
 target_sources(tst_climigrate PRIVATE ../core/store/pgtestserver.cpp)

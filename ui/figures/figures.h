@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QImage>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -72,5 +73,49 @@ struct ScoreCurve
 // dotted, detected onset as a red circle on the curve, annotated onset as a black dashed line.
 bool renderScoreCurves(const std::vector<ScoreCurve> &curves, const QString &pngPath,
                        QString *error);
+
+// The failure modes of several policies (paper, fig:failure_modes). shares[i] of a policy belongs
+// to modes[i]: that mode's fraction (0..1) of the policy's deviating trajectories.
+struct ModeShares
+{
+    QString policy;
+    std::vector<double> shares;
+};
+
+// A few frames of one representative trajectory after its onset, shown under the bars.
+struct ModeFrameStrip
+{
+    QString caption;            // e.g. "repeated-grasp: pi0 traj_12, from t_dev = 40"
+    std::vector<QImage> frames; // owning images (convert cv::Mat with .copy()); empty: no row
+};
+
+struct ModeBreakdown
+{
+    QString title;
+    QStringList modes;                  // one bar (and legend entry) per mode
+    std::vector<ModeShares> policies;   // one bar group per policy
+    std::vector<ModeFrameStrip> strips; // in any number; those without frames are skipped
+};
+
+// Logical size of the breakdown figure: kFigureSize for the chart plus a row per strip that has
+// frames (the PNG is kFigurePixelRatio times larger).
+QSize modeBreakdownFigureSize(const ModeBreakdown &breakdown);
+
+// Grouped bars, one group per policy and one bar per mode, in percent; frame strips underneath.
+bool renderModeBreakdownFigure(const ModeBreakdown &breakdown, const QString &pngPath, QString *error);
+
+// Grouped bars: one group per entry of `groups` (the modes), one bar per entry of `series`
+// (methods or policies; the title says which). values[series][group]; NaN = no value (no bar).
+// Logical size kFigureSize.
+struct GroupedBars
+{
+    QString title;
+    QString valueAxis;
+    QStringList groups;
+    QStringList series;
+    std::vector<std::vector<double>> values;
+};
+
+bool renderModeDelayFigure(const GroupedBars &bars, const QString &pngPath, QString *error);
 
 } // namespace failurespot
