@@ -77,13 +77,18 @@ add_library(core STATIC
   store/elanformat.cpp
   store/labelimport.cpp
   store/agreement.cpp
+  store/workassignment.cpp
+  store/claimledger.cpp
+  store/workqueue.cpp
+  store/labelchangenotifier.cpp
 )
 # The label store's schema steps, compiled in (one place for every backend).
 qt_add_resources(core "schema"
   PREFIX "/failurespot"
   BASE "${PROJECT_SOURCE_DIR}/resources"
   FILES "${PROJECT_SOURCE_DIR}/resources/schema/001_initial.sql"
-        "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql")
+        "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql")
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})

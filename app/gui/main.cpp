@@ -2,6 +2,7 @@
 #include "palette.h"
 #include "textinputshortcutguard.h"
 #include "workbenchactions.h"
+#include "retrainingcontroller.h"
 #include "workbenchcontroller.h"
 #include "workbenchsettings.h"
 #include "workbenchwindow.h"
@@ -12,6 +13,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <functional>
 
 using namespace failurespot;
 
@@ -37,15 +39,24 @@ void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QStri
             window.showModelTab();
         grab();
     };
-    auto onReady = [&window, retrain, arrange] {
-        if (!retrain)
-            return arrange();
+    // Training still going (the fine-tuning after a weak-only version, say) finishes first, so
+    // the picture shows a settled window.
+    auto afterTraining = [&window](std::function<void()> then) {
+        if (!window.controller()->retraining()->isRunning())
+            return then();
         auto *once = new QObject(&window);
-        QObject::connect(window.controller(), &WorkbenchController::modelAdopted, once, [once, arrange] {
+        QObject::connect(window.controller(), &WorkbenchController::trainingEnded, once, [once, then] {
             once->deleteLater();
-            arrange();
+            then();
         });
-        window.controller()->retrainNow();
+    };
+    auto onReady = [&window, retrain, arrange, afterTraining] {
+        afterTraining([&window, retrain, arrange, afterTraining] {
+            if (!retrain)
+                return arrange();
+            window.controller()->retrainNow();
+            afterTraining(arrange);
+        });
     };
     if (window.isReady())
         QTimer::singleShot(0, &window, onReady);
@@ -76,12 +87,16 @@ int main(int argc, char *argv[])
     const QCommandLineOption annotator(QStringLiteral("annotator"),
                                        QStringLiteral("label as NAME in this run (default: the preferences' name)"),
                                        QStringLiteral("NAME"));
+    const QCommandLineOption database(QStringLiteral("db"),
+                                      QStringLiteral("label database: an SQLite file or postgresql://user@host:port/dbname "
+                                                     "(password from PGPASSWORD or ~/.pgpass)"),
+                                      QStringLiteral("DB"));
     const QCommandLineOption inspection(QStringLiteral("inspection"), QStringLiteral("start in inspection mode"));
     const QCommandLineOption theme(QStringLiteral("theme"), QStringLiteral("system, light or dark, for this run"),
                                    QStringLiteral("THEME"));
     const QCommandLineOption modelTab(QStringLiteral("model-tab"), QStringLiteral("with --screenshot: show the model panel"));
     const QCommandLineOption retrain(QStringLiteral("retrain"), QStringLiteral("with --screenshot: retrain once before saving"));
-    for (const QCommandLineOption *o : {&screenshot, &timeout, &trajectory, &annotator, &inspection, &theme, &modelTab, &retrain})
+    for (const QCommandLineOption *o : {&screenshot, &timeout, &trajectory, &annotator, &database, &inspection, &theme, &modelTab, &retrain})
         parser.addOption(*o);
     parser.process(app);
 
@@ -92,7 +107,12 @@ int main(int argc, char *argv[])
         window.controller()->setAnnotatorOverride(parser.value(annotator));
     window.show();
     const QStringList files = parser.positionalArguments();
-    const bool opened = files.isEmpty() || window.openDataset(files.first());
+    const QString db = parser.value(database);
+    bool opened = true;
+    if (!files.isEmpty())
+        opened = window.openDataset(files.first(), db);
+    else if (!db.isEmpty())
+        opened = window.openDatabase(db);
     if (parser.isSet(inspection))
         window.actions()->action(actions::viewInspection)->setChecked(true);
     if (opened && !files.isEmpty() && parser.isSet(trajectory) && !parser.isSet(screenshot)) {

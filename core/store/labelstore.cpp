@@ -89,6 +89,7 @@ LabelStore::LabelStore(const QString &path, int busyTimeoutMs)
     , m_backend(StoreBackend::forLocation(path))
     , m_connectionPrefix(QStringLiteral("failurespot-store-%1-").arg(g_storeSerial.fetch_add(1)))
     , m_busyTimeoutMs(std::max(0, busyTimeoutMs))
+    , m_work(*this)
 {
     m_backend.checkLocation();
     QSqlDatabase db = connection();
@@ -334,6 +335,10 @@ Annotation LabelStore::writeOne(QSqlDatabase &db, qint64 tid, const Annotation &
         input.trajectory);
     // A new change ends the redo chain, as in every editor.
     run(db, QStringLiteral("UPDATE events SET redoable = 0 WHERE annotator = ? AND undone = 1"), {input.annotator}, m_path);
+    // Labeled, skipped or flagged: the annotator is done with it, so their lease ends.
+    if (stored.status != AnnotationStatus::Unlabeled)
+        run(db, QStringLiteral("DELETE FROM claims WHERE trajectory_id = ? AND annotator = ?"), {tid, input.annotator}, m_path,
+            input.trajectory);
     stored.id = find(input.dataset, input.trajectory, input.annotator)->id;
     return stored;
 }
@@ -346,20 +351,7 @@ Annotation LabelStore::save(const Annotation &input)
 std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &inputs, bool keepTimes)
 {
     try {
-        // Everything is validated before anything is written, and all of it is written in one
-        // transaction: a batch lands whole or not at all.
-        std::vector<qint64> ids;
-        for (const Annotation &a : inputs) {
-            TrajectoryRecord record;
-            ids.push_back(trajectoryId(a.dataset, a.trajectory, &record));
-            validate(a, record);
-        }
-        return writeTransaction(inputs.size() == 1 ? inputs.front().trajectory : QString(), [&](QSqlDatabase &db) {
-            std::vector<Annotation> stored;
-            for (size_t k = 0; k < inputs.size(); ++k)
-                stored.push_back(writeOne(db, ids[k], inputs[k], keepTimes));
-            return stored;
-        });
+        return writeAll(inputs, keepTimes);
     } catch (const StoreError &e) {
         if (e.kind() == StoreError::ReadOnly || e.kind() == StoreError::Io || e.kind() == StoreError::Busy) {
             std::lock_guard lock(m_mutex);
@@ -367,6 +359,49 @@ std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &input
         }
         throw;
     }
+}
+
+std::vector<Annotation> LabelStore::retryUnsaved()
+{
+    std::vector<Annotation> pending, stored;
+    {
+        std::lock_guard lock(m_mutex);
+        pending.swap(m_unsaved);
+    }
+    size_t k = 0;
+    try {
+        for (; k < pending.size(); ++k)
+            stored.push_back(writeAll({pending[k]}, false).front());
+    } catch (...) {
+        // Ahead of anything kept meanwhile by other threads: the list stays oldest first.
+        std::lock_guard lock(m_mutex);
+        m_unsaved.insert(m_unsaved.begin(), pending.begin() + long(k), pending.end());
+        throw;
+    }
+    return stored;
+}
+
+std::vector<Annotation> LabelStore::writeAll(const std::vector<Annotation> &inputs, bool keepTimes)
+{
+    // Everything is validated before anything is written, and all of it is written in one
+    // transaction: a batch lands whole or not at all.
+    std::vector<qint64> ids;
+    for (const Annotation &a : inputs) {
+        TrajectoryRecord record;
+        ids.push_back(trajectoryId(a.dataset, a.trajectory, &record));
+        validate(a, record);
+    }
+    return writeTransaction(inputs.size() == 1 ? inputs.front().trajectory : QString(), [&](QSqlDatabase &db) {
+        std::vector<Annotation> stored;
+        std::set<QString> changed;
+        for (size_t k = 0; k < inputs.size(); ++k) {
+            stored.push_back(writeOne(db, ids[k], inputs[k], keepTimes));
+            changed.insert(inputs[k].dataset);
+        }
+        for (const QString &fingerprint : changed)
+            StoreBackend::notifyChanged(db, fingerprint, m_path);
+        return stored;
+    });
 }
 
 std::optional<Annotation> LabelStore::find(const QString &fingerprint, const QString &trajectory, const QString &annotator)
@@ -427,6 +462,7 @@ std::optional<UndoResult> LabelStore::revert(const QString &annotator, bool redo
              jsonText(state), now(), eventId},
             m_path);
         result.state = find(result.dataset, result.trajectory, annotator);
+        StoreBackend::notifyChanged(db, result.dataset, m_path);
         return result;
     });
 }
@@ -443,12 +479,46 @@ std::optional<UndoResult> LabelStore::redo(const QString &annotator)
 
 std::vector<StoreEvent> LabelStore::events(const QString &fingerprint, const QString &trajectory)
 {
+    return queryEvents(fingerprint, trajectory, 0);
+}
+
+std::vector<StoreEvent> LabelStore::eventsSince(const QString &fingerprint, qint64 afterId)
+{
+    return queryEvents(fingerprint, QString(), std::max<qint64>(0, afterId));
+}
+
+qint64 LabelStore::latestEventId(const QString &fingerprint)
+{
     QSqlDatabase db = connection();
+    // Walks events backwards by primary key and stops at the first of this dataset: with one
+    // dataset per database (the usual case) that is the last row. The dataset test is a
+    // subquery per event on purpose: as a join, PostgreSQL (with stale statistics) hashed every
+    // trajectory of the dataset first, 10 ms at 30,000 trajectories instead of 0.1 ms.
     QSqlQuery q = run(db,
-                      QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
-                                     "JOIN trajectories t ON t.id = e.trajectory_id JOIN datasets d ON d.id = t.dataset_id "
-                                     "WHERE d.fingerprint = ? AND (coalesce(?, '') = '' OR t.trajectory_key = ?) ORDER BY e.id"),
-                      {fingerprint, trajectory, trajectory}, m_path);
+                      QStringLiteral("SELECT e.id FROM events e WHERE (SELECT t.dataset_id FROM trajectories t WHERE t.id = e.trajectory_id) = "
+                                     "(SELECT id FROM datasets WHERE fingerprint = ?) ORDER BY e.id DESC LIMIT 1"),
+                      {fingerprint}, m_path);
+    return q.next() ? q.value(0).toLongLong() : 0;
+}
+
+std::vector<StoreEvent> LabelStore::queryEvents(const QString &fingerprint, const QString &trajectory, qint64 afterId)
+{
+    QSqlDatabase db = connection();
+    // The whole log (events) is read through the dataset's trajectories; the tail
+    // (eventsSince, polled) from the events after the id, each checked by a subquery, for the
+    // reason given in latestEventId.
+    QSqlQuery q = afterId > 0
+        ? run(db,
+              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
+                             "JOIN trajectories t ON t.id = e.trajectory_id WHERE e.id > ? AND "
+                             "(SELECT x.dataset_id FROM trajectories x WHERE x.id = e.trajectory_id) = (SELECT id FROM datasets WHERE fingerprint = ?) "
+                             "ORDER BY e.id"),
+              {afterId, fingerprint}, m_path)
+        : run(db,
+              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
+                             "JOIN trajectories t ON t.id = e.trajectory_id JOIN datasets d ON d.id = t.dataset_id "
+                             "WHERE d.fingerprint = ? AND (coalesce(?, '') = '' OR t.trajectory_key = ?) ORDER BY e.id"),
+              {fingerprint, trajectory, trajectory}, m_path);
     std::vector<StoreEvent> out;
     while (q.next())
         out.push_back(StoreEvent{q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), q.value(3).toString(),
@@ -518,6 +588,19 @@ std::vector<SelectionRound> LabelStore::rounds(const QString &fingerprint)
         out.push_back(std::move(r));
     }
     return out;
+}
+
+void LabelStore::inWriteTransaction(const QString &trajectory, const std::function<void(QSqlDatabase &)> &work)
+{
+    writeTransaction(trajectory, [&](QSqlDatabase &db) {
+        work(db);
+        return 0;
+    });
+}
+
+std::vector<ReviewItem> LabelStore::reviewQueue(const QString &fingerprint)
+{
+    return reviewOrder(annotations(fingerprint));
 }
 
 std::vector<Annotation> LabelStore::unsaved() const

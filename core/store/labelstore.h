@@ -2,12 +2,15 @@
 
 #include "annotation.h"
 #include "storebackend.h"
+#include "workassignment.h"
+#include "workqueue.h"
 
 #include <QJsonObject>
 #include <QSqlDatabase>
 #include <QString>
 
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -112,6 +115,40 @@ public:
     std::optional<UndoResult> redo(const QString &annotator);
     std::vector<StoreEvent> events(const QString &fingerprint, const QString &trajectory = {});
 
+    // Live updates (docs/label-store.md "Live updates"). The id of the dataset's newest event, 0
+    // when none: one indexed lookup, cheap enough to poll. Events are numbered in commit order.
+    qint64 latestEventId(const QString &fingerprint);
+    std::vector<StoreEvent> eventsSince(const QString &fingerprint, qint64 afterId);
+
+    // Work assignment (workassignment.h, docs/label-store.md "Work assignment"). Each call is
+    // one transaction under the writer lock, so two clients never both get the last place.
+    // A lease by the same annotator is renewed; an expired one is free for anyone; saving a
+    // label that is not "unlabeled" ends the saver's lease.
+    ClaimResult claim(const QString &fingerprint, const QString &trajectory, const QString &annotator,
+                      int leaseSeconds = kDefaultLeaseSeconds)
+    {
+        return m_work.claim(fingerprint, trajectory, annotator, leaseSeconds);
+    }
+    bool release(const QString &fingerprint, const QString &trajectory, const QString &annotator)
+    {
+        return m_work.release(fingerprint, trajectory, annotator);
+    }
+    // The live leases, in dataset order.
+    std::vector<Claim> claims(const QString &fingerprint) { return m_work.claims(fingerprint); }
+    // The share of trajectories two annotators label on purpose, kept per dataset; throws
+    // StoreError(Validation) outside [0, 1].
+    void setAgreementFraction(const QString &fingerprint, double fraction) { m_work.setAgreementFraction(fingerprint, fraction); }
+    double agreementFraction(const QString &fingerprint) { return m_work.agreementFraction(fingerprint); }
+    // The first of `rankedKeys` that `annotator` has not labeled, skipped or flagged yet and may
+    // claim now, claimed for them; nullopt when none is left.
+    std::optional<Claim> nextForAnnotator(const QString &fingerprint, const QString &annotator, const QStringList &rankedKeys,
+                                          int leaseSeconds = kDefaultLeaseSeconds)
+    {
+        return m_work.next(fingerprint, annotator, rankedKeys, leaseSeconds);
+    }
+    // "Needs review" flags and disagreements between annotators, in the order a reviewer works.
+    std::vector<ReviewItem> reviewQueue(const QString &fingerprint);
+
     qint64 addModelVersion(const ModelVersion &m);
     std::vector<ModelVersion> modelVersions(const QString &fingerprint);
     qint64 addRound(const SelectionRound &r);
@@ -121,19 +158,28 @@ public:
     // (with their datasets' registration) into another database and clears the list.
     std::vector<Annotation> unsaved() const;
     void saveUnsavedTo(LabelStore &other);
+    // Writes the kept annotations into this database again, oldest first (after the server
+    // came back), and returns them as stored. On a failure the one that failed and the rest
+    // stay kept, in order, and the error is thrown.
+    std::vector<Annotation> retryUnsaved();
 
     // This thread's connection, for whole-database tools in core/store (storemigration.cpp);
     // everything else goes through the typed calls above.
     QSqlDatabase connection();
 
 private:
+    friend class WorkQueue;
     qint64 datasetId(const QString &fingerprint);
     qint64 trajectoryId(const QString &fingerprint, const QString &trajectory, TrajectoryRecord *record = nullptr);
     template <typename Work>
     auto writeTransaction(const QString &trajectory, Work &&work);
     void applyState(qint64 trajectoryId, const QString &annotator, const QJsonObject &state);
+    std::vector<Annotation> writeAll(const std::vector<Annotation> &annotations, bool keepTimes);
     Annotation writeOne(QSqlDatabase &db, qint64 trajectoryId, const Annotation &a, bool keepTimes);
     std::optional<UndoResult> revert(const QString &annotator, bool redo);
+    std::vector<StoreEvent> queryEvents(const QString &fingerprint, const QString &trajectory, qint64 afterId);
+    // writeTransaction for WorkQueue, which cannot see the template's definition.
+    void inWriteTransaction(const QString &trajectory, const std::function<void(QSqlDatabase &)> &work);
 
     QString m_path;
     StoreBackend m_backend;
@@ -142,6 +188,7 @@ private:
     mutable std::mutex m_mutex; // guards m_connections and m_unsaved
     std::vector<QString> m_connections;
     std::vector<Annotation> m_unsaved;
+    WorkQueue m_work;
 };
 
 } // namespace failurespot

@@ -257,6 +257,23 @@ void StoreBackend::syncIdSequence(QSqlDatabase &db, const QString &table) const
              {}, m_location);
 }
 
+QString StoreBackend::currentTime(QSqlDatabase &db, const QString &database) const
+{
+    if (m_kind != Postgres)
+        return sql::now();
+    QSqlQuery q = sql::run(db, QStringLiteral("SELECT to_char(clock_timestamp() AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')"),
+                           {}, database);
+    return q.next() ? q.value(0).toString() : sql::now();
+}
+
+void StoreBackend::notifyChanged(QSqlDatabase &db, const QString &fingerprint, const QString &database)
+{
+    if (db.driverName() != QLatin1String("QPSQL"))
+        return;
+    // pg_notify rather than NOTIFY: NOTIFY cannot take a bound payload.
+    sql::run(db, QStringLiteral("SELECT pg_notify(?, ?)"), {notificationChannel(), fingerprint}, database);
+}
+
 StoreError StoreBackend::errorFor(const QSqlDatabase &db, const QSqlError &error, const QString &database, const QString &trajectory)
 {
     if (db.driverName() == QLatin1String("QPSQL"))

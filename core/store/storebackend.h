@@ -62,6 +62,14 @@ public:
     // After rows were copied with their ids: the next generated id follows the largest.
     void syncIdSequence(QSqlDatabase &db, const QString &table) const;
 
+    // The time leases are measured by, ISO 8601 UTC: the server's clock on PostgreSQL (clients
+    // on different machines disagree by seconds), this machine's for a SQLite file.
+    QString currentTime(QSqlDatabase &db, const QString &database) const;
+    // PostgreSQL: inside a write transaction, tells every listener (LabelChangeNotifier) that
+    // dataset `fingerprint` changed; delivered at COMMIT, dropped on ROLLBACK. SQLite: nothing.
+    static void notifyChanged(QSqlDatabase &db, const QString &fingerprint, const QString &database);
+    static QString notificationChannel() { return QStringLiteral("failurespot_labels"); }
+
     // Maps a driver error of `db` to the store's error kinds.
     static StoreError errorFor(const QSqlDatabase &db, const QSqlError &error, const QString &database,
                                const QString &trajectory);

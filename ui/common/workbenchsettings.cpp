@@ -70,6 +70,11 @@ SettingValue<QString> WorkbenchSettings::detectorKind()
     return {QStringLiteral("model/detectorKind"), QStringLiteral("mlp")};
 }
 
+SettingValue<QString> WorkbenchSettings::teamDatabase()
+{
+    return {QStringLiteral("team/database"), QString()};
+}
+
 SettingValue<double> WorkbenchSettings::playbackSpeed()
 {
     return {QStringLiteral("playback/speed"), 1.0};

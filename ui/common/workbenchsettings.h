@@ -29,6 +29,8 @@ public:
     static SettingValue<double> alpha();
     static SettingValue<double> budgetFraction();
     static SettingValue<QString> detectorKind(); // "mlp" or "lstm"
+    // The last team database URL (postgresql://user@host/db, never with a password).
+    static SettingValue<QString> teamDatabase();
 
     // Playback
     static SettingValue<double> playbackSpeed();

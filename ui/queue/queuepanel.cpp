@@ -3,6 +3,7 @@
 #include "queuemodel.h"
 
 #include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -88,7 +89,7 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     m_taskCombo->setObjectName(QStringLiteral("taskFilter"));
     // Task instructions are sentences; the combo stays narrow and the popup shows them whole.
     m_taskCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_taskCombo->setMinimumContentsLength(18);
+    m_taskCombo->setMinimumContentsLength(12);
     m_taskCombo->addItem(tr("All tasks"), QString());
     connect(m_taskCombo, &QComboBox::currentIndexChanged, this,
             [this] { m_proxy->setTaskFilter(m_taskCombo->currentData().toString()); });
@@ -98,6 +99,8 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     m_modeCombo->addItem(tr("All modes"), QString());
     for (const QString &mode : failureModeNames())
         m_modeCombo->addItem(failureModeTitle(mode), mode);
+    m_modeCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_modeCombo->setMinimumContentsLength(10);
     connect(m_modeCombo, &QComboBox::currentIndexChanged, this,
             [this] { m_proxy->setModeFilter(m_modeCombo->currentData().toString()); });
 
@@ -106,6 +109,9 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     m_detectionCombo->addItem(tr("All outcomes"), -1);
     for (DetectionOutcome o : kOutcomes)
         m_detectionCombo->addItem(detectionOutcomeName(o), int(o));
+    // Long names elide instead of widening the side panel (and with it the window).
+    m_detectionCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_detectionCombo->setMinimumContentsLength(10);
     connect(m_detectionCombo, &QComboBox::currentIndexChanged, this, [this] {
         const int v = m_detectionCombo->currentData().toInt();
         m_proxy->setDetectionFilter(v < 0 ? std::nullopt : std::optional(DetectionOutcome(v)));
@@ -125,15 +131,18 @@ void QueuePanel::buildFilterBar(QWidget *bar)
     budgetLayout->addWidget(m_budgetBar);
     m_budget->hide();
 
-    auto *layout = new QHBoxLayout(bar);
+    // Two rows, so the side panel stays narrow: the filters every mode has, then the inspection
+    // filters and the round's budget.
+    auto *layout = new QGridLayout(bar);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_search, 2);
-    layout->addWidget(m_statusCombo);
-    layout->addWidget(m_taskCombo, 1);
-    layout->addWidget(m_detectionCombo);
-    layout->addWidget(m_modeCombo);
-    layout->addStretch();
-    layout->addWidget(m_budget);
+    layout->addWidget(m_search, 0, 0);
+    layout->addWidget(m_statusCombo, 0, 1);
+    layout->addWidget(m_taskCombo, 0, 2);
+    layout->addWidget(m_detectionCombo, 1, 0);
+    layout->addWidget(m_modeCombo, 1, 1);
+    layout->addWidget(m_budget, 1, 2, Qt::AlignRight);
+    layout->setColumnStretch(0, 2);
+    layout->setColumnStretch(2, 1);
 }
 
 void QueuePanel::configureView()

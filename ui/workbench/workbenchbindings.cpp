@@ -7,6 +7,8 @@
 
 #include "actionregistry.h"
 #include "playbackcontroller.h"
+#include "queuefilterproxy.h"
+#include "queuemodel.h"
 #include "queuepanel.h"
 #include "scorepanel.h"
 #include "workbenchactions.h"
@@ -78,7 +80,19 @@ void bindWorkbenchActions(WorkbenchWindow &window)
         if (!a->finish())
             return;
         window.annotationPanel()->noteEdit()->clearFocus();
-        const int next = queue->nextUnlabeled();
+        // The queue's order from the row after this one, wrapping; the store skips what this
+        // annotator has finished and what another annotator holds, and claims the one it gives.
+        QStringList ranked;
+        const QSortFilterProxyModel *proxy = queue->proxy();
+        int here = 0;
+        for (int row = 0; row < proxy->rowCount(); ++row)
+            if (proxy->index(row, 0).data(QueueModel::IndexRole).toInt() == c->currentTrajectory())
+                here = row;
+        for (int k = 1; k <= proxy->rowCount(); ++k)
+            ranked << proxy->index((here + k) % proxy->rowCount(), 0).data(QueueModel::KeyRole).toString();
+        int next = c->nextToLabel(ranked);
+        if (next < 0)
+            next = queue->nextUnlabeled();
         if (next >= 0)
             queue->selectTrajectory(next);
     });
@@ -133,6 +147,7 @@ void bindWorkbenchActions(WorkbenchWindow &window)
 
     bind(fileOpen, [&window] { window.chooseFile(); });
     bind(fileOpenFolder, [&window] { window.chooseFolder(); });
+    bind(fileConnectTeam, [&window] { window.connectToTeamDatabase(); });
     bind(fileQuit, [&window] { window.close(); });
     bind(appPreferences, [&window] { window.showPreferences(); });
     bind(helpShortcuts, [&window] { window.showShortcuts(); });

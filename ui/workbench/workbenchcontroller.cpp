@@ -12,6 +12,8 @@
 #include "data/dataerror.h"
 #include "data/rolloutdataset.h"
 #include "model/detectorconfig.h"
+#include "store/labelchangenotifier.h"
+#include "store/labelstore.h"
 #include "store/storeerror.h"
 
 #include <QFileInfo>
@@ -89,6 +91,7 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     });
     m_frames->setDataset(m_session->dataset());
     m_labelsSinceTraining = 0;
+    watchOtherAnnotators();
     refreshQueue();
     Q_EMIT opened(m_session->datasetPath());
 
@@ -98,6 +101,38 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
         Q_EMIT statusMessage(tr("The saved model could not be loaded (%1); pretraining a new one.").arg(problem));
     startTraining(std::move(saved));
     return true;
+}
+
+void WorkbenchController::watchOtherAnnotators()
+{
+    m_notifier.reset();
+    try {
+        m_notifier = std::make_unique<LabelChangeNotifier>(m_session->store().path());
+    } catch (const StoreError &e) {
+        Q_EMIT statusMessage(tr("Live updates are off: %1").arg(e.text()));
+        return;
+    }
+    connect(m_notifier.get(), &LabelChangeNotifier::changed, this, [this](const QString &fingerprint) {
+        if (!m_session || fingerprint != m_session->fingerprint())
+            return;
+        try {
+            // In place: statuses and annotators change, the rows and the current trajectory stay.
+            m_session->reloadLabels();
+            refreshQueue();
+        } catch (const StoreError &e) {
+            Q_EMIT statusMessage(e.text());
+        }
+    });
+}
+
+int WorkbenchController::nextToLabel(const QStringList &rankedKeys)
+{
+    try {
+        return m_session ? m_session->claimNext(rankedKeys) : -1;
+    } catch (const StoreError &e) {
+        Q_EMIT statusMessage(e.text());
+        return -1;
+    }
 }
 
 void WorkbenchController::refreshQueue()
@@ -136,10 +171,21 @@ void WorkbenchController::setCurrentTrajectory(int index)
     m_playback->setFrameCount(m_axis.frameCount());
     m_playback->seek(0);
     m_curves = m_session->curves(index);
+    if (m_session->inQueue(index)) {
+        try {
+            const QString holder = m_session->claim(index);
+            if (!holder.isEmpty())
+                Q_EMIT statusMessage(tr("%1 is being labeled by %2.").arg(info.key, holder));
+        } catch (const StoreError &e) {
+            Q_EMIT statusMessage(e.text());
+        }
+    }
+    Q_EMIT trajectoryShown(index);
+    // Curves first: a new trajectory's curves reset the chart, and the label's shaded segment
+    // (from annotationShown) must come after that.
+    Q_EMIT curvesChanged(m_curves);
     m_annotation->setTrajectory(index, m_curves.detectedOnset);
     m_annotation->setModeSuggestion(suggestedMode(index));
-    Q_EMIT trajectoryShown(index);
-    Q_EMIT curvesChanged(m_curves);
     Q_EMIT playheadMoved(m_axis.positionOfFrame(m_playback->frame()));
 }
 

@@ -14,6 +14,7 @@ namespace failurespot {
 
 class AnnotationController;
 class FramePrefetcher;
+class LabelChangeNotifier;
 class PlaybackController;
 class QueueModel;
 class RetrainingController;
@@ -59,6 +60,9 @@ public:
     void markDev();
     void markRec();
 
+    // The next trajectory to label after the current one in `rankedKeys` (the queue's order):
+    // not finished by this annotator and not leased to someone else; -1 when none.
+    int nextToLabel(const QStringList &rankedKeys);
     void retrainNow();
     void cancelTraining();
     // Settings that change what the loop does (read from WorkbenchSettings).
@@ -84,10 +88,12 @@ private:
     void startTraining(std::optional<WorkbenchTrainingRequest> saved = std::nullopt);
     void adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly);
     void refreshQueue();
+    void watchOtherAnnotators();
     void labelFinished();
 
     std::unique_ptr<WorkbenchSession> m_session;
     std::unique_ptr<AnnotationController> m_annotation;
+    std::unique_ptr<LabelChangeNotifier> m_notifier; // other annotators' saves
     PlaybackController *m_playback;
     FramePrefetcher *m_frames;
     QueueModel *m_queue;

@@ -259,6 +259,29 @@ std::optional<int> WorkbenchSession::applyReverted(const std::optional<UndoResul
     return index;
 }
 
+void WorkbenchSession::reloadLabels()
+{
+    loadAnnotations();
+    Q_EMIT labelsReloaded();
+}
+
+QString WorkbenchSession::claim(int index)
+{
+    const ClaimResult r = m_store->claim(m_fingerprint, m_dataset->trajectory(index).key, m_annotator);
+    if (r.granted || r.others.empty())
+        return {};
+    QStringList who;
+    for (const Claim &c : r.others)
+        who << tr("%1 (until %2)").arg(c.annotator, c.expires.toLocalTime().toString(QStringLiteral("HH:mm")));
+    return who.join(QStringLiteral(", "));
+}
+
+int WorkbenchSession::claimNext(const QStringList &rankedKeys)
+{
+    const std::optional<Claim> c = m_store->nextForAnnotator(m_fingerprint, m_annotator, rankedKeys);
+    return c ? indexOfKey(c->trajectory) : -1;
+}
+
 std::vector<HumanLabel> WorkbenchSession::humanLabels() const
 {
     std::vector<HumanLabel> labels;

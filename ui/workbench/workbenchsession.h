@@ -65,6 +65,14 @@ public:
     // Labels the detector trains on: per trajectory this annotator's finished label, else the
     // newest finished label of another annotator.
     std::vector<HumanLabel> humanLabels() const;
+    // Re-reads every label (another annotator saved); emits labelsReloaded.
+    void reloadLabels();
+    // Team mode: leases on queue entries so two annotators do not label the same trajectory.
+    // Returns who else holds it ("" when this annotator has it or it is free to view).
+    QString claim(int index);
+    // The next trajectory of `rankedKeys` this annotator has not finished and may claim
+    // (claimed for them), -1 when none.
+    int claimNext(const QStringList &rankedKeys);
     int labeledCount() const;
 
     std::vector<QueueRow> queueRows() const;
@@ -78,6 +86,7 @@ public:
 
 Q_SIGNALS:
     void annotationChanged(int index);
+    void labelsReloaded();
     void modelChanged();
 
 private:

@@ -23,11 +23,15 @@
 
 #include "data/rolloutdataset.h"
 #include "store/labelstore.h"
+#include "store/storeerror.h"
 
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -124,7 +128,7 @@ void WorkbenchWindow::buildMenus()
         }
     };
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    add(file, {fileOpen, fileOpenFolder});
+    add(file, {fileOpen, fileOpenFolder, fileConnectTeam});
     m_recentMenu = file->addMenu(tr("Open &recent"));
     add(file, {nullptr, fileQuit});
     add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
@@ -290,6 +294,55 @@ void WorkbenchWindow::chooseFile()
                                                       tr("Rollouts (*.h5 *.hdf5 *.jsonl);;All files (*)"));
     if (!path.isEmpty())
         openDataset(path);
+}
+
+void WorkbenchWindow::connectToTeamDatabase()
+{
+    bool ok = false;
+    const QString url = QInputDialog::getText(this, tr("Connect to team database"),
+                                              tr("PostgreSQL URL (postgresql://user@host:port/database):"), QLineEdit::Normal,
+                                              WorkbenchSettings::teamDatabase().get(), &ok)
+                            .trimmed();
+    if (!ok || url.isEmpty())
+        return;
+    // libpq reads PGPASSWORD or ~/.pgpass; when neither is there, ask, and keep the answer in
+    // this process's environment only: never in the settings, never on disk.
+    if (qEnvironmentVariableIsEmpty("PGPASSWORD") && !QFileInfo::exists(QDir::homePath() + QStringLiteral("/.pgpass"))) {
+        const QString password = QInputDialog::getText(this, tr("Connect to team database"), tr("Password (empty for none):"),
+                                                       QLineEdit::Password, QString(), &ok);
+        if (!ok)
+            return;
+        if (!password.isEmpty())
+            qputenv("PGPASSWORD", password.toUtf8());
+    }
+    const bool opened = m_controller->session() ? openDataset(m_controller->session()->datasetPath(), url) : openDatabase(url);
+    if (opened)
+        WorkbenchSettings::teamDatabase().set(url);
+}
+
+bool WorkbenchWindow::openDatabase(const QString &databasePath)
+{
+    QStringList missing;
+    try {
+        LabelStore store(databasePath, 1500);
+        for (const QString &fingerprint : store.datasets()) {
+            const QString path = store.datasetPath(fingerprint);
+            if (QFileInfo::exists(path))
+                return openDataset(path, databasePath);
+            missing << tr("%1 (labeled from %2)").arg(fingerprint, path);
+        }
+    } catch (const StoreError &e) {
+        showError(tr("Cannot open the label database"), e.text());
+        return false;
+    }
+    // Labels follow the content, not the path: open your own copy of the rollouts and they
+    // attach to it.
+    showError(tr("No local dataset for this database"),
+              missing.isEmpty() ? tr("%1 holds no dataset yet: open a rollout file with File > Open.").arg(databasePath)
+                                : tr("None of the datasets in %1 is at its recorded path on this machine:\n%2\n\nOpen your copy "
+                                     "of the rollouts with File > Open after connecting; its labels are found by content.")
+                                      .arg(databasePath, missing.join(QLatin1Char('\n'))));
+    return false;
 }
 
 void WorkbenchWindow::chooseFolder()

@@ -32,6 +32,9 @@ public:
 
     // Returns false (and shows the error dialog) when the data cannot be opened.
     bool openDataset(const QString &path, const QString &databasePath = {});
+    // Opens a label database without a dataset: the dataset it holds whose file is on this
+    // machine, or a message naming the fingerprints whose files are not.
+    bool openDatabase(const QString &databasePath);
 
     WorkbenchController *controller() const { return m_controller; }
     ActionRegistry *actions() const { return m_actions; }
@@ -48,6 +51,9 @@ public:
     // What the File, Edit, View and Help actions do (bound in workbenchbindings.cpp).
     void chooseFile();
     void chooseFolder();
+    // Asks for a postgresql:// URL (and, when libpq has none, a password kept only in this
+    // process's environment) and reopens the current dataset with its labels there.
+    void connectToTeamDatabase();
     void showPreferences();
     void showShortcuts();
     void setInspectionMode(bool on);

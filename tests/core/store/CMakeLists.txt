@@ -11,3 +11,15 @@ target_compile_definitions(tst_reliability PRIVATE FS_STORE_WORKER="$<TARGET_FIL
 fs_add_test(NAME tst_labelexchange SOURCES tst_labelexchange.cpp ../data/testfiles.cpp LIBS core)
 target_include_directories(tst_labelexchange PRIVATE ../data)
 fs_add_test(NAME tst_agreement SOURCES tst_agreement.cpp LIBS core)
+# Team mode: work assignment (leases, agreement overlap) and live updates, on both backends.
+fs_add_test(NAME tst_workassignment SOURCES tst_workassignment.cpp pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_labelnotifier SOURCES tst_labelnotifier.cpp pgtestserver.cpp LIBS core)
+add_dependencies(tst_labelnotifier storeworker)
+target_compile_definitions(tst_labelnotifier PRIVATE FS_STORE_WORKER="$<TARGET_FILE:storeworker>")
+# Load and fault tests: 20 annotator processes for 60 s on PostgreSQL (20 s on SQLite), then 5
+# through a server restart; about 110 s in all.
+add_executable(teamworker teamworker.cpp)
+target_link_libraries(teamworker PRIVATE fs_common core)
+fs_add_test(NAME tst_teamload SOURCES tst_teamload.cpp pgtestserver.cpp LIBS core TIMEOUT 300)
+add_dependencies(tst_teamload teamworker)
+target_compile_definitions(tst_teamload PRIVATE FS_TEAM_WORKER="$<TARGET_FILE:teamworker>")

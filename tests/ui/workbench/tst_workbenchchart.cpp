@@ -1,6 +1,7 @@
 #include "workbenchtestdata.h"
 
 #include "playbackcontroller.h"
+#include "queuepanel.h"
 #include "scorechartview.h"
 #include "scorepanel.h"
 #include "videopanel.h"
@@ -49,6 +50,29 @@ private Q_SLOTS:
         QTRY_COMPARE(window.videoPanel()->displayedFrame(), frame);
         QCOMPARE(c->currentTimestamp(), t);
         QCOMPARE(window.scorePanel()->playhead(), double(t));
+    }
+
+    void labeledSegmentIsShadedWhenTheTrajectoryIsShown()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("segment.db"))));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        WorkbenchSession *s = c->session();
+        const int failed = firstInQueue(*s, false), other = firstInQueue(*s, true);
+        QVERIFY(failed >= 0 && other >= 0);
+        Annotation a;
+        a.trajectory = s->dataset()->trajectory(failed).key;
+        a.outcome = Outcome::Failure;
+        a.tDev = 3;
+        a.status = AnnotationStatus::Labeled;
+        s->save(a);
+        window.queuePanel()->selectTrajectory(other);
+        window.queuePanel()->selectTrajectory(failed);
+        const QList<QPointF> segment = window.scorePanel()->curvePoints(ScorePanel::Curve::Segment);
+        QVERIFY(!segment.isEmpty());
+        QCOMPARE(segment.first().x(), 3.0);
     }
 };
 

@@ -13,6 +13,7 @@
 #include "workbenchactions.h"
 
 #include "data/rolloutdataset.h"
+#include "store/labelstore.h"
 
 #include <QAction>
 #include <QMimeData>
@@ -128,6 +129,45 @@ private Q_SLOTS:
         QVERIFY(window.queuePanel()->proxy()->rowCount() > 0);
         for (int row = 0; row < window.queuePanel()->proxy()->rowCount(); ++row)
             QVERIFY(window.queuePanel()->proxy()->index(row, QueueModel::ModeColumn).data(QueueModel::SortRole).toString() == suggestion);
+    }
+
+    void anotherAnnotatorShowsUpInPlaceAndIsSkipped()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        const QString db = m_dir.filePath(QStringLiteral("team.db"));
+        QVERIFY(window.openDataset(m_path, db));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        WorkbenchSession *s = c->session();
+        const int current = c->currentTrajectory();
+        // Another annotator, in another process as far as the window knows: a second store.
+        LabelStore other(db);
+        const int theirs = firstInQueue(*s, false) == current ? s->split().pool.back() : firstInQueue(*s, false);
+        const TrajectoryInfo &t = s->dataset()->trajectory(theirs);
+        Annotation a;
+        a.dataset = s->fingerprint();
+        a.trajectory = t.key;
+        a.annotator = QStringLiteral("alice");
+        a.outcome = t.success ? Outcome::CleanSuccess : Outcome::Failure;
+        a.tDev = t.success ? -1 : 0;
+        a.status = AnnotationStatus::Labeled;
+        other.save(a);
+        QueueModel *model = c->queueModel();
+        QTRY_COMPARE_WITH_TIMEOUT(model->row(model->rowOfIndex(theirs)).annotator, QStringLiteral("alice"), 10000);
+        QCOMPARE(model->row(model->rowOfIndex(theirs)).status, AnnotationStatus::Labeled);
+        QCOMPARE(c->currentTrajectory(), current);
+        // A trajectory bob holds is not handed out; the next free one is, and is leased to us.
+        QStringList ranked;
+        for (int i : s->split().pool)
+            ranked << s->dataset()->trajectory(i).key;
+        const ClaimResult held = other.claim(s->fingerprint(), ranked.first(), QStringLiteral("bob"));
+        const int next = c->nextToLabel(ranked);
+        QVERIFY(next >= 0);
+        if (held.granted)
+            QVERIFY(s->dataset()->trajectory(next).key != ranked.first());
+        const ClaimResult mine = other.claim(s->fingerprint(), s->dataset()->trajectory(next).key, QStringLiteral("carol"));
+        QVERIFY(!mine.granted || mine.capacity == 2); // ours, unless it is in the agreement overlap
     }
 
     void modelPanelListsTheVersion()
