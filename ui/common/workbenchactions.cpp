@@ -68,6 +68,7 @@ void registerWorkbenchActions(ActionRegistry &registry)
     labeling(labelOutcomeFailure, "Outcome: failure", keys({Qt::Key_3}));
     labeling(labelSkip, "Skip this trajectory", keys({Qt::Key_S}));
     labeling(labelUnclear, "Mark as unclear", keys({Qt::Key_U}));
+    labeling(labelNeedsReview, "Flag for review", keys({Qt::Key_V}));
     labeling(labelClearMarks, "Clear t_dev and t_rec", keys({Qt::Key_Backspace}));
     labeling(labelNote, "Edit the note", keys({Qt::Key_N}));
     labeling(labelSaveNext, "Save and next", keys({Qt::Key_Return, Qt::Key_Enter}));
@@ -91,6 +92,7 @@ void registerWorkbenchActions(ActionRegistry &registry)
 
     const Registrar view{registry, tr("View")};
     view(viewInspection, "Inspection mode", keys({Qt::CTRL | Qt::Key_I}))->setCheckable(true);
+    view(viewReview, "Review mode (flags and disagreements first)", keys({Qt::CTRL | Qt::SHIFT | Qt::Key_V}))->setCheckable(true);
     // Ctrl+= is the unshifted key on most layouts; Ctrl++ is what keypads and Qt's ZoomIn send.
     view(viewZoomIn, "Zoom in", keys({Qt::CTRL | Qt::Key_Equal, Qt::CTRL | Qt::Key_Plus}));
     view(viewZoomOut, "Zoom out", keys({Qt::CTRL | Qt::Key_Minus}));

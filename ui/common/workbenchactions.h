@@ -27,6 +27,7 @@ inline constexpr const char *labelOutcomeRecovered = "label.outcomeRecovered";
 inline constexpr const char *labelOutcomeFailure = "label.outcomeFailure";
 inline constexpr const char *labelSkip = "label.skip";
 inline constexpr const char *labelUnclear = "label.unclear";
+inline constexpr const char *labelNeedsReview = "label.needsReview";
 inline constexpr const char *labelClearMarks = "label.clearMarks";
 inline constexpr const char *labelNote = "label.note";
 inline constexpr const char *labelSaveNext = "label.saveNext";
@@ -44,6 +45,7 @@ inline constexpr const char *modelRetrain = "model.retrain";
 inline constexpr const char *modelCancel = "model.cancel";
 
 inline constexpr const char *viewInspection = "view.inspection";
+inline constexpr const char *viewReview = "view.review";
 inline constexpr const char *viewZoomIn = "view.zoomIn";
 inline constexpr const char *viewZoomOut = "view.zoomOut";
 inline constexpr const char *viewZoomReset = "view.zoomReset";

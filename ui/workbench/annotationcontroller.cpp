@@ -58,7 +58,9 @@ bool AnnotationController::commit(Annotation next)
 {
     if (m_index < 0)
         return false;
-    if (next.status != AnnotationStatus::Skipped && next.status != AnnotationStatus::Unclear)
+    const bool explicitStatus = next.status == AnnotationStatus::Skipped || next.status == AnnotationStatus::Unclear ||
+                                (next.status == AnnotationStatus::NeedsReview && isComplete(next));
+    if (!explicitStatus)
         next.status = isComplete(next) ? AnnotationStatus::Labeled : AnnotationStatus::Unlabeled;
     next.secondsSpent = secondsSpent();
     next.source = AnnotationSource::Human;
@@ -154,6 +156,21 @@ void AnnotationController::toggleUnclear()
 {
     Annotation next = m_draft;
     next.status = next.status == AnnotationStatus::Unclear ? AnnotationStatus::Unlabeled : AnnotationStatus::Unclear;
+    commit(next);
+}
+
+void AnnotationController::toggleNeedsReview()
+{
+    // A flag on a finished label: it stays in the training set, and reviewers see it first.
+    Annotation next = m_draft;
+    if (next.status == AnnotationStatus::NeedsReview) {
+        next.status = isComplete(next) ? AnnotationStatus::Labeled : AnnotationStatus::Unlabeled;
+    } else if (isComplete(next)) {
+        next.status = AnnotationStatus::NeedsReview;
+    } else {
+        Q_EMIT error(tr("Finish the label first; a flag asks a reviewer to check a finished label."));
+        return;
+    }
     commit(next);
 }
 

@@ -38,6 +38,7 @@ public:
     void clearMarks();
     void toggleSkip();
     void toggleUnclear();
+    void toggleNeedsReview();
     void setNote(const QString &note);
     // The failure mode ("" = none): cycles none -> each mode -> none; the suggestion comes
     // from the clustering of failed trajectories (empty = none).

@@ -67,6 +67,7 @@ void bindWorkbenchActions(WorkbenchWindow &window)
     bind(labelOutcomeFailure, label([](AnnotationController &a) { a.setOutcome(Outcome::Failure); }));
     bind(labelSkip, label([](AnnotationController &a) { a.toggleSkip(); }));
     bind(labelUnclear, label([](AnnotationController &a) { a.toggleUnclear(); }));
+    bind(labelNeedsReview, label([](AnnotationController &a) { a.toggleNeedsReview(); }));
     bind(labelClearMarks, label([](AnnotationController &a) { a.clearMarks(); }));
     bind(labelNote, [&window] { window.annotationPanel()->focusNote(); });
     bind(labelNextMode, label([](AnnotationController &a) { a.nextFailureMode(); }));
@@ -137,6 +138,8 @@ void bindWorkbenchActions(WorkbenchWindow &window)
     bind(modelRetrain, [c] { c->retrainNow(); });
     bind(modelCancel, [c] { c->cancelTraining(); });
 
+    QAction *review = registry.action(viewReview);
+    QObject::connect(review, &QAction::toggled, &window, [c](bool on) { c->setReviewMode(on); });
     QAction *inspection = registry.action(viewInspection);
     inspection->setCheckable(true);
     QObject::connect(inspection, &QAction::toggled, &window, [&window](bool on) { window.setInspectionMode(on); });

@@ -125,6 +125,20 @@ void WorkbenchController::watchOtherAnnotators()
     });
 }
 
+void WorkbenchController::setReviewMode(bool on)
+{
+    if (!m_session)
+        return;
+    try {
+        m_session->setReviewMode(on);
+        refreshQueue();
+        Q_EMIT statusMessage(on ? tr("Review mode: %1 flagged or disputed trajectories first.").arg(m_session->reviewCount())
+                                : tr("Queue ranked by the detector's uncertainty."));
+    } catch (const StoreError &e) {
+        Q_EMIT errorOccurred(tr("Cannot read the review queue"), e.text());
+    }
+}
+
 int WorkbenchController::nextToLabel(const QStringList &rankedKeys)
 {
     try {
@@ -180,6 +194,9 @@ void WorkbenchController::setCurrentTrajectory(int index)
             Q_EMIT statusMessage(e.text());
         }
     }
+    if (m_session->reviewMode())
+        if (const QString labels = m_session->labelsOfEveryone(index); !labels.isEmpty())
+            Q_EMIT statusMessage(labels);
     Q_EMIT trajectoryShown(index);
     // Curves first: a new trajectory's curves reset the chart, and the label's shaded segment
     // (from annotationShown) must come after that.

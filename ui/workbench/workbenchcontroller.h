@@ -63,6 +63,9 @@ public:
     // The next trajectory to label after the current one in `rankedKeys` (the queue's order):
     // not finished by this annotator and not leased to someone else; -1 when none.
     int nextToLabel(const QStringList &rankedKeys);
+    // Review mode: the queue ranks "needs review" flags and disagreements between annotators
+    // first (the reviewer's order from the store), and showing one lists every annotator's label.
+    void setReviewMode(bool on);
     void retrainNow();
     void cancelTraining();
     // Settings that change what the loop does (read from WorkbenchSettings).

@@ -6,6 +6,7 @@
 #include "data/rolloutdataset.h"
 #include "store/datasetregistration.h"
 #include "store/labelstore.h"
+#include "store/workassignment.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -22,9 +23,11 @@ namespace {
 constexpr int kOnsetTolerance = 5;
 constexpr int kGuiBusyTimeoutMs = 1500;
 
+// A finished label trains the detector; one flagged for review still does until a reviewer
+// changes it.
 bool finished(const Annotation &a)
 {
-    return a.status == AnnotationStatus::Labeled && a.outcome.has_value();
+    return (a.status == AnnotationStatus::Labeled || a.status == AnnotationStatus::NeedsReview) && a.outcome.has_value();
 }
 
 HumanLabel toHumanLabel(int index, const Annotation &a)
@@ -265,6 +268,36 @@ void WorkbenchSession::reloadLabels()
     Q_EMIT labelsReloaded();
 }
 
+void WorkbenchSession::setReviewMode(bool on)
+{
+    m_reviewOrder.clear();
+    m_reviewMode = on;
+    if (!on)
+        return;
+    for (const ReviewItem &item : m_store->reviewQueue(m_fingerprint))
+        if (const int index = indexOfKey(item.trajectory); index >= 0)
+            m_reviewOrder.push_back(index);
+}
+
+QString WorkbenchSession::labelsOfEveryone(int index) const
+{
+    QStringList parts;
+    const QString key = m_dataset->trajectory(index).key;
+    for (const Annotation &a : m_store->annotations(m_fingerprint)) {
+        if (a.trajectory != key || !a.outcome)
+            continue;
+        QString text = tr("%1: %2").arg(a.annotator, outcomeName(*a.outcome));
+        if (a.tDev >= 0)
+            text += tr(", t_dev %1").arg(a.tDev);
+        if (a.tRec >= 0)
+            text += tr(", t_rec %1").arg(a.tRec);
+        if (a.status == AnnotationStatus::NeedsReview)
+            text += tr(" (flagged)");
+        parts << text;
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
 QString WorkbenchSession::claim(int index)
 {
     const ClaimResult r = m_store->claim(m_fingerprint, m_dataset->trajectory(index).key, m_annotator);
@@ -353,7 +386,11 @@ std::vector<QueueRow> WorkbenchSession::queueRows() const
     rows.reserve(size_t(m_dataset->size()));
     for (int i = 0; i < m_dataset->size(); ++i)
         rows.push_back(queueRow(i));
-    if (m_model) {
+    if (m_reviewMode) {
+        // The reviewer's order: flags, then disagreements; everything else unranked below.
+        for (size_t k = 0; k < m_reviewOrder.size(); ++k)
+            rows[size_t(m_reviewOrder[k])].rank = int(k) + 1;
+    } else if (m_model) {
         // Rank 1 is the most uncertain queue trajectory; held-out ones stay unranked.
         std::vector<int> order;
         for (int i : m_split.pool)

@@ -73,6 +73,12 @@ public:
     // The next trajectory of `rankedKeys` this annotator has not finished and may claim
     // (claimed for them), -1 when none.
     int claimNext(const QStringList &rankedKeys);
+    // Review mode ranks the store's review queue first (queueRows); reviewCount() is its size.
+    void setReviewMode(bool on);
+    bool reviewMode() const { return m_reviewMode; }
+    int reviewCount() const { return int(m_reviewOrder.size()); }
+    // "alice: failure, t_dev 30 · bob: failure, t_dev 41" for the reviewer.
+    QString labelsOfEveryone(int index) const;
     int labeledCount() const;
 
     std::vector<QueueRow> queueRows() const;
@@ -111,6 +117,8 @@ private:
     std::vector<int> m_roundBudget;     // dataset indices this round asks for
     double m_budgetFraction = 0.15;
     double m_alpha = 0.1;
+    bool m_reviewMode = false;
+    std::vector<int> m_reviewOrder; // dataset indices, the reviewer's order
 };
 
 } // namespace failurespot

@@ -63,7 +63,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
 {
     ActionRegistry registry;
     registerWorkbenchActions(registry);
-    QCOMPARE(registry.ids().size(), 40); // 10 playback, 13 labeling, 3 queue, 2 edit, 2 model, 4 view, 6 file
+    QCOMPARE(registry.ids().size(), 42); // 10 playback, 14 labeling, 3 queue, 2 edit, 2 model, 5 view, 6 file
     QCOMPARE(registry.ids().first(), QStringLiteral("playback.toggle"));
     for (const QString &id : registry.ids()) {
         QAction *action = registry.action(id);

@@ -16,6 +16,8 @@
 #include "store/labelstore.h"
 
 #include <QAction>
+#include <QFile>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
 #include <QStackedWidget>
@@ -168,6 +170,73 @@ private Q_SLOTS:
             QVERIFY(s->dataset()->trajectory(next).key != ranked.first());
         const ClaimResult mine = other.claim(s->fingerprint(), s->dataset()->trajectory(next).key, QStringLiteral("carol"));
         QVERIFY(!mine.granted || mine.capacity == 2); // ours, unless it is in the agreement overlap
+    }
+
+    void reviewModeRanksFlagsAndDisagreementsFirst()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        const QString db = m_dir.filePath(QStringLiteral("review.db"));
+        QVERIFY(window.openDataset(m_path, db));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        WorkbenchSession *s = c->session();
+        std::vector<int> failures;
+        for (int i : s->split().pool)
+            if (!s->dataset()->trajectory(i).success)
+                failures.push_back(i);
+        QVERIFY(failures.size() >= 2);
+        // Two annotators disagree on one failure's onset by far more than 5 timestamps.
+        LabelStore other(db);
+        for (const auto &[who, tDev] : {std::pair{QStringLiteral("alice"), 1}, std::pair{QStringLiteral("bob"), 20}}) {
+            Annotation a;
+            a.dataset = s->fingerprint();
+            a.trajectory = s->dataset()->trajectory(failures[0]).key;
+            a.annotator = who;
+            a.outcome = Outcome::Failure;
+            a.tDev = tDev;
+            a.status = AnnotationStatus::Labeled;
+            other.save(a);
+        }
+        // This annotator flags a finished label of another failure for review.
+        window.queuePanel()->selectTrajectory(failures[1]);
+        window.actions()->action(actions::labelOutcomeFailure)->trigger();
+        window.actions()->action(actions::labelMarkDev)->trigger();
+        window.actions()->action(actions::labelNeedsReview)->trigger();
+        const QString flagged = s->dataset()->trajectory(failures[1]).key;
+        QCOMPARE(s->store().find(s->fingerprint(), flagged, QStringLiteral("tester"))->status, AnnotationStatus::NeedsReview);
+        window.actions()->action(actions::viewReview)->setChecked(true);
+        QueueFilterProxy *proxy = window.queuePanel()->proxy();
+        QCOMPARE(proxy->index(0, 0).data(QueueModel::IndexRole).toInt(), failures[1]); // the flag first
+        QCOMPARE(proxy->index(1, 0).data(QueueModel::IndexRole).toInt(), failures[0]); // then the dispute
+        const QString everyone = s->labelsOfEveryone(failures[0]);
+        QVERIFY2(everyone.contains(QStringLiteral("alice: failure, t_dev 1")) && everyone.contains(QStringLiteral("bob: failure, t_dev 20")),
+                 qPrintable(everyone));
+        window.actions()->action(actions::viewReview)->setChecked(false);
+        QVERIFY(proxy->index(0, QueueModel::RankColumn).data(QueueModel::SortRole).toInt() == 1);
+    }
+
+    void databaseWithoutTheLocalFileNamesTheFingerprint()
+    {
+        const QString copy = m_dir.filePath(QStringLiteral("elsewhere.h5"));
+        QVERIFY(QFile::copy(m_path, copy));
+        const QString db = m_dir.filePath(QStringLiteral("moved.db"));
+        QString fingerprint;
+        {
+            WorkbenchWindow first;
+            QVERIFY(first.openDataset(copy, db));
+            fingerprint = first.controller()->session()->fingerprint();
+        }
+        QVERIFY(QFile::remove(copy));
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(!window.openDatabase(db));
+        QMessageBox *box = nullptr;
+        QTRY_VERIFY((box = window.findChild<QMessageBox *>(QStringLiteral("errorDialog"))) != nullptr);
+        QVERIFY2(box->text().contains(fingerprint) && box->text().contains(QStringLiteral("elsewhere.h5")), qPrintable(box->text()));
+        // Opening a copy at another path finds its labels by content.
+        QVERIFY(window.openDataset(m_path, db));
+        QCOMPARE(window.controller()->session()->fingerprint(), fingerprint);
     }
 
     void modelPanelListsTheVersion()
