@@ -8,6 +8,7 @@
 #include "eval/modeanalysis.h"
 #include "model/detector.h"
 #include "store/labelstore.h"
+#include "store/storebackend.h"
 #include "store/storeerror.h"
 
 #include <QCommandLineParser>
@@ -237,7 +238,7 @@ int runModes(const QStringList &arguments)
         std::unique_ptr<LabelStore> store;
         if (parser.isSet(labels)) {
             const QString db = parser.value(labels);
-            if (!db.startsWith(QLatin1String("postgresql://")) && !QFileInfo::exists(db))
+            if (!StoreBackend::isServerLocation(db) && !QFileInfo::exists(db))
                 return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
             store = std::make_unique<LabelStore>(db);
         }
