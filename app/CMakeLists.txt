@@ -20,6 +20,7 @@ add_executable(failurespot-cli
   cli/modescommand.cpp
   cli/labelscommand.cpp
   cli/labelsmigrate.cpp
+  cli/labelsoverlap.cpp
 )
 # The CLI links the small figures library (Qt Charts) but never the workbench widgets.
 target_link_libraries(failurespot-cli PRIVATE fs_common core figures)

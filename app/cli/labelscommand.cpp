@@ -1,5 +1,6 @@
 #include "command.h"
 #include "labelsmigrate.h"
+#include "labelsoverlap.h"
 
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
@@ -23,12 +24,13 @@ const QString kCommand = QStringLiteral("labels");
 QString usage()
 {
     return QStringLiteral(
-        "Usage: failurespot-cli labels <export|import|agreement|migrate> ...\n"
+        "Usage: failurespot-cli labels <export|import|agreement|migrate|overlap> ...\n"
         "  labels export DB --format csv|json|label-studio|elan -o FILE [--dataset FINGERPRINT]\n"
         "  labels import DB FILE [--format csv|json] [--dataset ROLLOUTS.h5] [--annotator NAME] [--force] [--dry-run]\n"
         "  labels import DB --from-ground-truth ROLLOUTS.h5 [--annotator simulated] [--force] [--dry-run]\n"
         "  labels agreement DB [--dataset FINGERPRINT] [--json]\n"
         "  labels migrate --from DB1 --to DB2 [--force]\n"
+        "  labels overlap DB [FRACTION] [--dataset FINGERPRINT]   (team mode's double-labeled share)\n"
         "DB is a SQLite file or postgresql://user@host:port/dbname (password: PGPASSWORD or ~/.pgpass).\n"
         "Run 'failurespot-cli labels <subcommand> --help' for details; formats in docs/labels.md.\n");
 }
@@ -219,6 +221,8 @@ int runLabels(const QStringList &arguments)
             return runAgreement(rest);
         if (sub == QLatin1String("migrate"))
             return runLabelsMigrate(rest);
+        if (sub == QLatin1String("overlap"))
+            return runLabelsOverlap(rest);
     } catch (const StoreError &e) {
         return fail(kCommand, e.text());
     } catch (const DataError &e) {

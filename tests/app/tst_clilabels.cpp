@@ -86,6 +86,22 @@ private Q_SLOTS:
         QVERIFY(r.err.contains("1 replaced"));
     }
 
+    void overlapShowsAndSets()
+    {
+        const QString db = path("overlap.db");
+        QVERIFY(run({QStringLiteral("import"), db, QStringLiteral("--from-ground-truth"), m_sample}).code == 0);
+        Result r = run({QStringLiteral("overlap"), db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.out.trimmed().endsWith(" 0.1"), r.out.constData()); // the default
+        r = run({QStringLiteral("overlap"), db, QStringLiteral("0.25")});
+        QVERIFY(r.code == 0);
+        QVERIFY(run({QStringLiteral("overlap"), db}).out.trimmed().endsWith(" 0.25"));
+        r = run({QStringLiteral("overlap"), db, QStringLiteral("1.5")});
+        QVERIFY(r.code != 0);
+        QVERIFY2(r.err.contains("agreement"), r.err.constData());
+        QVERIFY(run({QStringLiteral("overlap"), path("missing.db")}).code != 0);
+    }
+
     void timelineFormatsAndUsage()
     {
         const QString db = path("b.db");

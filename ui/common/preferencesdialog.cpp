@@ -92,6 +92,10 @@ QWidget *PreferencesDialog::createLabelingPage()
     m_reactionTimeMs->setSingleStep(50);
     m_reactionTimeMs->setSuffix(tr(" ms"));
     connect(m_delayedMark, &QCheckBox::toggled, m_reactionTimeMs, &QWidget::setEnabled);
+    m_leaseMinutes = named(new QSpinBox(page), "leaseMinutes");
+    m_leaseMinutes->setRange(1, 24 * 60);
+    m_leaseMinutes->setSuffix(tr(" min"));
+    m_leaseMinutes->setToolTip(tr("Team mode: how long a trajectory you opened stays reserved for you without work on it"));
 
     m_alpha = named(new QDoubleSpinBox(page), "alpha");
     m_alpha->setRange(0.001, 0.5);
@@ -115,6 +119,7 @@ QWidget *PreferencesDialog::createLabelingPage()
     form->addRow(tr("Retrain every:"), m_retrainEvery);
     form->addRow(m_delayedMark);
     form->addRow(tr("Reaction time:"), m_reactionTimeMs);
+    form->addRow(tr("Team lease:"), m_leaseMinutes);
     form->addRow(tr("Alpha:"), m_alpha);
     form->addRow(tr("Labeling budget:"), m_budgetFraction);
     form->addRow(tr("Detector:"), m_detectorKind);
@@ -143,6 +148,7 @@ void PreferencesDialog::loadSettings()
     m_delayedMark->setChecked(WorkbenchSettings::delayedMark().get());
     m_reactionTimeMs->setValue(WorkbenchSettings::reactionTimeMs().get());
     m_reactionTimeMs->setEnabled(m_delayedMark->isChecked());
+    m_leaseMinutes->setValue(WorkbenchSettings::leaseMinutes().get());
     m_alpha->setValue(WorkbenchSettings::alpha().get());
     m_budgetFraction->setValue(WorkbenchSettings::budgetFraction().get());
     const int kind = m_detectorKind->findData(WorkbenchSettings::detectorKind().get());
@@ -164,6 +170,7 @@ void PreferencesDialog::saveSettings() const
     WorkbenchSettings::retrainEvery().set(m_retrainEvery->value());
     WorkbenchSettings::delayedMark().set(m_delayedMark->isChecked());
     WorkbenchSettings::reactionTimeMs().set(m_reactionTimeMs->value());
+    WorkbenchSettings::leaseMinutes().set(m_leaseMinutes->value());
     WorkbenchSettings::alpha().set(m_alpha->value());
     WorkbenchSettings::budgetFraction().set(m_budgetFraction->value());
     WorkbenchSettings::detectorKind().set(m_detectorKind->currentData().toString());

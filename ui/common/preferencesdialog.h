@@ -46,6 +46,7 @@ private:
     QSpinBox *m_retrainEvery = nullptr;
     QCheckBox *m_delayedMark = nullptr;
     QSpinBox *m_reactionTimeMs = nullptr;
+    QSpinBox *m_leaseMinutes = nullptr;
     QDoubleSpinBox *m_alpha = nullptr;
     QDoubleSpinBox *m_budgetFraction = nullptr;
     QComboBox *m_detectorKind = nullptr;

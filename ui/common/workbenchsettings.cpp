@@ -75,6 +75,11 @@ SettingValue<QString> WorkbenchSettings::teamDatabase()
     return {QStringLiteral("team/database"), QString()};
 }
 
+SettingValue<int> WorkbenchSettings::leaseMinutes()
+{
+    return {QStringLiteral("team/leaseMinutes"), 10};
+}
+
 SettingValue<double> WorkbenchSettings::playbackSpeed()
 {
     return {QStringLiteral("playback/speed"), 1.0};

@@ -31,6 +31,8 @@ public:
     static SettingValue<QString> detectorKind(); // "mlp" or "lstm"
     // The last team database URL (postgresql://user@host/db, never with a password).
     static SettingValue<QString> teamDatabase();
+    // Team mode: a lease on a queue entry lapses after this long without work on it.
+    static SettingValue<int> leaseMinutes();
 
     // Playback
     static SettingValue<double> playbackSpeed();

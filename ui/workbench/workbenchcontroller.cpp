@@ -59,6 +59,7 @@ void WorkbenchController::reloadSettings()
     if (m_session) {
         m_session->setBudgetFraction(WorkbenchSettings::budgetFraction().get());
         m_session->setAlpha(WorkbenchSettings::alpha().get());
+        m_session->setLeaseSeconds(60 * WorkbenchSettings::leaseMinutes().get());
     }
 }
 

@@ -300,7 +300,7 @@ QString WorkbenchSession::labelsOfEveryone(int index) const
 
 QString WorkbenchSession::claim(int index)
 {
-    const ClaimResult r = m_store->claim(m_fingerprint, m_dataset->trajectory(index).key, m_annotator);
+    const ClaimResult r = m_store->claim(m_fingerprint, m_dataset->trajectory(index).key, m_annotator, m_leaseSeconds);
     if (r.granted || r.others.empty())
         return {};
     QStringList who;
@@ -311,7 +311,7 @@ QString WorkbenchSession::claim(int index)
 
 int WorkbenchSession::claimNext(const QStringList &rankedKeys)
 {
-    const std::optional<Claim> c = m_store->nextForAnnotator(m_fingerprint, m_annotator, rankedKeys);
+    const std::optional<Claim> c = m_store->nextForAnnotator(m_fingerprint, m_annotator, rankedKeys, m_leaseSeconds);
     return c ? indexOfKey(c->trajectory) : -1;
 }
 

@@ -8,6 +8,7 @@
 
 #include <QObject>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -89,6 +90,7 @@ public:
     double alpha() const { return m_alpha; }
     void setBudgetFraction(double fraction) { m_budgetFraction = fraction; }
     void setAlpha(double alpha) { m_alpha = alpha; }
+    void setLeaseSeconds(int seconds) { m_leaseSeconds = std::max(1, seconds); }
 
 Q_SIGNALS:
     void annotationChanged(int index);
@@ -118,6 +120,7 @@ private:
     double m_budgetFraction = 0.15;
     double m_alpha = 0.1;
     bool m_reviewMode = false;
+    int m_leaseSeconds = 600;
     std::vector<int> m_reviewOrder; // dataset indices, the reviewer's order
 };
 
