@@ -51,7 +51,9 @@ void AnnotationController::reload()
 
 double AnnotationController::secondsSpent() const
 {
-    return m_draft.secondsSpent + (m_clock.isValid() ? double(m_clock.elapsed()) / 1000.0 : 0.0);
+    // Nanoseconds: whole milliseconds would drop the time between saves that follow each other
+    // in under a millisecond, and those add up over a session.
+    return m_draft.secondsSpent + (m_clock.isValid() ? double(m_clock.nsecsElapsed()) / 1e9 : 0.0);
 }
 
 bool AnnotationController::commit(Annotation next)
