@@ -75,7 +75,8 @@ void VideoPanel::buildTransport(QWidget *bar)
            [this] { m_playback->step(-1); });
     m_playButton = button(QStringLiteral("playButton"), tr("Play"), tr("Play"),
                           [this] { m_playback->togglePlay(); });
-    m_playButton->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    // Text beside the icon: the style's media icons are dark and vanish on the dark palette.
+    m_playButton->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     button(QStringLiteral("stepForward1"), QStringLiteral("+1"), tr("Next frame"),
            [this] { m_playback->step(1); });
     button(QStringLiteral("stepForward10"), QStringLiteral("+10"), tr("Forward 10 frames"),
