@@ -1,5 +1,5 @@
 # tst_labelstore runs on SQLite and on a throwaway PostgreSQL server (pgtestserver.h).
-fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
 fs_add_test(NAME tst_storebackend SOURCES tst_storebackend.cpp LIBS core)
 fs_add_test(NAME tst_storemigration SOURCES tst_storemigration.cpp pgtestserver.cpp LIBS core)
 # Reliability: crash, concurrency, read-only and full-disk tests drive storeworker as a child.
@@ -12,8 +12,8 @@ fs_add_test(NAME tst_labelexchange SOURCES tst_labelexchange.cpp ../data/testfil
 target_include_directories(tst_labelexchange PRIVATE ../data)
 fs_add_test(NAME tst_agreement SOURCES tst_agreement.cpp LIBS core)
 # Team mode: work assignment (leases, agreement overlap) and live updates, on both backends.
-fs_add_test(NAME tst_workassignment SOURCES tst_workassignment.cpp pgtestserver.cpp LIBS core)
-fs_add_test(NAME tst_labelnotifier SOURCES tst_labelnotifier.cpp pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_workassignment SOURCES tst_workassignment.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_labelnotifier SOURCES tst_labelnotifier.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
 add_dependencies(tst_labelnotifier storeworker)
 target_compile_definitions(tst_labelnotifier PRIVATE FS_STORE_WORKER="$<TARGET_FILE:storeworker>")
 # Load and fault tests: 20 annotator processes for 60 s on PostgreSQL (20 s on SQLite), then 5

@@ -1,4 +1,4 @@
-#include "pgtestserver.h"
+#include "bothbackendstest.h"
 #include "store/labelchangenotifier.h"
 #include "store/labelstore.h"
 #include "store/storeerror.h"
@@ -15,14 +15,11 @@ using namespace failurespot;
 
 // Live updates on both backends: latestEventId/eventsSince, and LabelChangeNotifier reporting
 // a change made by another store or another process (NOTIFY on PostgreSQL, polling on SQLite).
-class TestLabelNotifier : public QObject
+class TestLabelNotifier : public BothBackendsTest
 {
     Q_OBJECT
 
 private:
-    QTemporaryDir m_dir;
-    std::unique_ptr<PgTestServer> m_server;
-    bool m_postgres = false;
     int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-live");
 
@@ -44,27 +41,6 @@ private:
     }
 
 private Q_SLOTS:
-    void initTestCase()
-    {
-        QVERIFY(m_dir.isValid());
-        m_server = std::make_unique<PgTestServer>();
-    }
-
-    void initTestCase_data()
-    {
-        QTest::addColumn<bool>("postgres");
-        QTest::newRow("sqlite") << false;
-        QTest::newRow("postgresql") << true;
-    }
-
-    void init()
-    {
-        QFETCH_GLOBAL(bool, postgres);
-        m_postgres = postgres;
-        if (m_postgres && !m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
-    }
-
     void eventsSinceReturnsOnlyNewEvents()
     {
         auto store = freshStore();

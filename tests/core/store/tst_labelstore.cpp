@@ -1,4 +1,4 @@
-#include "pgtestserver.h"
+#include "bothbackendstest.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
@@ -20,14 +20,11 @@ Q_DECLARE_METATYPE(Edit)
 // The label store's contract, on both backends (every test runs once per row of
 // initTestCase_data: "sqlite" and "postgresql"): validation before any write, durable saves with
 // an event log, undo/redo across trajectories, schema migrations, the writer lock.
-class TestLabelStore : public QObject
+class TestLabelStore : public BothBackendsTest
 {
     Q_OBJECT
 
 private:
-    QTemporaryDir m_dir;
-    std::unique_ptr<PgTestServer> m_server; // one per executable; a fresh database per store
-    bool m_postgres = false;                // the current global row
     int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-sample");
 
@@ -72,27 +69,6 @@ private:
     }
 
 private Q_SLOTS:
-    void initTestCase()
-    {
-        QVERIFY(m_dir.isValid());
-        m_server = std::make_unique<PgTestServer>();
-    }
-
-    void initTestCase_data()
-    {
-        QTest::addColumn<bool>("postgres");
-        QTest::newRow("sqlite") << false;
-        QTest::newRow("postgresql") << true;
-    }
-
-    void init()
-    {
-        QFETCH_GLOBAL(bool, postgres);
-        m_postgres = postgres;
-        if (m_postgres && !m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
-    }
-
     void schemaIsCurrentAndGuarded()
     {
         auto store = freshStore();

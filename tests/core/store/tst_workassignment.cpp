@@ -1,4 +1,4 @@
-#include "pgtestserver.h"
+#include "bothbackendstest.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
@@ -19,14 +19,11 @@ using namespace failurespot;
 // Team mode's work assignment on both backends: leases (grant, renew, expire, release), the
 // agreement overlap where two annotators may work at once, nextForAnnotator's walk of a ranked
 // list, the reviewer's queue, and claims racing from several clients.
-class TestWorkAssignment : public QObject
+class TestWorkAssignment : public BothBackendsTest
 {
     Q_OBJECT
 
 private:
-    QTemporaryDir m_dir;
-    std::unique_ptr<PgTestServer> m_server;
-    bool m_postgres = false;
     int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-team");
     static constexpr int kTrajectories = 40;
@@ -80,27 +77,6 @@ private:
     }
 
 private Q_SLOTS:
-    void initTestCase()
-    {
-        QVERIFY(m_dir.isValid());
-        m_server = std::make_unique<PgTestServer>();
-    }
-
-    void initTestCase_data()
-    {
-        QTest::addColumn<bool>("postgres");
-        QTest::newRow("sqlite") << false;
-        QTest::newRow("postgresql") << true;
-    }
-
-    void init()
-    {
-        QFETCH_GLOBAL(bool, postgres);
-        m_postgres = postgres;
-        if (m_postgres && !m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
-    }
-
     // A version-2 database with a label opens as version 3: the label is intact, the dataset
     // has the default agreement fraction and its trajectories can be claimed.
     void upgradesAVersionTwoDatabase()
