@@ -8,7 +8,6 @@
 #include "store/labelstore.h"
 #include "store/workassignment.h"
 
-#include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
 
@@ -23,11 +22,11 @@ namespace {
 constexpr int kOnsetTolerance = 5;
 constexpr int kGuiBusyTimeoutMs = 1500;
 
-// A finished label trains the detector; one flagged for review still does until a reviewer
-// changes it.
+// A finished label trains the detector (the store's rule, so leases and training agree: one
+// flagged for review still counts until a reviewer changes it).
 bool finished(const Annotation &a)
 {
-    return (a.status == AnnotationStatus::Labeled || a.status == AnnotationStatus::NeedsReview) && a.outcome.has_value();
+    return isFinished(a.status) && a.outcome.has_value();
 }
 
 HumanLabel toHumanLabel(int index, const Annotation &a)
@@ -119,25 +118,14 @@ void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, b
 {
     m_model = std::move(model);
     if (record) {
-        // Normally the worker thread has written the files; otherwise (tests, tools) do it here.
-        QString detectorFile = m_model->detectorFile, pretrainedFile = m_model->pretrainedFile;
-        if (detectorFile.isEmpty()) {
-            QDir().mkpath(modelDirectory());
-            const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
-            detectorFile = modelDirectory() + QStringLiteral("/detector-%1.fsdet").arg(stamp);
-            m_model->detector.save(detectorFile);
-            if (m_pretrainedPath.isEmpty() || m_model->phase == QLatin1String("weak pretraining")) {
-                pretrainedFile = modelDirectory() + QStringLiteral("/pretrained-%1.fsdet").arg(stamp);
-                m_model->pretrained.save(pretrainedFile);
-            }
-        }
-        if (!pretrainedFile.isEmpty())
-            m_pretrainedPath = pretrainedFile;
+        // The worker thread has written the files (RetrainingWorker::train), off the GUI thread.
+        if (!m_model->pretrainedFile.isEmpty())
+            m_pretrainedPath = m_model->pretrainedFile;
         ModelVersion v;
         v.dataset = m_fingerprint;
         v.kind = detectorKindName(m_model->detector.config.kind);
         v.parent = m_model->phase == QLatin1String("fine-tuning") ? m_modelVersion : 0;
-        v.filePath = detectorFile;
+        v.filePath = m_model->detectorFile;
         v.config = {{QStringLiteral("pretrained"), m_pretrainedPath},
                     {QStringLiteral("hidden"), m_model->detector.config.kind == DetectorKind::Lstm
                                                    ? m_model->detector.config.lstmHidden

@@ -38,9 +38,8 @@ private Q_SLOTS:
         QFETCH(double, where);
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path));
+        QVERIFY(openAndWait(window, m_path));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         const int T = c->timeAxis().timestampCount();
         const int t = int(std::lround(where * (T - 1)));
         const QPoint at = window.scorePanel()->viewPositionOf(t, 0.5);
@@ -56,9 +55,8 @@ private Q_SLOTS:
     {
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("segment.db"))));
+        QVERIFY(openAndWait(window, m_path, m_dir.filePath(QStringLiteral("segment.db"))));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         WorkbenchSession *s = c->session();
         const int failed = firstInQueue(*s, false), other = firstInQueue(*s, true);
         QVERIFY(failed >= 0 && other >= 0);

@@ -84,8 +84,7 @@ private Q_SLOTS:
         QTRY_VERIFY(errorDialog(window) != nullptr);
         QVERIFY2(errorDialog(window)->text().contains(QStringLiteral("broken.h5")), qPrintable(errorDialog(window)->text()));
         closeDialogs(window);
-        QVERIFY(window.openDataset(m_path));
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        QVERIFY(openAndWait(window, m_path));
         // A second bad open leaves the open project in place.
         QVERIFY(!window.openDataset(bad));
         QTRY_VERIFY(errorDialog(window) != nullptr);
@@ -109,17 +108,15 @@ private Q_SLOTS:
             QVERIFY2(errorDialog(window)->text().contains(QStringLiteral("busy")), qPrintable(errorDialog(window)->text()));
             closeDialogs(window);
         }
-        QVERIFY(window.openDataset(m_path));
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        QVERIFY(openAndWait(window, m_path));
     }
 
     void lockedDatabaseWhileLabeling()
     {
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path));
+        QVERIFY(openAndWait(window, m_path));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         window.queuePanel()->view()->setFocus();
         const TrajectoryInfo info = c->session()->dataset()->trajectory(c->currentTrajectory());
         const Qt::Key outcomeKey = info.success ? Qt::Key_1 : Qt::Key_3;

@@ -45,9 +45,8 @@ private Q_SLOTS:
         QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path, url));
+        QVERIFY(openAndWait(window, m_path, url));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         WorkbenchSession *s = c->session();
         QVERIFY(s->store().path().startsWith(QStringLiteral("postgres")));
 
@@ -65,13 +64,7 @@ private Q_SLOTS:
 
         // Alice's save reaches the open window without polling the tables.
         const int theirs = firstInQueue(*s, true);
-        Annotation a;
-        a.dataset = s->fingerprint();
-        a.trajectory = s->dataset()->trajectory(theirs).key;
-        a.annotator = QStringLiteral("alice");
-        a.outcome = Outcome::CleanSuccess;
-        a.status = AnnotationStatus::Labeled;
-        other.save(a);
+        other.save(labelBy(*s, theirs, QStringLiteral("alice"), Outcome::CleanSuccess, -1));
         QueueModel *model = c->queueModel();
         QTRY_COMPARE_WITH_TIMEOUT(model->row(model->rowOfIndex(theirs)).annotator, QStringLiteral("alice"), 10000);
         QCOMPARE(c->currentTrajectory(), failed);

@@ -73,8 +73,7 @@ private Q_SLOTS:
     {
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path));
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        QVERIFY(openAndWait(window, m_path));
         WorkbenchSession *s = window.controller()->session();
         QueueFilterProxy *proxy = window.queuePanel()->proxy();
         QCOMPARE(proxy->rowCount(), int(s->split().pool.size()));
@@ -103,9 +102,8 @@ private Q_SLOTS:
         WorkbenchWindow window;
         showActive(window);
         // Enough held-out successes for a band, so the per-mode table has alarms to count.
-        QVERIFY(window.openDataset(simulate(m_dir, 3, 24), m_dir.filePath(QStringLiteral("suggest.db"))));
+        QVERIFY(openAndWait(window, simulate(m_dir, 3, 24), m_dir.filePath(QStringLiteral("suggest.db"))));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         const int failed = firstInQueue(*c->session(), false);
         QVERIFY(failed >= 0);
         window.queuePanel()->selectTrajectory(failed);
@@ -138,23 +136,16 @@ private Q_SLOTS:
         WorkbenchWindow window;
         showActive(window);
         const QString db = m_dir.filePath(QStringLiteral("team.db"));
-        QVERIFY(window.openDataset(m_path, db));
+        QVERIFY(openAndWait(window, m_path, db));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         WorkbenchSession *s = c->session();
         const int current = c->currentTrajectory();
         // Another annotator, in another process as far as the window knows: a second store.
         LabelStore other(db);
         const int theirs = firstInQueue(*s, false) == current ? s->split().pool.back() : firstInQueue(*s, false);
         const TrajectoryInfo &t = s->dataset()->trajectory(theirs);
-        Annotation a;
-        a.dataset = s->fingerprint();
-        a.trajectory = t.key;
-        a.annotator = QStringLiteral("alice");
-        a.outcome = t.success ? Outcome::CleanSuccess : Outcome::Failure;
-        a.tDev = t.success ? -1 : 0;
-        a.status = AnnotationStatus::Labeled;
-        other.save(a);
+        other.save(labelBy(*s, theirs, QStringLiteral("alice"), t.success ? Outcome::CleanSuccess : Outcome::Failure,
+                           t.success ? -1 : 0));
         QueueModel *model = c->queueModel();
         QTRY_COMPARE_WITH_TIMEOUT(model->row(model->rowOfIndex(theirs)).annotator, QStringLiteral("alice"), 10000);
         QCOMPARE(model->row(model->rowOfIndex(theirs)).status, AnnotationStatus::Labeled);
@@ -177,9 +168,8 @@ private Q_SLOTS:
         WorkbenchWindow window;
         showActive(window);
         const QString db = m_dir.filePath(QStringLiteral("review.db"));
-        QVERIFY(window.openDataset(m_path, db));
+        QVERIFY(openAndWait(window, m_path, db));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         WorkbenchSession *s = c->session();
         std::vector<int> failures;
         for (int i : s->split().pool)
@@ -188,16 +178,8 @@ private Q_SLOTS:
         QVERIFY(failures.size() >= 2);
         // Two annotators disagree on one failure's onset by far more than 5 timestamps.
         LabelStore other(db);
-        for (const auto &[who, tDev] : {std::pair{QStringLiteral("alice"), 1}, std::pair{QStringLiteral("bob"), 20}}) {
-            Annotation a;
-            a.dataset = s->fingerprint();
-            a.trajectory = s->dataset()->trajectory(failures[0]).key;
-            a.annotator = who;
-            a.outcome = Outcome::Failure;
-            a.tDev = tDev;
-            a.status = AnnotationStatus::Labeled;
-            other.save(a);
-        }
+        other.save(labelBy(*s, failures[0], QStringLiteral("alice"), Outcome::Failure, 1));
+        other.save(labelBy(*s, failures[0], QStringLiteral("bob"), Outcome::Failure, 20));
         // This annotator flags a finished label of another failure for review.
         window.queuePanel()->selectTrajectory(failures[1]);
         window.actions()->action(actions::labelOutcomeFailure)->trigger();
@@ -243,8 +225,7 @@ private Q_SLOTS:
     {
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("versions.db"))));
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
+        QVERIFY(openAndWait(window, m_path, m_dir.filePath(QStringLiteral("versions.db"))));
         QTRY_COMPARE(window.modelPanel()->versionTable()->rowCount(), 1);
     }
 
@@ -255,9 +236,8 @@ private Q_SLOTS:
         WorkbenchSettings::framesPerSecond().set(20.0);
         WorkbenchWindow window;
         showActive(window);
-        QVERIFY(window.openDataset(m_path, m_dir.filePath(QStringLiteral("delayed.db"))));
+        QVERIFY(openAndWait(window, m_path, m_dir.filePath(QStringLiteral("delayed.db"))));
         WorkbenchController *c = window.controller();
-        QTRY_VERIFY_WITH_TIMEOUT(window.isReady(), 60000);
         PlaybackController *p = c->playback();
         p->seek(60);
         QCOMPARE(c->markTimestamp(), c->timeAxis().timestampOfFrame(60)); // paused: no delay

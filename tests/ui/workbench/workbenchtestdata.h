@@ -58,6 +58,26 @@ inline int firstInQueue(const WorkbenchSession &session, bool success)
     return -1;
 }
 
+// Opens a dataset (with its label database, default next to it) and waits until the window is
+// ready: a model ranks the queue and the first trajectory is on screen.
+inline bool openAndWait(WorkbenchWindow &window, const QString &path, const QString &database = {})
+{
+    return window.openDataset(path, database) && QTest::qWaitFor([&] { return window.isReady(); }, 60000);
+}
+
+// A finished label of trajectory `index` by another annotator, as their own tool would save it.
+inline Annotation labelBy(const WorkbenchSession &session, int index, const QString &annotator, Outcome outcome, int tDev)
+{
+    Annotation a;
+    a.dataset = session.fingerprint();
+    a.trajectory = session.dataset()->trajectory(index).key;
+    a.annotator = annotator;
+    a.outcome = outcome;
+    a.tDev = tDev;
+    a.status = AnnotationStatus::Labeled;
+    return a;
+}
+
 // Sends a key to whatever has the focus, as a keyboard would.
 inline void press(WorkbenchWindow &window, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
 {
