@@ -12,6 +12,7 @@ add_library(core STATIC
   data/hdf5access.cpp
   data/hdf5dataset.cpp
   data/hdf5trajectoryscan.cpp
+  data/lowdimfeatures.cpp
   data/naturalorder.cpp
   data/rolloutdataset.cpp
   data/rolloutwriter.cpp
@@ -67,6 +68,7 @@ add_library(core STATIC
   store/storeerror.cpp
   store/sqlitesupport.cpp
   store/storebackend.cpp
+  store/projectlocations.cpp
   store/schemamigrator.cpp
   store/labelstore.cpp
   store/storemigration.cpp

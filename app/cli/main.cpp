@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -13,8 +14,12 @@ namespace {
 int usage()
 {
     err() << "usage: failurespot-cli COMMAND [options]\n\ncommands:\n";
+    qsizetype width = 0;
     for (const Command &c : commands())
-        err() << "  " << c.name.leftJustified(12) << c.summary << "\n";
+        width = std::max(width, c.name.size());
+    // Two spaces past the longest name, so no name runs into its summary.
+    for (const Command &c : commands())
+        err() << "  " << c.name.leftJustified(width + 2) << c.summary << "\n";
     err() << "\n'failurespot-cli COMMAND --help' describes a command's options." << Qt::endl;
     return Usage;
 }

@@ -26,6 +26,9 @@ void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QStri
     auto grab = [&window, out] {
         // A moment for the last frame to decode and every panel to repaint before the grab.
         QTimer::singleShot(600, &window, [&window, out] {
+            // What the picture shows, for scripts and tests: a ranked queue, or why not.
+            std::printf("failurespot: %s\n", qPrintable(window.readinessSummary()));
+            std::fflush(stdout);
             const bool saved = window.grab().save(out);
             if (!saved)
                 std::fprintf(stderr, "failurespot: cannot write %s\n", qPrintable(out));

@@ -2,6 +2,7 @@
 
 #include "dataerror.h"
 #include "hdf5access.h"
+#include "lowdimfeatures.h"
 #include "hdf5trajectoryscan.h"
 #include "naturalorder.h"
 #include "rolloutformat.h"
@@ -53,6 +54,8 @@ Hdf5Dataset::Hdf5Dataset(const QString &path)
     }
     if (m_trajectories.empty())
         m_info.notes << QStringLiteral("the file holds no trajectories under /data");
+    if (!m_info.featureFields.isEmpty())
+        m_info.notes << QStringLiteral("no vla/features: the detector reads the %1").arg(describeLowDimFeatures(m_info));
 }
 
 Hdf5Dataset::~Hdf5Dataset()
@@ -171,8 +174,17 @@ TrajectoryData Hdf5Dataset::loadTrajectory(int index) const
         H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
         if (t.hasActions)
             out.actions = readRows(group, format::kActions, QStringLiteral("env step"));
-        if (t.hasFeatures)
+        if (t.hasFeatures && !m_info.featureFields.isEmpty()) {
+            try {
+                out.features = readLowDimFeatures(group, m_info.featureFields);
+            } catch (const FieldError &e) {
+                fail(t, m_info.featureFields.join(u'+'), e.message);
+            }
+            if (auto bad = firstNonFinite(out.features, QStringLiteral("env step")))
+                fail(t, m_info.featureFields.join(u'+'), *bad);
+        } else if (t.hasFeatures) {
             out.features = readRows(group, format::kFeatures, QStringLiteral("timestamp"));
+        }
         if (t.hasChunks)
             out.chunks = readRows(group, format::kChunks, QStringLiteral("timestamp"));
         for (const QString &name : m_info.signalNames) {

@@ -2,6 +2,7 @@
 
 #include "dataerror.h"
 #include "hdf5access.h"
+#include "lowdimfeatures.h"
 #include "rolloutformat.h"
 
 #include <QDir>
@@ -305,8 +306,10 @@ TrajectoryInfo scanTrajectoryGroup(const H5::Group &data, const QString &key, in
         scanPolicyOutputs(scan, t, dataset);
         scanSignals(scan, group, t, dataset);
     }
-    else
+    else {
         t.numTimestamps = t.numSamples;
+        scanLowDimFeatures(group, t, dataset);
+    }
 
     t.gtMode = scan.string(format::kGtMode).value_or(QString());
     const auto dev = scan.integer(format::kGtTDev);

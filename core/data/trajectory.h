@@ -58,6 +58,10 @@ struct DatasetInfo
     QString envArgs;          // JSON, as LIBERO writes it
     QString problemInfo;      // JSON
     QStringList signalNames;  // named per-timestamp signals every trajectory carries
+    // Empty when the features are the policy's (`vla/features`). Otherwise the datasets that
+    // make up each row of features, in order, with their widths (lowdimfeatures.h).
+    QStringList featureFields;
+    std::vector<int> featureWidths;
     QStringList notes;
 };
 

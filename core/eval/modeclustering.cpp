@@ -118,6 +118,10 @@ double meanSilhouette(const Eigen::MatrixXd &x, const std::vector<int> &assignme
         for (int c = 0; c < k; ++c)
             if (c != own && size[size_t(c)] > 0)
                 b = std::min(b, sum[size_t(c)] / double(size[size_t(c)]));
+        // With every other cluster empty (identical inputs leave k-means with empty clusters)
+        // there is no neighbour to compare with: 0, as for a singleton, never inf/inf = NaN.
+        if (!std::isfinite(b))
+            continue;
         const double m = std::max(a, b);
         total += m > 0.0 ? (b - a) / m : 0.0;
     }
@@ -176,14 +180,19 @@ ModeClustering clusterModes(const std::vector<ModeFeatures> &features, unsigned 
     }
     kMin = std::max(kMin, 2);
     kMax = std::min<int>(kMax, int(n) - 1);
-    if (n < kMin + 1 || kMax < kMin) {
+    auto oneCluster = [&](const QString &why) {
         out.k = 1;
         out.assignment.assign(size_t(n), 0);
         out.centroids = Eigen::MatrixXd::Zero(1, kModeFeatureCount);
-        out.criterion = QStringLiteral("one cluster: %1 inputs are too few to compare k >= %2").arg(n).arg(kMin);
+        out.silhouette = 0.0;
+        out.criterion = why;
         nameClusters(out);
         return out;
-    }
+    };
+    if (n < kMin + 1 || kMax < kMin)
+        return oneCluster(QStringLiteral("one cluster: %1 inputs are too few to compare k >= %2").arg(n).arg(kMin));
+    if ((x.rowwise() - x.row(0)).rowwise().squaredNorm().maxCoeff() <= 1e-24)
+        return oneCluster(QStringLiteral("one cluster: all %1 inputs have the same statistics").arg(n));
     std::mt19937_64 rng(seed);
     double bestSilhouette = -std::numeric_limits<double>::infinity();
     QStringList tried;
@@ -203,6 +212,9 @@ ModeClustering clusterModes(const std::vector<ModeFeatures> &features, unsigned 
             out.centroids = best.centroids;
         }
     }
+    if (out.assignment.size() != size_t(n)) // no k gave a usable silhouette
+        return oneCluster(QStringLiteral("one cluster: no k in [%1, %2] separates the inputs (%3)")
+                              .arg(kMin).arg(kMax).arg(tried.join(QStringLiteral(", "))));
     out.silhouette = bestSilhouette;
     out.criterion = QStringLiteral("k = %1, the highest mean silhouette over k-means++ (%2 restarts) with %3")
                         .arg(out.k).arg(kRestarts).arg(tried.join(QStringLiteral(", ")));

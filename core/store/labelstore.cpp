@@ -627,4 +627,35 @@ void LabelStore::saveUnsavedTo(LabelStore &other)
     m_unsaved.erase(m_unsaved.begin(), m_unsaved.begin() + long(std::min(pending.size(), m_unsaved.size())));
 }
 
+qint64 LabelStore::trajectoryEventId(const QString &fingerprint, const QString &trajectory)
+{
+    const qint64 tid = trajectoryId(fingerprint, trajectory);
+    QSqlDatabase db = connection();
+    QSqlQuery q = run(db, QStringLiteral("SELECT MAX(id) FROM events WHERE trajectory_id = ?"), {tid}, m_path, trajectory);
+    return q.next() ? q.value(0).toLongLong() : 0;
+}
+
+Annotation LabelStore::saveIfUnchanged(const Annotation &a, qint64 basedOnEventId)
+{
+    TrajectoryRecord record;
+    const qint64 tid = trajectoryId(a.dataset, a.trajectory, &record);
+    validate(a, record);
+    return writeTransaction(a.trajectory, [&](QSqlDatabase &db) {
+        // Checked inside the write transaction: no other writer can slip in between (SQLite's
+        // write transaction is exclusive; PostgreSQL locks the trajectory's row).
+        if (m_backend.kind() == StoreBackend::Postgres)
+            run(db, QStringLiteral("SELECT id FROM trajectories WHERE id = ? FOR UPDATE"), {tid}, m_path, a.trajectory);
+        QSqlQuery q = run(db, QStringLiteral("SELECT MAX(id) FROM events WHERE trajectory_id = ?"), {tid}, m_path, a.trajectory);
+        const qint64 newest = q.next() ? q.value(0).toLongLong() : 0;
+        if (newest != basedOnEventId)
+            throw StoreError(StoreError::Conflict, m_path, a.trajectory, QStringLiteral("events"),
+                             QStringLiteral("changed since the edit began (newest event %1, the edit was based on %2)")
+                                 .arg(newest)
+                                 .arg(basedOnEventId));
+        const Annotation stored = writeOne(db, tid, a, false);
+        StoreBackend::notifyChanged(db, a.dataset, m_path);
+        return stored;
+    });
+}
+
 } // namespace failurespot

@@ -111,6 +111,12 @@ public:
     std::optional<Annotation> find(const QString &fingerprint, const QString &trajectory, const QString &annotator);
     std::vector<Annotation> annotations(const QString &fingerprint);
 
+    // Compare-and-set for edits made while the database was unreachable: the id of the
+    // trajectory's newest event (any annotator; 0 when none), and a save that lands only while
+    // that is still `basedOnEventId`. Otherwise it throws StoreError(Conflict) and writes nothing.
+    qint64 trajectoryEventId(const QString &fingerprint, const QString &trajectory);
+    Annotation saveIfUnchanged(const Annotation &a, qint64 basedOnEventId);
+
     std::optional<UndoResult> undo(const QString &annotator);
     std::optional<UndoResult> redo(const QString &annotator);
     std::vector<StoreEvent> events(const QString &fingerprint, const QString &trajectory = {});

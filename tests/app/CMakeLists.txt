@@ -17,3 +17,11 @@ target_link_libraries(tst_climodes PRIVATE Qt6::Gui)
 fs_add_cli_test(tst_climigrate)
 target_sources(tst_climigrate PRIVATE ../core/store/pgtestserver.cpp)
 target_include_directories(tst_climigrate PRIVATE ../core/store)
+# The real workbench binary on every real dataset of the shared data folder (issue: the README's
+# first command crashed on the real pi0 data and no test opened it).
+fs_add_test(NAME tst_workbenchrealdata SOURCES tst_workbenchrealdata.cpp LIBS core TIMEOUT 1500)
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+target_link_libraries(tst_workbenchrealdata PRIVATE Qt6::Gui)
+target_compile_definitions(tst_workbenchrealdata PRIVATE FS_GUI="$<TARGET_FILE:failurespot>" FS_CLI="$<TARGET_FILE:failurespot-cli>"
+                           FS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tst_workbenchrealdata failurespot failurespot-cli)

@@ -82,6 +82,25 @@ private Q_SLOTS:
     {
         QCOMPARE(run({QStringLiteral("frobnicate")}).code, 2);
     }
+
+    // Every command line of --help reads "  NAME  summary": at least two spaces between a
+    // name and its summary, however long the name ("contact-sheet" once ran into its text).
+    void helpKeepsNamesAndSummariesApart()
+    {
+        const CliResult r = run({QStringLiteral("--help")});
+        const QStringList lines = QString::fromUtf8(r.err).split(u'\n');
+        const qsizetype start = lines.indexOf(QStringLiteral("commands:"));
+        QVERIFY(start >= 0);
+        int commands = 0;
+        for (qsizetype i = start + 1; i < lines.size() && !lines[i].isEmpty(); ++i, ++commands) {
+            const QString line = lines[i];
+            QVERIFY2(line.startsWith(QStringLiteral("  ")), qPrintable(line));
+            const qsizetype nameEnd = line.indexOf(u' ', 2);
+            QVERIFY2(nameEnd > 2 && line.mid(nameEnd, 2) == QStringLiteral("  "), qPrintable(line));
+        }
+        QVERIFY(commands >= 10);
+        QVERIFY(r.err.contains("contact-sheet  "));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliData)

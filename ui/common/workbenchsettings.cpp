@@ -115,6 +115,12 @@ void WorkbenchSettings::setSplitterState(const QString &name, const QByteArray &
     SettingValue<QByteArray>(splitterKey(name), {}).set(state);
 }
 
+SettingValue<QString> WorkbenchSettings::lastTrajectory(const QString &datasetFingerprint)
+{
+    // A fingerprint is hex, safe as a key; only its head, to keep the settings file readable.
+    return {QStringLiteral("datasets/%1/lastTrajectory").arg(datasetFingerprint.left(16)), QString()};
+}
+
 QStringList WorkbenchSettings::recentFiles()
 {
     QStringList result;

@@ -45,6 +45,9 @@ public:
     static QByteArray splitterState(const QString &name);
     static void setSplitterState(const QString &name, const QByteArray &state);
 
+    // Per dataset (by fingerprint): the trajectory shown last, so reopening resumes there.
+    static SettingValue<QString> lastTrajectory(const QString &datasetFingerprint);
+
     // Most recent first, without duplicates, at most maxRecentFiles; files or folders that no
     // longer exist are dropped when read.
     static QStringList recentFiles();

@@ -59,11 +59,19 @@ ModelPanel::ModelPanel(QWidget *parent) : QWidget(parent), m_liveTimer(new QTime
 {
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("modelStatus"));
+    m_status->setWordWrap(true); // a long reason must wrap, not widen the window
     m_heldOut = new QLabel(this);
     m_heldOut->setObjectName(QStringLiteral("heldOutDescription"));
     m_heldOut->setWordWrap(true);
     m_heldOut->setForegroundRole(QPalette::PlaceholderText);
     m_heldOut->hide();
+    m_notice = new QLabel(this);
+    m_notice->setObjectName(QStringLiteral("modelNotice"));
+    m_notice->setWordWrap(true);
+    m_notice->setTextFormat(Qt::PlainText);
+    m_notice->setFrameShape(QFrame::StyledPanel);
+    m_notice->setMargin(4);
+    m_notice->hide();
 
     m_table = new QTableWidget(0, VersionColumnCount, this);
     m_table->setObjectName(QStringLiteral("versionTable"));
@@ -85,6 +93,7 @@ ModelPanel::ModelPanel(QWidget *parent) : QWidget(parent), m_liveTimer(new QTime
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_status);
+    layout->addWidget(m_notice);
     layout->addWidget(m_heldOut);
     layout->addWidget(m_table, 1);
     layout->addWidget(buildLearningCurve(), 2);
@@ -242,6 +251,14 @@ void ModelPanel::setHeldOutDescription(const QString &text)
 }
 
 void ModelPanel::setStatusText(const QString &text) { m_status->setText(text); }
+
+void ModelPanel::setNotices(const QStringList &notices)
+{
+    m_notice->setText(notices.join(u'\n'));
+    m_notice->setVisible(!notices.isEmpty());
+}
+
+QString ModelPanel::noticeText() const { return m_notice->text(); }
 
 void ModelPanel::setTrainingRunning(bool running, const QString &phase)
 {

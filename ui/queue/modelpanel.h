@@ -4,6 +4,7 @@
 
 #include <QList>
 #include <QPointF>
+#include <QStringList>
 #include <QWidget>
 
 #include <vector>
@@ -36,6 +37,11 @@ public:
     void setVersions(const std::vector<ModelVersion> &versions);
     void setHeldOutDescription(const QString &text);
     void setStatusText(const QString &text);
+    // What the user must know about this model that is not an error: what the detector reads
+    // when the file has no policy features, why no detector can be trained, a saved version
+    // whose files are on another machine. Hidden when empty.
+    void setNotices(const QStringList &notices);
+    QString noticeText() const;
 
     void setTrainingRunning(bool running, const QString &phase);
     void setTrainingProgress(int epoch, int epochs, double validation);
@@ -60,6 +66,7 @@ private:
 
     QLabel *m_status = nullptr;
     QLabel *m_heldOut = nullptr;
+    QLabel *m_notice = nullptr;
     QTableWidget *m_table = nullptr;
     QLineSeries *m_timestampSeries = nullptr;
     QLineSeries *m_trajectorySeries = nullptr;

@@ -2,6 +2,8 @@
 
 #include "queuemodel.h"
 
+#include "store/workassignment.h"
+
 #include <QComboBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -320,6 +322,18 @@ bool QueuePanel::selectNext()
         return false;
     selectProxyRow(target);
     return true;
+}
+
+bool QueuePanel::selectFirstUnfinished()
+{
+    for (int row = 0; row < m_proxy->rowCount(); ++row) {
+        const QModelIndex index = m_proxy->index(row, 0);
+        if (!isFinished(AnnotationStatus(index.data(QueueModel::StatusRole).toInt()))) {
+            selectProxyRow(row);
+            return true;
+        }
+    }
+    return false;
 }
 
 bool QueuePanel::selectPrevious()

@@ -32,6 +32,9 @@ public:
 
     void selectTrajectory(int datasetIndex);
     int currentTrajectory() const { return m_current; } // -1 = none
+    // The first row, in the current order, that nobody has finished: where a returning
+    // annotator resumes. False when every row is finished.
+    bool selectFirstUnfinished();
     bool selectNext();     // in displayed order; false at the end
     bool selectPrevious(); // false at the top
     int nextUnlabeled() const; // after the current row, wrapping; -1 when none

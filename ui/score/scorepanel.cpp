@@ -124,11 +124,11 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
         m_view->setVisibleRange(from, to);
     else
         m_view->resetZoom();
-    m_chart->setTitle(QString());
     m_axisX->setVisible(true);
     m_axisY->setVisible(true);
 
     const QList<QPointF> scores = pointsOf(curves.scores, m_length);
+    m_chart->setTitle(scores.isEmpty() ? m_message : QString());
     const QList<QPointF> band = pointsOf(curves.band, m_length);
     m_score->replace(scores);
     m_score->setVisible(!scores.isEmpty());
@@ -156,6 +156,18 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
     m_playhead = std::clamp(m_playhead, 0.0, double(m_length - 1));
     updateSegment();
     updatePlayhead();
+}
+
+void ScorePanel::setMessage(const QString &message)
+{
+    m_message = message;
+    if (m_length > 0 && m_score->count() == 0)
+        m_chart->setTitle(m_message);
+}
+
+QString ScorePanel::title() const
+{
+    return m_chart->title();
 }
 
 void ScorePanel::clear()

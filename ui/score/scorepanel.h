@@ -33,6 +33,10 @@ public:
     explicit ScorePanel(QWidget *parent = nullptr);
 
     void setCurves(const TrajectoryCurves &curves);
+    // Shown as the chart's title while a trajectory has no scores: "Training the detector…",
+    // or why no detector can be trained on this file.
+    void setMessage(const QString &message);
+    QString title() const;
     void clear();
     // tDev = -1: no segment; tRec = -1: the failure lasts to the end of the trajectory.
     void setAnnotatedSegment(int tDev, int tRec);
@@ -87,6 +91,7 @@ private:
     QLineSeries *m_playheadLine = nullptr;
 
     QString m_key;
+    QString m_message;
     int m_length = 0;
     int m_segmentDev = -1;
     int m_segmentRec = -1;

@@ -3,14 +3,18 @@
 add_library(ui STATIC
   workbenchsession.cpp
   annotationcontroller.cpp
+  pendingedits.cpp
   annotationpanel.cpp
   retrainingworker.cpp
   retrainingcontroller.cpp
   workbenchcontroller.cpp
   welcomepage.cpp
+  exampledatasets.cpp
   modelsummary.cpp
   workbenchbindings.cpp
   workbenchwindow.cpp
 )
 target_include_directories(ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# File > Open example: the shared data folder next to the source tree ($FAILURESPOT_EXAMPLES wins).
+target_compile_definitions(ui PRIVATE FS_EXAMPLE_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(ui PUBLIC fs_common core ui_common ui_video ui_score ui_queue Qt6::Widgets Qt6::Charts)

@@ -1,5 +1,6 @@
 #include "annotationcontroller.h"
 
+#include "pendingedits.h"
 #include "workbenchsession.h"
 
 #include "data/rolloutdataset.h"
@@ -45,8 +46,46 @@ void AnnotationController::reload()
         if (const std::optional<Annotation> stored = m_session->annotation(m_index))
             m_draft = *stored;
         m_draft.trajectory = m_session->dataset()->trajectory(m_index).key;
+        try {
+            m_baseEvent = m_session->trajectoryEventId(m_index);
+        } catch (const StoreError &) {
+            m_baseEvent = -1; // unknown (database unreachable): a re-save then always asks
+        }
+        // An edit still waiting to be saved is what the annotator last saw: show it.
+        if (const std::optional<Annotation> waiting = m_pending ? m_pending->pending(m_index) : std::nullopt)
+            m_draft = *waiting;
     }
     Q_EMIT annotationShown(m_draft);
+}
+
+void AnnotationController::setPendingEdits(PendingEdits *pending)
+{
+    m_pending = pending;
+    connect(pending, &PendingEdits::saved, this, [this](int index, const Annotation &) {
+        if (index == m_index)
+            reload();
+        Q_EMIT message(tr("Saved the change to %1 made while the database was unreachable.")
+                           .arg(m_session->dataset()->trajectory(index).key));
+    });
+}
+
+bool AnnotationController::keepForLater(const Annotation &next, const QString &reason)
+{
+    if (!m_pending)
+        return false;
+    const bool first = m_pending->count() == 0;
+    m_pending->keep(m_index, next, m_baseEvent);
+    m_draft = next;
+    // One dialog per outage, not one per key press; the status bar says it every time.
+    const QString text = tr("The change to %1 is not saved yet: the database cannot be written (%2). It is kept and "
+                            "saved automatically as soon as the database is back; if someone changes this trajectory "
+                            "meanwhile, you will be asked which version stays.")
+                             .arg(next.trajectory, reason);
+    if (first)
+        Q_EMIT storeFailed(text);
+    else
+        Q_EMIT message(text);
+    return true;
 }
 
 double AnnotationController::secondsSpent() const
@@ -68,12 +107,23 @@ bool AnnotationController::commit(Annotation next)
     next.source = AnnotationSource::Human;
     const bool wasLabeled = m_draft.status == AnnotationStatus::Labeled;
     try {
+        if (m_pending && m_pending->pending(m_index)) // an older edit still waits: this one joins it
+            throw StoreError(StoreError::Busy, QString(), next.trajectory, QString(), tr("an earlier change is still waiting"));
         m_draft = m_session->save(next);
         m_clock.restart();
+        try {
+            m_baseEvent = m_session->trajectoryEventId(m_index);
+        } catch (const StoreError &) {
+            m_baseEvent = -1;
+        }
     } catch (const StoreError &e) {
         if (e.kind() == StoreError::Validation)
             Q_EMIT error(e.text());
-        else
+        else if (e.kind() != StoreError::Conflict && e.kind() != StoreError::NotFound && keepForLater(next, e.text())) {
+            m_clock.restart();
+            Q_EMIT annotationShown(m_draft);
+            return false;
+        } else
             Q_EMIT storeFailed(tr("The change to %1 was not saved, and the label shown is the one still in the "
                                   "database. Repeat the change once the database is writable again.\n\n%2")
                                    .arg(next.trajectory, e.text()));

@@ -9,6 +9,7 @@
 
 namespace failurespot {
 
+class PendingEdits;
 class WorkbenchSession;
 
 // Edits one trajectory's annotation at a time and writes every change to the store at once.
@@ -53,6 +54,9 @@ public:
     void redo();
 
     static bool isComplete(const Annotation &a);
+    // Where changes the database refused for a passing reason wait to be re-saved (null: none
+    // are kept, the change is lost and the annotator is told to repeat it).
+    void setPendingEdits(PendingEdits *pending);
 
 Q_SIGNALS:
     void annotationShown(const failurespot::Annotation &annotation);
@@ -66,6 +70,7 @@ private:
     bool commit(Annotation next);
     void reload();
     void refreshFromStore(int index);
+    bool keepForLater(const Annotation &next, const QString &reason);
 
     WorkbenchSession *m_session;
     int m_index = -1;
@@ -73,6 +78,8 @@ private:
     QString m_modeSuggestion;
     Annotation m_draft;
     QElapsedTimer m_clock; // time on the current trajectory since the last save
+    PendingEdits *m_pending = nullptr;
+    qint64 m_baseEvent = 0; // the trajectory's newest event when the shown state was read
 };
 
 } // namespace failurespot

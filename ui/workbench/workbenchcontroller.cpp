@@ -1,6 +1,7 @@
 #include "workbenchcontroller.h"
 
 #include "annotationcontroller.h"
+#include "pendingedits.h"
 #include "retrainingcontroller.h"
 #include "workbenchsession.h"
 
@@ -19,6 +20,7 @@
 #include <QFileInfo>
 
 #include <cmath>
+#include <utility>
 
 namespace failurespot {
 
@@ -38,10 +40,7 @@ WorkbenchController::WorkbenchController(QObject *parent)
     });
     connect(m_retraining, &RetrainingController::progress, this, &WorkbenchController::trainingProgress);
     connect(m_retraining, &RetrainingController::finished, this, &WorkbenchController::adopt);
-    connect(m_retraining, &RetrainingController::failed, this, [this](const QString &message) {
-        Q_EMIT trainingEnded(tr("Training failed: %1").arg(message));
-        Q_EMIT errorOccurred(tr("Training failed"), message);
-    });
+    connect(m_retraining, &RetrainingController::failed, this, &WorkbenchController::trainingFailed);
     connect(m_retraining, &RetrainingController::cancelled, this, [this] {
         Q_EMIT trainingEnded(tr("Training cancelled; the previous model stays"));
     });
@@ -79,10 +78,16 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     m_retraining->abandon();
     m_playback->pause();
     m_current = -1;
+    m_pending.reset();
     m_annotation.reset();
     m_session = std::move(session);
     reloadSettings();
     m_annotation = std::make_unique<AnnotationController>(m_session.get());
+    m_pending = std::make_unique<PendingEdits>(m_session.get());
+    m_annotation->setPendingEdits(m_pending.get());
+    connect(m_pending.get(), &PendingEdits::conflicted, this, &WorkbenchController::editConflicted);
+    connect(m_pending.get(), &PendingEdits::resolveFailed, this,
+            [this](const QString &text) { Q_EMIT errorOccurred(tr("Label not saved"), text); });
     connect(m_annotation.get(), &AnnotationController::labelFinished, this, &WorkbenchController::labelFinished);
     connect(m_annotation.get(), &AnnotationController::trajectoryRequested, this, &WorkbenchController::setCurrentTrajectory);
     connect(m_session.get(), &WorkbenchSession::annotationChanged, this, [this](int index) {
@@ -92,16 +97,48 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     });
     m_frames->setDataset(m_session->dataset());
     m_labelsSinceTraining = 0;
+    m_unavailableReason.clear();
     watchOtherAnnotators();
     refreshQueue();
     Q_EMIT opened(m_session->datasetPath());
 
+    QStringList notices;
+    if (!m_session->locationNotice().isEmpty())
+        notices << m_session->locationNotice();
+    if (const QString representation = m_session->representationNotice(); !representation.isEmpty())
+        notices << representation;
     QString problem;
     std::optional<WorkbenchTrainingRequest> saved = m_session->savedModelRequest(&problem);
-    if (!saved && !problem.isEmpty())
-        Q_EMIT statusMessage(tr("The saved model could not be loaded (%1); pretraining a new one.").arg(problem));
+    if (!saved && !problem.isEmpty()) {
+        notices << problem;
+        Q_EMIT statusMessage(problem);
+    }
+    setNotices(notices);
     startTraining(std::move(saved));
     return true;
+}
+
+void WorkbenchController::setNotices(QStringList notices)
+{
+    m_notices = std::move(notices);
+    Q_EMIT noticesChanged(m_notices);
+}
+
+void WorkbenchController::trainingFailed(const QString &message)
+{
+    Q_EMIT trainingEnded(tr("Training failed: %1").arg(message));
+    if (m_session && m_session->model()) {
+        // A retrain failed: the previous model stays, and the annotator should know.
+        Q_EMIT errorOccurred(tr("Training failed"), message);
+        return;
+    }
+    // Nothing to fall back on: say in the window why there is no detector (a dialog that
+    // pops up on opening a file says less, and a status bar cuts the reason off).
+    m_unavailableReason = tr("No detector can be trained on this file yet. %1").arg(message);
+    QStringList notices = m_notices;
+    notices << m_unavailableReason;
+    setNotices(notices);
+    Q_EMIT trainingUnavailableChanged(m_unavailableReason);
 }
 
 void WorkbenchController::watchOtherAnnotators()
@@ -286,6 +323,12 @@ void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> 
 
 void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly)
 {
+    if (!m_unavailableReason.isEmpty()) {
+        QStringList notices = m_notices;
+        notices.removeAll(std::exchange(m_unavailableReason, QString()));
+        setNotices(notices);
+        Q_EMIT trainingUnavailableChanged(QString());
+    }
     try {
         m_session->adoptModel(std::move(model), !scoreOnly);
     } catch (const DataError &e) {

@@ -3,9 +3,11 @@
 #include "trajectorycurves.h"
 
 #include "active/workbenchtraining.h"
+#include "store/annotation.h"
 #include "data/timeaxis.h"
 
 #include <QObject>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -15,6 +17,7 @@ namespace failurespot {
 class AnnotationController;
 class FramePrefetcher;
 class LabelChangeNotifier;
+class PendingEdits;
 class PlaybackController;
 class QueueModel;
 class RetrainingController;
@@ -43,6 +46,8 @@ public:
     FramePrefetcher *frames() const { return m_frames; }
     QueueModel *queueModel() const { return m_queue; }
     AnnotationController *annotation() const { return m_annotation.get(); }
+    // Changes refused during an outage, waiting to be re-saved (null before a project opens).
+    PendingEdits *pendingEdits() const { return m_pending.get(); }
     RetrainingController *retraining() const { return m_retraining; }
 
     int currentTrajectory() const { return m_current; }
@@ -72,6 +77,14 @@ public:
     void reloadSettings();
     // Labels are saved under this name instead of the settings' annotator (for this run only).
     void setAnnotatorOverride(const QString &name) { m_annotatorOverride = name; }
+    // What the user should know about the detector of this project (ModelPanel::setNotices):
+    // the representation when the file has no policy features, a saved version whose files
+    // are not on this machine, why no detector can be trained.
+    const QStringList &notices() const { return m_notices; }
+    // True when training failed before any model existed: the window says why instead of
+    // waiting for a model that will not come.
+    bool trainingUnavailable() const { return !m_unavailableReason.isEmpty(); }
+    const QString &unavailableReason() const { return m_unavailableReason; }
 
 Q_SIGNALS:
     void opened(const QString &path);
@@ -85,6 +98,11 @@ Q_SIGNALS:
     void trainingStarted(const QString &what);
     void trainingProgress(const QString &phase, int epoch, int epochs, double validation);
     void trainingEnded(const QString &outcome);
+    void noticesChanged(const QStringList &notices);
+    // No model exists and training failed: `reason` says why in the user's terms.
+    void trainingUnavailableChanged(const QString &reason);
+    // An edit made during an outage met a newer change when re-saved: the annotator decides.
+    void editConflicted(int index, const failurespot::Annotation &mine, const QString &theirs);
 
 private:
     // With a saved model's request, re-scores it; otherwise trains from the labels so far.
@@ -93,9 +111,12 @@ private:
     void refreshQueue();
     void watchOtherAnnotators();
     void labelFinished();
+    void trainingFailed(const QString &message);
+    void setNotices(QStringList notices);
 
     std::unique_ptr<WorkbenchSession> m_session;
     std::unique_ptr<AnnotationController> m_annotation;
+    std::unique_ptr<PendingEdits> m_pending; // after m_annotation: destroyed before it
     std::unique_ptr<LabelChangeNotifier> m_notifier; // other annotators' saves
     PlaybackController *m_playback;
     FramePrefetcher *m_frames;
@@ -110,6 +131,8 @@ private:
     bool m_delayedMark = false;
     int m_reactionMs = 300;
     QString m_annotatorOverride;
+    QStringList m_notices;
+    QString m_unavailableReason;
 };
 
 } // namespace failurespot

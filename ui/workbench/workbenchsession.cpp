@@ -3,9 +3,12 @@
 #include "active/selection.h"
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
+#include "data/lowdimfeatures.h"
 #include "data/rolloutdataset.h"
 #include "store/datasetregistration.h"
 #include "store/labelstore.h"
+#include "store/storeerror.h"
+#include "store/projectlocations.h"
 #include "store/workassignment.h"
 
 #include <QFileInfo>
@@ -56,8 +59,11 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
     m_dataset = std::shared_ptr<const RolloutDataset>(openRolloutDataset(m_datasetPath));
     // The GUI thread writes every label; if another writer holds the database for long, fail
     // within a second and a half (the label stays in memory) rather than freeze the window.
-    m_store = std::make_unique<LabelStore>(databasePath.isEmpty() ? defaultLabelDatabasePath(m_datasetPath) : databasePath,
-                                           kGuiBusyTimeoutMs);
+    bool elsewhere = false;
+    const QString location = databasePath.isEmpty() ? workbenchLabelDatabasePath(m_datasetPath, &elsewhere) : databasePath;
+    if (elsewhere)
+        m_locationNotice = tr("The folder of this file is read-only, so its labels are kept in %1.").arg(location);
+    m_store = std::make_unique<LabelStore>(location, kGuiBusyTimeoutMs);
     m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
     m_split = makeWorkbenchSplit(*m_dataset);
     m_inQueue.assign(size_t(m_dataset->size()), 0);
@@ -111,7 +117,7 @@ void WorkbenchSession::loadLatestRound()
 
 QString WorkbenchSession::modelDirectory() const
 {
-    return m_store->path() + QStringLiteral(".models");
+    return modelDirectoryFor(m_store->path(), m_fingerprint);
 }
 
 void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record)
@@ -190,6 +196,21 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
     if (versions.empty())
         return std::nullopt;
     const ModelVersion &v = versions.back();
+    const QString pretrained = v.config.value(QStringLiteral("pretrained")).toString();
+    for (const QString &file : {v.filePath, pretrained}) {
+        if (QFileInfo::exists(file))
+            continue;
+        // In team mode the versions are shared, the files are not: each machine has its own.
+        if (problem)
+            *problem = tr("Model version %1 (%2 on %3 labels) was saved as %4, which is not on this machine "
+                          "(trained on another annotator's computer?). A detector is trained here instead, "
+                          "from the labels in the database.")
+                           .arg(v.id)
+                           .arg(v.metrics.value(QStringLiteral("phase")).toString())
+                           .arg(v.metrics.value(QStringLiteral("labels")).toInt())
+                           .arg(file);
+        return std::nullopt;
+    }
     try {
         WorkbenchTrainingRequest r;
         r.scoreOnly = true;
@@ -202,9 +223,22 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
         return r;
     } catch (const DataError &e) {
         if (problem)
-            *problem = QString::fromUtf8(e.what());
+            *problem = tr("Model version %1 could not be loaded (%2); a new detector is trained instead.")
+                           .arg(v.id)
+                           .arg(QString::fromUtf8(e.what()));
         return std::nullopt;
     }
+}
+
+QString WorkbenchSession::representationNotice() const
+{
+    const DatasetInfo &info = m_dataset->info();
+    if (info.featureFields.isEmpty())
+        return {};
+    return tr("This file has no policy features (vla/features). The detector reads what it records per step "
+              "instead: %1. Scores then say how unusual the robot's state and actions are, not what the policy "
+              "was thinking.")
+        .arg(describeLowDimFeatures(info));
 }
 
 std::optional<Annotation> WorkbenchSession::annotation(int index) const
@@ -225,6 +259,47 @@ Annotation WorkbenchSession::save(const Annotation &annotation)
     m_mine[index] = stored;
     Q_EMIT annotationChanged(index);
     return stored;
+}
+
+Annotation WorkbenchSession::saveIfUnchanged(const Annotation &annotation, qint64 basedOnEvent)
+{
+    Annotation a = annotation;
+    a.dataset = m_fingerprint;
+    a.annotator = m_annotator;
+    const Annotation stored = m_store->saveIfUnchanged(a, basedOnEvent);
+    const int index = indexOfKey(stored.trajectory);
+    m_mine[index] = stored;
+    Q_EMIT annotationChanged(index);
+    return stored;
+}
+
+qint64 WorkbenchSession::trajectoryEventId(int index) const
+{
+    return m_store->trajectoryEventId(m_fingerprint, m_dataset->trajectory(index).key);
+}
+
+QString WorkbenchSession::describeNewestChange(int index) const
+{
+    std::vector<StoreEvent> events;
+    try {
+        events = m_store->events(m_fingerprint, m_dataset->trajectory(index).key);
+    } catch (const StoreError &e) {
+        return tr("someone changed it (%1)").arg(e.text());
+    }
+    if (events.empty())
+        return tr("the label was removed");
+    const StoreEvent &e = *std::max_element(events.begin(), events.end(), [](const StoreEvent &a, const StoreEvent &b) { return a.id < b.id; });
+    QString state = tr("no label");
+    if (!e.after.isEmpty()) {
+        const QString outcome = e.after.value(QStringLiteral("outcome")).toString();
+        state = outcome.isEmpty() ? tr("an unfinished label") : outcome;
+        if (const int tDev = e.after.value(QStringLiteral("t_dev")).toInt(-1); tDev >= 0)
+            state += tr(", t_dev %1").arg(tDev);
+        if (const int tRec = e.after.value(QStringLiteral("t_rec")).toInt(-1); tRec >= 0)
+            state += tr(", t_rec %1").arg(tRec);
+    }
+    return tr("%1 changed it to %2 at %3 (%4)")
+        .arg(e.annotator, state, e.at.toLocalTime().toString(QStringLiteral("HH:mm:ss")), e.kind);
 }
 
 std::optional<int> WorkbenchSession::undo()

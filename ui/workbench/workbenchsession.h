@@ -53,12 +53,24 @@ public:
     void adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record);
     // A request that re-scores the newest saved version, when its files are still there.
     std::optional<WorkbenchTrainingRequest> savedModelRequest(QString *problem = nullptr);
-    // Where trained detectors are kept: next to the label database.
+    // Non-empty when the file has no policy features: what the detector reads instead.
+    QString representationNotice() const;
+    // Non-empty when the labels could not go next to a read-only dataset: where they went.
+    const QString &locationNotice() const { return m_locationNotice; }
+    // Where trained detectors are kept (modelDirectoryFor): next to a SQLite database, in this
+    // user's data folder for a server database.
     QString modelDirectory() const;
 
     std::optional<Annotation> annotation(int index) const;
     // Validates and writes at once (StoreError on failure; nothing changes then).
     Annotation save(const Annotation &annotation);
+    // Compare-and-set (LabelStore::saveIfUnchanged): saves only while the trajectory's newest
+    // event is still `basedOnEvent`; StoreError(Conflict) otherwise.
+    Annotation saveIfUnchanged(const Annotation &annotation, qint64 basedOnEvent);
+    // The trajectory's newest event id (0 when none): what an edit is based on.
+    qint64 trajectoryEventId(int index) const;
+    // "alice saved failure, t_dev 30 at 14:02" for the newest change of a trajectory.
+    QString describeNewestChange(int index) const;
     // Undo/redo this annotator's last change, in any trajectory: the trajectory it touched.
     std::optional<int> undo();
     std::optional<int> redo();
@@ -106,6 +118,7 @@ private:
 
     QString m_datasetPath;
     QString m_annotator;
+    QString m_locationNotice;
     std::shared_ptr<const RolloutDataset> m_dataset;
     std::unique_ptr<LabelStore> m_store;
     QString m_fingerprint;

@@ -2,7 +2,9 @@
 
 #include "annotationcontroller.h"
 #include "annotationpanel.h"
+#include "exampledatasets.h"
 #include "modelsummary.h"
+#include "pendingedits.h"
 #include "welcomepage.h"
 #include "workbenchbindings.h"
 #include "workbenchcontroller.h"
@@ -23,7 +25,9 @@
 
 #include "data/rolloutdataset.h"
 #include "store/labelstore.h"
+#include "store/projectlocations.h"
 #include "store/storeerror.h"
+#include "store/workassignment.h"
 
 #include <QCloseEvent>
 #include <QDragEnterEvent>
@@ -33,10 +37,12 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QLabel>
+#include <QMap>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -130,6 +136,7 @@ void WorkbenchWindow::buildMenus()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     add(file, {fileOpen, fileOpenFolder, fileConnectTeam});
     m_recentMenu = file->addMenu(tr("Open &recent"));
+    buildExampleMenu(file->addMenu(tr("Open e&xample")));
     add(file, {nullptr, fileQuit});
     add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
     add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset});
@@ -142,6 +149,29 @@ void WorkbenchWindow::buildMenus()
     add(menuBar()->addMenu(tr("&Model")), {modelRetrain, modelCancel});
     add(menuBar()->addMenu(tr("&Help")), {helpShortcuts});
     refreshRecentMenu();
+}
+
+void WorkbenchWindow::buildExampleMenu(QMenu *menu)
+{
+    menu->setObjectName(QStringLiteral("exampleMenu"));
+    const QList<ExampleDataset> examples = findExampleDatasets(exampleDataFolder());
+    QMap<QString, QMenu *> groups;
+    for (const ExampleDataset &e : examples) {
+        QMenu *parent = menu;
+        if (!e.group.isEmpty()) {
+            if (!groups.contains(e.group))
+                groups[e.group] = menu->addMenu(e.group);
+            parent = groups[e.group];
+        }
+        // Examples are not the user's files: their labels go to the user's data folder, never
+        // into the shared data.
+        QAction *a = parent->addAction(e.title, this, [this, path = e.path] { openDataset(path, userLabelDatabasePath(path)); });
+        a->setToolTip(e.description);
+        a->setStatusTip(e.description);
+    }
+    if (examples.isEmpty())
+        menu->addAction(tr("No examples found in %1").arg(exampleDataFolder()))->setEnabled(false);
+    menu->setToolTipsVisible(true);
 }
 
 void WorkbenchWindow::refreshRecentMenu()
@@ -174,10 +204,21 @@ void WorkbenchWindow::connectController()
         // the annotator has picked a trajectory meanwhile.
         m_followTop = true;
         QTimer::singleShot(0, this, [this] {
-            if (m_queue->currentTrajectory() < 0) {
-                m_queue->selectNext();
-                m_followTop = true;
+            if (m_queue->currentTrajectory() >= 0)
+                return;
+            // A returning annotator resumes where they were, if that label is unfinished;
+            // otherwise at the first unfinished trajectory, never on a finished label.
+            WorkbenchSession *s = m_controller->session();
+            const int last = s->dataset()->indexOf(WorkbenchSettings::lastTrajectory(s->fingerprint()).get());
+            const std::optional<Annotation> lastLabel = last >= 0 ? s->annotation(last) : std::nullopt;
+            if (last >= 0 && !(lastLabel && isFinished(lastLabel->status))) {
+                m_queue->selectTrajectory(last);
+                m_followTop = false;
+                return;
             }
+            if (!m_queue->selectFirstUnfinished())
+                m_queue->selectNext();
+            m_followTop = true;
         });
         connect(m_controller->annotation(), &AnnotationController::annotationShown, this, [this](const Annotation &a) {
             m_annotation->showAnnotation(a, m_controller->annotation()->suggestion(), m_controller->annotation()->secondsSpent());
@@ -204,6 +245,7 @@ void WorkbenchWindow::connectController()
         }
         m_queue->selectTrajectory(index);
         const TrajectoryInfo &t = m_controller->session()->dataset()->trajectory(index);
+        WorkbenchSettings::lastTrajectory(m_controller->session()->fingerprint()).set(t.key);
         m_annotation->showTrajectory(t.key, t.hasSuccess ? std::optional<bool>(t.success) : std::nullopt, t.numTimestamps);
         const TimeAxis &axis = m_controller->timeAxis();
         m_video->setTimestampMapping([axis](int f) { return axis.timestampOfFrame(f); },
@@ -243,10 +285,19 @@ void WorkbenchWindow::connectController()
         if (!m_controller->session() || !m_controller->session()->model())
             m_model->setStatusText(outcome); // e.g. why no model could be trained on this data
     });
+    connect(c, &WorkbenchController::noticesChanged, m_model, &ModelPanel::setNotices);
+    connect(c, &WorkbenchController::editConflicted, this, &WorkbenchWindow::askAboutConflict);
+    connect(c, &WorkbenchController::trainingUnavailableChanged, this, [this](const QString &reason) {
+        m_score->setMessage(reason.isEmpty() ? QString() : tr("No detector for this file: the Model tab says why"));
+        if (!reason.isEmpty())
+            m_model->setStatusText(tr("No model."));
+        checkReady();
+    });
     connect(c, &WorkbenchController::modelAdopted, this, [this] {
         refreshModelPanel();
         if (m_followTop) {
-            m_queue->selectTrajectory(m_queue->proxy()->index(0, 0).data(QueueModel::IndexRole).toInt());
+            if (!m_queue->selectFirstUnfinished())
+                m_queue->selectTrajectory(m_queue->proxy()->index(0, 0).data(QueueModel::IndexRole).toInt());
             m_followTop = false;
         }
         checkReady();
@@ -271,8 +322,23 @@ void WorkbenchWindow::refreshModelPanel()
 
 bool WorkbenchWindow::isReady() const
 {
-    return m_controller->session() && m_controller->session()->model() && m_controller->currentTrajectory() >= 0 &&
-           m_score->length() > 0 && m_framePainted;
+    // Ready: a model ranks the queue, or the window says why there is none (a file no
+    // detector can be trained on is not a window still waiting).
+    const bool modelOrReason = m_controller->session() && (m_controller->session()->model() || m_controller->trainingUnavailable());
+    return modelOrReason && m_controller->currentTrajectory() >= 0 && m_score->length() > 0 && m_framePainted;
+}
+
+QString WorkbenchWindow::readinessSummary() const
+{
+    if (!isReady())
+        return tr("not ready");
+    WorkbenchSession *s = m_controller->session();
+    if (!s->model())
+        return tr("no detector: %1").arg(m_controller->unavailableReason());
+    int ranked = 0;
+    for (const QueueRow &row : s->queueRows())
+        ranked += row.rank > 0;
+    return tr("queue ranked: %1 trajectories, %2").arg(ranked).arg(s->modelDescription());
 }
 
 void WorkbenchWindow::checkReady()
@@ -352,6 +418,31 @@ void WorkbenchWindow::chooseFolder()
         openDataset(path);
 }
 
+void WorkbenchWindow::askAboutConflict(int index, const Annotation &mine, const QString &theirs)
+{
+    // Asynchronous like showError: the window keeps working while the annotator decides.
+    const QString key = m_controller->session()->dataset()->trajectory(index).key;
+    QString yours = mine.outcome ? outcomeName(*mine.outcome) : tr("an unfinished label");
+    if (mine.tDev >= 0)
+        yours += tr(", t_dev %1").arg(mine.tDev);
+    if (mine.tRec >= 0)
+        yours += tr(", t_rec %1").arg(mine.tRec);
+    auto *box = new QMessageBox(QMessageBox::Question, tr("Which label of %1 stays?").arg(key),
+                                tr("While the database was unreachable you changed %1 to: %2.\n\nMeanwhile %3.\n\n"
+                                   "Save yours over it, or keep the newer change and drop yours?")
+                                    .arg(key, yours, theirs),
+                                QMessageBox::NoButton, this);
+    box->setObjectName(QStringLiteral("conflictDialog"));
+    QPushButton *keepMine = box->addButton(tr("Save mine"), QMessageBox::AcceptRole);
+    box->addButton(tr("Keep theirs"), QMessageBox::RejectRole);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this, box, keepMine, index] {
+        if (PendingEdits *pending = m_controller->pendingEdits())
+            pending->resolve(index, box->clickedButton() == keepMine);
+    });
+    box->open();
+}
+
 void WorkbenchWindow::showError(const QString &title, const QString &text)
 {
     // Window-modal and asynchronous: the error is in front of the annotator, and the event loop
@@ -422,6 +513,18 @@ void WorkbenchWindow::saveLayout()
 
 void WorkbenchWindow::closeEvent(QCloseEvent *event)
 {
+    PendingEdits *pending = m_controller->pendingEdits();
+    if (pending && pending->count() > 0) {
+        pending->retryNow(); // the database may be back already
+        if (pending->count() > 0 &&
+            QMessageBox::warning(this, tr("Unsaved labels"),
+                                 tr("%n label change(s) could not be saved yet and would be lost. Quit anyway?", nullptr,
+                                    pending->count()),
+                                 QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Discard) {
+            event->ignore();
+            return;
+        }
+    }
     saveLayout();
     QMainWindow::closeEvent(event);
 }

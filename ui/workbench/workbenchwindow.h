@@ -3,6 +3,7 @@
 #include <QMainWindow>
 
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QSplitter;
 class QStackedWidget;
@@ -10,6 +11,7 @@ class QTabWidget;
 
 namespace failurespot {
 
+struct Annotation;
 class ActionRegistry;
 class AnnotationPanel;
 class ModelPanel;
@@ -46,6 +48,9 @@ public:
     ModeTable *modeTable() const { return m_modeTable; }
     // A model has ranked the queue, a trajectory is selected, its curves are drawn and its
     // first frame (when it has frames) is on screen: what --screenshot waits for.
+    // "queue ranked: 56 trajectories, version 1: weak pretraining on 0 labels" or
+    // "no detector: <reason>" once ready; "not ready" before.
+    QString readinessSummary() const;
     bool isReady() const;
 
     // What the File, Edit, View and Help actions do (bound in workbenchbindings.cpp).
@@ -75,8 +80,10 @@ private:
     void connectController();
     void restoreLayout();
     void saveLayout();
+    void askAboutConflict(int index, const failurespot::Annotation &mine, const QString &theirs);
     void showError(const QString &title, const QString &text);
     void refreshRecentMenu();
+    void buildExampleMenu(QMenu *menu);
     void refreshModelPanel();
     void checkReady();
 

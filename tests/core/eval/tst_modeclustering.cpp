@@ -2,6 +2,7 @@
 
 #include <QTest>
 
+#include <cmath>
 #include <random>
 
 using namespace failurespot;
@@ -145,6 +146,45 @@ private Q_SLOTS:
         QCOMPARE(c.assignment, (std::vector<int>{0, 0}));
         QCOMPARE(int(c.names.size()), 1);
         QVERIFY(clusterModes({}, 1).assignment.empty());
+    }
+
+    // Failures whose actions say nothing (no chunks: every statistic 0) once left k-means with
+    // empty clusters, a NaN silhouette for every k and no assignment at all, and the workbench
+    // crashed on the real pi0 statistics. Every input must get a cluster.
+    void identicalInputsGiveOneCluster_data()
+    {
+        QTest::addColumn<int>("count");
+        QTest::addColumn<double>("value");
+        QTest::newRow("zeros, 4") << 4 << 0.0;
+        QTest::newRow("zeros, 40") << 40 << 0.0;
+        QTest::newRow("same nonzero, 12") << 12 << 2.5;
+    }
+
+    void identicalInputsGiveOneCluster()
+    {
+        QFETCH(int, count);
+        QFETCH(double, value);
+        const std::vector<ModeFeatures> features(size_t(count), point({{ModeFeature::PathLength, value},
+                                                                       {ModeFeature::Repetition, value}}));
+        const ModeClustering c = clusterModes(features, 3);
+        QCOMPARE(c.k, 1);
+        QCOMPARE(c.assignment, std::vector<int>(size_t(count), 0));
+        QCOMPARE(int(c.names.size()), 1);
+        QVERIFY(std::isfinite(c.silhouette));
+        QCOMPARE(suggestModes(c, std::vector<QString>(size_t(count))).size(), size_t(count));
+    }
+
+    // Two distinct points repeated: k = 2 separates them perfectly, nothing is NaN.
+    void duplicatedPointsStillCluster()
+    {
+        std::vector<ModeFeatures> features;
+        for (int i = 0; i < 10; ++i)
+            features.push_back(point({{ModeFeature::PathLength, i < 5 ? 1.0 : 4.0}}));
+        const ModeClustering c = clusterModes(features, 3);
+        QCOMPARE(c.k, 2);
+        QCOMPARE(int(c.assignment.size()), 10);
+        QVERIFY(c.assignment[0] != c.assignment[9]);
+        QVERIFY(std::isfinite(c.silhouette));
     }
 
     void names_data()

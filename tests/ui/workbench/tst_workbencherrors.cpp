@@ -1,6 +1,8 @@
 #include "workbenchtestdata.h"
 
 #include "actionregistry.h"
+#include "annotationcontroller.h"
+#include "pendingedits.h"
 #include "queuepanel.h"
 #include "workbenchactions.h"
 #include "queuemodel.h"
@@ -128,15 +130,14 @@ private Q_SLOTS:
             QVERIFY(errorDialog(window)->text().contains(info.key));
             closeDialogs(window);
         }
-        // (The offscreen platform does not hand activation back after a dialog, so the action is
-        // triggered directly here; the key path is covered above and in tst_workbenchlabeling.)
-        // Nothing half-written, and the window still labels once the database is free.
+        // Nothing half-written while the lock is held, and once the database is free the kept
+        // change is saved by itself: the annotator does not repeat it.
         LabelStore &store = c->session()->store();
         QVERIFY(!store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester")).has_value());
-        window.actions()->action(info.success ? actions::labelOutcomeClean : actions::labelOutcomeFailure)->trigger();
-        const std::optional<Annotation> stored = store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester"));
-        QVERIFY(stored.has_value());
-        QCOMPARE(*stored->outcome, outcome);
+        QCOMPARE(*c->annotation()->current().outcome, outcome);
+        QTRY_VERIFY_WITH_TIMEOUT(store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester")).has_value(), 10000);
+        QCOMPARE(*store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester"))->outcome, outcome);
+        QCOMPARE(c->pendingEdits()->count(), 0);
         QVERIFY(errorDialog(window) == nullptr);
     }
 };

@@ -2,6 +2,8 @@
 
 #include "actionregistry.h"
 #include "queuemodel.h"
+#include "annotationcontroller.h"
+#include "pendingedits.h"
 #include "queuepanel.h"
 #include "workbenchactions.h"
 
@@ -10,9 +12,14 @@
 #include "data/rolloutdataset.h"
 #include "store/labelchangenotifier.h"
 #include "store/labelstore.h"
+#include "store/storeerror.h"
 #include "store/workassignment.h"
 
+#include <QAbstractButton>
 #include <QAction>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QDir>
 #include <QTableView>
 
 using namespace failurespot;
@@ -23,7 +30,16 @@ using namespace failurespot::testing;
 // next trajectory handed out is one nobody else holds.
 class TestWorkbenchTeam : public QObject
 {
+
     Q_OBJECT
+
+    static void closeDialogs(WorkbenchWindow &window)
+    {
+        for (QMessageBox *box : window.findChildren<QMessageBox *>())
+            if (box->objectName() == QLatin1String("errorDialog"))
+                box->done(0);
+        QCoreApplication::processEvents();
+    }
 
     QTemporaryDir m_dir;
     QString m_path;
@@ -80,6 +96,113 @@ private Q_SLOTS:
         QVERIFY(next >= 0);
         if (!inAgreementOverlap(ranked.first(), other.agreementFraction(s->fingerprint())))
             QVERIFY(s->dataset()->trajectory(next).key != ranked.first());
+    }
+
+    // The server goes away while the annotator labels: the change is kept, shown, and saved by
+    // itself once the server is back (nobody changed the trajectory meanwhile).
+    void editDuringAnOutageIsSavedWhenTheServerIsBack()
+    {
+        const QString url = m_server->createDatabase(QStringLiteral("outage"));
+        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(openAndWait(window, m_path, url));
+        WorkbenchController *c = window.controller();
+        WorkbenchSession *s = c->session();
+        c->pendingEdits()->setRetryInterval(200);
+        const int index = firstInQueue(*s, false);
+        window.queuePanel()->selectTrajectory(index);
+        const QString key = s->dataset()->trajectory(index).key;
+
+        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
+        c->annotation()->setOutcome(Outcome::Failure);
+        QCOMPARE(c->pendingEdits()->count(), 1);
+        QCOMPARE(*c->annotation()->current().outcome, Outcome::Failure); // shown, not lost
+        closeDialogs(window);
+        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
+
+        LabelStore other(url);
+        QTRY_VERIFY_WITH_TIMEOUT(other.find(s->fingerprint(), key, QStringLiteral("tester")).has_value(), 30000);
+        QCOMPARE(*other.find(s->fingerprint(), key, QStringLiteral("tester"))->outcome, Outcome::Failure);
+        QCOMPARE(c->pendingEdits()->count(), 0);
+    }
+
+    // Someone else changed the trajectory during the outage: nothing is overwritten; the
+    // annotator sees both versions and decides.
+    void editThatMetANewerChangeAsksWhichStays()
+    {
+        const QString url = m_server->createDatabase(QStringLiteral("conflict"));
+        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(openAndWait(window, m_path, url));
+        WorkbenchController *c = window.controller();
+        WorkbenchSession *s = c->session();
+        c->pendingEdits()->setRetryInterval(3600 * 1000); // the test retries by hand
+        const int index = firstInQueue(*s, false);
+        window.queuePanel()->selectTrajectory(index);
+        const QString key = s->dataset()->trajectory(index).key;
+
+        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
+        c->annotation()->setOutcome(Outcome::Failure);
+        QCOMPARE(c->pendingEdits()->count(), 1);
+        closeDialogs(window);
+        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
+        LabelStore other(url);
+        try {
+            other.save(labelBy(*s, index, QStringLiteral("alice"), Outcome::Failure, 3));
+        } catch (const StoreError &e) {
+            QFAIL(qPrintable(e.text()));
+        }
+
+        QSignalSpy conflicts(c, &WorkbenchController::editConflicted);
+        try {
+            c->pendingEdits()->retryNow();
+        } catch (const StoreError &e) {
+            QFAIL(qPrintable(e.text()));
+        }
+        QCOMPARE(conflicts.count(), 1);
+        const QString theirs = conflicts.first().at(2).toString();
+        QVERIFY2(theirs.contains(QStringLiteral("alice")) && theirs.contains(QStringLiteral("t_dev 3")), qPrintable(theirs));
+        QVERIFY(!other.find(s->fingerprint(), key, QStringLiteral("tester")).has_value());
+
+        QMessageBox *box = nullptr;
+        QTRY_VERIFY((box = window.findChild<QMessageBox *>(QStringLiteral("conflictDialog"))) != nullptr);
+        QVERIFY(box->text().contains(QStringLiteral("failure")));
+        QAbstractButton *mine = nullptr;
+        for (QAbstractButton *b : box->buttons())
+            if (b->text() == QLatin1String("Save mine"))
+                mine = b;
+        QVERIFY(mine);
+        mine->click();
+        QTRY_VERIFY(other.find(s->fingerprint(), key, QStringLiteral("tester")).has_value());
+        QCOMPARE(*other.find(s->fingerprint(), key, QStringLiteral("tester"))->outcome, Outcome::Failure);
+        QCOMPARE(other.find(s->fingerprint(), key, QStringLiteral("alice"))->tDev, 3); // theirs is untouched
+        QCOMPARE(c->pendingEdits()->count(), 0);
+    }
+
+    // A server database's location is a URL, not a folder: the model files go to the user's
+    // data location, and nothing at all appears in the working directory.
+    void modelFilesStayOutOfTheWorkingDirectory()
+    {
+        const QString url = m_server->createDatabase(QStringLiteral("workdir"));
+        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        QTemporaryDir workingDirectory;
+        const QString previous = QDir::currentPath();
+        QVERIFY(QDir::setCurrent(workingDirectory.path()));
+        auto restore = qScopeGuard([&] { QDir::setCurrent(previous); });
+        QString detectorFile;
+        {
+            WorkbenchWindow window;
+            showActive(window);
+            QVERIFY(openAndWait(window, m_path, url));
+            detectorFile = window.controller()->session()->model()->detectorFile;
+        }
+        const QStringList written = QDir(workingDirectory.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+        QVERIFY2(written.isEmpty(), qPrintable(written.join(QStringLiteral(", "))));
+        const QString dataLocation = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        QVERIFY2(detectorFile.startsWith(dataLocation + QStringLiteral("/models/")), qPrintable(detectorFile));
+        QVERIFY(QFileInfo::exists(detectorFile));
     }
 };
 
