@@ -12,6 +12,7 @@ add_library(core STATIC
   data/hdf5access.cpp
   data/hdf5dataset.cpp
   data/hdf5trajectoryscan.cpp
+  data/hdf5camerascan.cpp
   data/naturalorder.cpp
   data/rolloutdataset.cpp
   data/rolloutwriter.cpp

@@ -40,8 +40,12 @@ int runSimulate(const QStringList &arguments)
     const QCommandLineOption frameSize(QStringLiteral("frame-size"), QStringLiteral("frame width and height, 16 to 256 (default 128)"), QStringLiteral("PX"));
     const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("worker threads (default: one per core)"), QStringLiteral("N"));
     const QCommandLineOption noFrames(QStringLiteral("no-frames"), QStringLiteral("leave frames out"));
+    const QCommandLineOption cameras(QStringLiteral("cameras"),
+                                     QStringLiteral("cameras to render, the default first: agentview, wrist "
+                                                    "(default agentview)"),
+                                     QStringLiteral("LIST"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("the file to write"), QStringLiteral("FILE.h5"));
-    parser.addOptions({policy, tasks, rollouts, seed, featureDim, frameSize, threads, noFrames, output});
+    parser.addOptions({policy, tasks, rollouts, seed, featureDim, frameSize, threads, noFrames, cameras, output});
     parser.process(arguments);
     if (!parser.positionalArguments().isEmpty() || !parser.isSet(output) || !parser.isSet(policy)) {
         err() << parser.helpText();
@@ -58,6 +62,16 @@ int runSimulate(const QStringList &arguments)
     options.seed = std::uint64_t(seedValue);
     if (parser.isSet(noFrames))
         options.frameSize = 0;
+    if (parser.isSet(cameras)) {
+        options.cameras.clear();
+        for (const QString &cameraName : parser.value(cameras).split(u',', Qt::SkipEmptyParts)) {
+            const auto camera = FrameRenderer::cameraByName(cameraName.trimmed());
+            if (!camera)
+                return fail(name, QStringLiteral("unknown camera '%1' in --cameras (expected agentview or wrist)")
+                                      .arg(cameraName.trimmed()));
+            options.cameras.push_back(*camera);
+        }
+    }
     try {
         const RolloutSimulator simulator(options);
         QElapsedTimer clock;

@@ -9,12 +9,12 @@ namespace failurespot {
 
 namespace {
 
-std::vector<std::uint8_t> collectFrames(const RolloutDataset &source, int index, FrameBlock &block)
+std::vector<std::uint8_t> collectFrames(const RolloutDataset &source, int index, int camera, FrameBlock &block)
 {
     std::vector<std::uint8_t> pixels;
-    const int count = source.frameCount(index);
+    const int count = source.frameCount(index, camera);
     for (int f = 0; f < count; ++f) {
-        const cv::Mat frame = source.frame(index, f);
+        const cv::Mat frame = source.frame(index, camera, f);
         if (f == 0) {
             block.height = frame.rows;
             block.width = frame.cols;
@@ -47,17 +47,25 @@ ConversionReport convertDataset(const RolloutDataset &source, const QString &pat
         TrajectoryInfo t = source.trajectory(i);
         try {
             TrajectoryData data = source.loadTrajectory(i);
-            FrameBlock block;
-            std::vector<std::uint8_t> pixels;
-            if (options.frames && t.frameSource != FrameSource::None)
-                pixels = collectFrames(source, i, block);
-            t.frameSource = block.rgb ? FrameSource::InFile : FrameSource::None;
+            // Every camera is stored in the file, videos included, so the copy stands alone.
+            const int cameras = options.frames ? source.cameraCount(i) : 0;
+            const QStringList names = source.cameraNames(i);
+            std::vector<std::vector<std::uint8_t>> pixels(static_cast<size_t>(cameras));
+            std::vector<CameraFrames> frames;
+            for (int c = 0; c < cameras; ++c) {
+                FrameBlock block;
+                pixels[size_t(c)] = collectFrames(source, i, c, block);
+                if (block.rgb)
+                    frames.push_back({names[c], block});
+            }
+            t.frameSource = frames.empty() ? FrameSource::None : FrameSource::InFile;
+            t.cameras.clear();
             if (data.chunks.size() > 0 && data.chunkSize != info.chunkSize)
                 data.chunks.resize(0, 0); // plain files' derived chunks are not stored
             if (data.envStep.empty() && data.features.rows() > 0)
                 for (int s = 0; s < int(data.features.rows()); ++s)
                     data.envStep.push_back(s);
-            writer.writeTrajectory(t, data, block);
+            writer.writeTrajectory(t, data, frames);
             ++report.written;
         } catch (const DataError &e) {
             if (!options.skipProblems)

@@ -24,8 +24,21 @@ DatasetSummary::LengthStats lengthStats(std::vector<int> values)
     return stats;
 }
 
+QString cameraText(const CameraInfo &c)
+{
+    if (c.source == FrameSource::ExternalVideo)
+        return c.name + QStringLiteral(" (video)");
+    return QStringLiteral("%1 %2x%3").arg(c.name).arg(c.width).arg(c.height);
+}
+
 QString frameText(const TrajectoryInfo &t)
 {
+    if (t.cameras.size() > 1) {
+        QStringList parts;
+        for (const CameraInfo &c : t.cameras)
+            parts << cameraText(c);
+        return QStringLiteral("cameras ") + parts.join(QStringLiteral(", "));
+    }
     switch (t.frameSource) {
     case FrameSource::InFile:
         return QStringLiteral("frames %1x%2 in file").arg(t.frameWidth).arg(t.frameHeight);
@@ -99,6 +112,19 @@ QJsonObject summaryToJson(const DatasetSummary &s, const RolloutDataset &dataset
                       {QStringLiteral("actions"), t.hasActions},
                       {QStringLiteral("frames"), t.frameSource == FrameSource::InFile},
                       {QStringLiteral("video"), t.frameSource == FrameSource::ExternalVideo}};
+        QJsonArray cameras;
+        for (const CameraInfo &c : t.cameras) {
+            QJsonObject camera{{QStringLiteral("name"), c.name},
+                               {QStringLiteral("source"), c.source == FrameSource::ExternalVideo
+                                                              ? QStringLiteral("video") : QStringLiteral("file")},
+                               {QStringLiteral("location"), c.location}};
+            if (c.width > 0)
+                camera.insert(QStringLiteral("width"), c.width);
+            if (c.height > 0)
+                camera.insert(QStringLiteral("height"), c.height);
+            cameras.append(camera);
+        }
+        o.insert(QStringLiteral("cameras"), cameras);
         o.insert(QStringLiteral("success"), t.hasSuccess ? QJsonValue(t.success) : QJsonValue());
         if (t.hasGroundTruth) {
             o.insert(QStringLiteral("gt_t_dev"), t.gtTDev < 0 ? QJsonValue() : QJsonValue(t.gtTDev));
@@ -122,6 +148,7 @@ QJsonObject summaryToJson(const DatasetSummary &s, const RolloutDataset &dataset
         {QStringLiteral("D"), i.actionDim},
         {QStringLiteral("F"), i.featureDim},
         {QStringLiteral("signals"), QJsonArray::fromStringList(i.signalNames)},
+        {QStringLiteral("cameras"), QJsonArray::fromStringList(i.cameraNames)},
         {QStringLiteral("notes"), QJsonArray::fromStringList(i.notes)},
         {QStringLiteral("trajectory_count"), s.trajectories},
         {QStringLiteral("success_rate"), s.withOutcome ? QJsonValue(s.successRate()) : QJsonValue()},
@@ -151,6 +178,8 @@ QString summaryToText(const DatasetSummary &s, const RolloutDataset &dataset, in
                .arg(s.withFeatures).arg(s.withChunks).arg(s.withActions).arg(s.withFramesInFile).arg(s.withVideo).arg(s.withGroundTruth);
     if (!i.signalNames.isEmpty())
         out << "signals     " << i.signalNames.join(QStringLiteral(", ")) << "\n";
+    if (!i.cameraNames.isEmpty())
+        out << "cameras     " << i.cameraNames.join(QStringLiteral(", ")) << "\n";
     for (const QString &note : i.notes)
         out << "note        " << note << "\n";
     out << "tasks\n";

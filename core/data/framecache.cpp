@@ -9,25 +9,26 @@ FrameCache::FrameCache(int capacity)
 {
 }
 
-FrameCache::Key FrameCache::makeKey(int trajectory, int frame)
+FrameCache::Key FrameCache::makeKey(int trajectory, int camera, int frame)
 {
-    return (Key(std::uint32_t(trajectory)) << 32) | Key(std::uint32_t(frame));
+    return (Key(std::uint32_t(trajectory) & 0xffffffu) << 40) | (Key(std::uint32_t(camera) & 0xffu) << 32)
+           | Key(std::uint32_t(frame));
 }
 
-std::optional<cv::Mat> FrameCache::find(int trajectory, int frame)
+std::optional<cv::Mat> FrameCache::find(int trajectory, int camera, int frame)
 {
     std::lock_guard lock(m_mutex);
-    auto it = m_index.find(makeKey(trajectory, frame));
+    auto it = m_index.find(makeKey(trajectory, camera, frame));
     if (it == m_index.end())
         return std::nullopt;
     m_entries.splice(m_entries.begin(), m_entries, it->second);
     return it->second->image;
 }
 
-void FrameCache::insert(int trajectory, int frame, const cv::Mat &image)
+void FrameCache::insert(int trajectory, int camera, int frame, const cv::Mat &image)
 {
     std::lock_guard lock(m_mutex);
-    const Key key = makeKey(trajectory, frame);
+    const Key key = makeKey(trajectory, camera, frame);
     if (auto it = m_index.find(key); it != m_index.end()) {
         it->second->image = image;
         m_entries.splice(m_entries.begin(), m_entries, it->second);

@@ -210,4 +210,13 @@ QStringList childDatasets(const H5::Group &group)
     return names;
 }
 
+QStringList attributeNames(const H5::H5Object &object)
+{
+    QStringList names;
+    const int count = object.getNumAttrs();
+    for (int i = 0; i < count; ++i)
+        names << QString::fromStdString(object.openAttribute(unsigned(i)).getName());
+    return names;
+}
+
 } // namespace failurespot::hdf5

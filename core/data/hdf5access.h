@@ -47,5 +47,6 @@ std::vector<int> readIntegers(const H5::DataSet &dataset);
 // Names of the child groups of `group` (datasets and other links are skipped).
 QStringList childGroups(const H5::Group &group);
 QStringList childDatasets(const H5::Group &group);
+QStringList attributeNames(const H5::H5Object &object);
 
 } // namespace failurespot::hdf5

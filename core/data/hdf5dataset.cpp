@@ -215,67 +215,89 @@ TrajectoryData Hdf5Dataset::loadTrajectory(int index) const
 
 cv::Mat Hdf5Dataset::readFrame(int index, int frameIndex) const
 {
-    const TrajectoryInfo &t = trajectory(index);
-    if (t.frameSource == FrameSource::ExternalVideo)
-        return videoFor(index).frame(frameIndex);
-    const int count = readFrameCount(index);
-    if (frameIndex < 0 || frameIndex >= count)
-        fail(t, t.frameLocation, QStringLiteral("frame %1 is outside [0, %2)").arg(frameIndex).arg(count));
-    cv::Mat image(t.frameHeight, t.frameWidth, CV_8UC3);
-    std::lock_guard lock(libraryMutex());
-    try {
-        H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
-        H5::DataSet dataset = group.openDataSet(t.frameLocation.toStdString());
-        H5::DataSpace file = dataset.getSpace();
-        const hsize_t start[4] = {hsize_t(frameIndex), 0, 0, 0};
-        const hsize_t count4[4] = {1, hsize_t(t.frameHeight), hsize_t(t.frameWidth), 3};
-        file.selectHyperslab(H5S_SELECT_SET, count4, start);
-        H5::DataSpace memory(4, count4);
-        dataset.read(image.data, H5::PredType::NATIVE_UINT8, memory, file);
-    } catch (const H5::Exception &e) {
-        fail(t, t.frameLocation, QStringLiteral("cannot read frame %1: %2").arg(frameIndex).arg(describe(e)));
-    }
-    return image;
+    return readCameraFrame(index, 0, frameIndex);
 }
 
 int Hdf5Dataset::readFrameCount(int index) const
 {
+    return readCameraFrameCount(index, 0);
+}
+
+const CameraInfo &Hdf5Dataset::cameraOf(const TrajectoryInfo &t, int camera) const
+{
+    if (camera < 0 || camera >= int(t.cameras.size()))
+        fail(t, QStringLiteral("frames"),
+             QStringLiteral("camera %1 is outside [0, %2)").arg(camera).arg(t.cameras.size()));
+    return t.cameras[size_t(camera)];
+}
+
+cv::Mat Hdf5Dataset::readCameraFrame(int index, int camera, int frameIndex) const
+{
     const TrajectoryInfo &t = trajectory(index);
-    if (t.frameSource == FrameSource::ExternalVideo)
-        return videoFor(index).frameCount();
-    if (t.frameSource == FrameSource::None)
-        return 0;
+    const CameraInfo &c = cameraOf(t, camera);
+    if (c.source == FrameSource::ExternalVideo)
+        return videoFor(index, camera).frame(frameIndex);
+    const int count = readCameraFrameCount(index, camera);
+    if (frameIndex < 0 || frameIndex >= count)
+        fail(t, c.location, QStringLiteral("frame %1 is outside [0, %2)").arg(frameIndex).arg(count));
+    cv::Mat image(c.height, c.width, CV_8UC3);
     std::lock_guard lock(libraryMutex());
     try {
         H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
-        return int(shapeOf(group.openDataSet(t.frameLocation.toStdString())).at(0));
+        H5::DataSet dataset = group.openDataSet(c.location.toStdString());
+        H5::DataSpace file = dataset.getSpace();
+        const hsize_t start[4] = {hsize_t(frameIndex), 0, 0, 0};
+        const hsize_t count4[4] = {1, hsize_t(c.height), hsize_t(c.width), 3};
+        file.selectHyperslab(H5S_SELECT_SET, count4, start);
+        H5::DataSpace memory(4, count4);
+        dataset.read(image.data, H5::PredType::NATIVE_UINT8, memory, file);
     } catch (const H5::Exception &e) {
-        fail(t, t.frameLocation, describe(e));
+        fail(t, c.location, QStringLiteral("cannot read frame %1: %2").arg(frameIndex).arg(describe(e)));
+    }
+    return image;
+}
+
+int Hdf5Dataset::readCameraFrameCount(int index, int camera) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    if (t.cameras.empty())
+        return 0;
+    const CameraInfo &c = cameraOf(t, camera);
+    if (c.source == FrameSource::ExternalVideo)
+        return videoFor(index, camera).frameCount();
+    std::lock_guard lock(libraryMutex());
+    try {
+        H5::Group group = m_file->openGroup("data").openGroup(t.key.toStdString());
+        return int(shapeOf(group.openDataSet(c.location.toStdString())).at(0));
+    } catch (const H5::Exception &e) {
+        fail(t, c.location, describe(e));
     }
 }
 
-VideoFrameReader &Hdf5Dataset::videoFor(int index) const
+VideoFrameReader &Hdf5Dataset::videoFor(int index, int camera) const
 {
     std::lock_guard lock(m_videoMutex);
+    const std::pair<int, int> key{index, camera};
     for (auto it = m_videos.begin(); it != m_videos.end(); ++it) {
-        if (it->first == index) {
+        if (it->first == key) {
             m_videos.splice(m_videos.begin(), m_videos, it);
             return *m_videos.front().second;
         }
     }
     const TrajectoryInfo &t = trajectory(index);
+    const CameraInfo &c = cameraOf(t, camera);
     std::unique_ptr<VideoFrameReader> reader;
     try {
-        reader = std::make_unique<VideoFrameReader>(t.frameLocation);
+        reader = std::make_unique<VideoFrameReader>(c.location);
     } catch (const DataError &e) {
-        fail(t, QStringLiteral("@video"), e.text());
+        fail(t, c.field, e.text());
     }
     if (reader->frameCount() != t.numSamples && t.numSamples > 0)
-        fail(t, QStringLiteral("@video"),
+        fail(t, c.field,
              QStringLiteral("%1 has %2 frames, but the trajectory has N = %3 env steps")
-                 .arg(t.frameLocation).arg(reader->frameCount()).arg(t.numSamples));
-    m_videos.emplace_front(index, std::move(reader));
-    while (m_videos.size() > 2)
+                 .arg(c.location).arg(reader->frameCount()).arg(t.numSamples));
+    m_videos.emplace_front(key, std::move(reader));
+    while (m_videos.size() > kOpenVideos)
         m_videos.pop_back();
     return *m_videos.front().second;
 }

@@ -30,19 +30,24 @@ public:
 protected:
     cv::Mat readFrame(int index, int frameIndex) const override;
     int readFrameCount(int index) const override;
+    cv::Mat readCameraFrame(int index, int camera, int frameIndex) const override;
+    int readCameraFrameCount(int index, int camera) const override;
 
 private:
     void readDatasetAttributes();
-    VideoFrameReader &videoFor(int index) const;
+    const CameraInfo &cameraOf(const TrajectoryInfo &t, int camera) const;
+    VideoFrameReader &videoFor(int index, int camera) const;
     [[noreturn]] void fail(const TrajectoryInfo &t, const QString &field,
                            const QString &message) const;
 
     std::unique_ptr<H5::H5File> m_file;
     bool m_native = false;
 
-    // A couple of open videos: the current trajectory and the one before it.
+    // A few open videos, keyed by (trajectory, camera): every camera of the current trajectory
+    // and of the one before it.
+    static constexpr size_t kOpenVideos = 8;
     mutable std::mutex m_videoMutex;
-    mutable std::list<std::pair<int, std::unique_ptr<VideoFrameReader>>> m_videos;
+    mutable std::list<std::pair<std::pair<int, int>, std::unique_ptr<VideoFrameReader>>> m_videos;
 };
 
 } // namespace failurespot

@@ -1,11 +1,10 @@
 #include "hdf5trajectoryscan.h"
 
 #include "dataerror.h"
+#include "hdf5camerascan.h"
 #include "hdf5access.h"
 #include "rolloutformat.h"
 
-#include <QDir>
-#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -120,49 +119,6 @@ void scanActions(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, Dat
     }
     (void)group;
     t.notes << QStringLiteral("no actions");
-}
-
-void scanFrames(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, const DatasetInfo &dataset)
-{
-    for (const char *path : {format::kFramesLibero, format::kFramesRobomimic}) {
-        H5T_class_t typeClass{};
-        size_t typeSize = 0;
-        auto shape = scan.shape(path, &typeClass, &typeSize);
-        if (!shape)
-            continue;
-        const QString field = QLatin1String(path);
-        if (shape->size() != 4 || (*shape)[3] != 3) {
-            scan.problem(field, QStringLiteral("expected shape (N, h, w, 3), found %1")
-                                    .arg(shapeText(*shape)));
-            return;
-        }
-        if (typeClass != H5T_INTEGER || typeSize != 1) {
-            scan.problem(field, QStringLiteral("wrong dtype: expected uint8, found %1 of %2 bytes")
-                                    .arg(typeClassName(typeClass))
-                                    .arg(typeSize));
-            return;
-        }
-        if (t.numSamples > 0 && int((*shape)[0]) != t.numSamples)
-            scan.problem(field, QStringLiteral("%1 frames, but the trajectory has N = %2 env steps")
-                                    .arg((*shape)[0])
-                                    .arg(t.numSamples));
-        t.frameSource = FrameSource::InFile;
-        t.frameLocation = field;
-        t.frameHeight = int((*shape)[1]);
-        t.frameWidth = int((*shape)[2]);
-        return;
-    }
-    if (auto video = scan.string(format::kVideo); video && !video->isEmpty()) {
-        const QString absolute =
-            QFileInfo(dataset.path).absoluteDir().absoluteFilePath(*video);
-        t.frameSource = FrameSource::ExternalVideo;
-        t.frameLocation = absolute;
-        if (!QFileInfo::exists(absolute))
-            t.notes << DataError::format(dataset.path, t.key, QStringLiteral("@video"),
-                                         QStringLiteral("video file does not exist: %1")
-                                             .arg(absolute));
-    }
-    (void)group;
 }
 
 void scanPolicyOutputs(GroupScan &scan, TrajectoryInfo &t, DatasetInfo &dataset)
@@ -300,7 +256,7 @@ TrajectoryInfo scanTrajectoryGroup(const H5::Group &data, const QString &key, in
                              .arg(*n)
                              .arg(t.numSamples));
     }
-    scanFrames(scan, group, t, dataset);
+    scanCameras(group, t, dataset);
     if (native) {
         scanPolicyOutputs(scan, t, dataset);
         scanSignals(scan, group, t, dataset);

@@ -35,12 +35,44 @@ int RolloutDataset::indexOf(const QString &key) const
     return -1;
 }
 
-int RolloutDataset::frameCount(int index) const
+int RolloutDataset::cameraCount(int index) const
 {
     const TrajectoryInfo &t = trajectory(index);
-    if (t.frameSource == FrameSource::None)
+    if (!t.cameras.empty())
+        return int(t.cameras.size());
+    return t.frameSource == FrameSource::None ? 0 : 1;
+}
+
+QStringList RolloutDataset::cameraNames(int index) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    QStringList names;
+    for (const CameraInfo &c : t.cameras)
+        names << c.name;
+    if (names.isEmpty() && t.frameSource != FrameSource::None)
+        names << QStringLiteral("camera");
+    return names;
+}
+
+namespace {
+
+void checkCamera(const RolloutDataset &dataset, int index, int camera)
+{
+    const int count = dataset.cameraCount(index);
+    if (camera < 0 || camera >= count)
+        throw DataError(dataset.info().path, dataset.trajectory(index).key, QStringLiteral("frames"),
+                        count == 0 ? QStringLiteral("this trajectory has no frames or video")
+                                   : QStringLiteral("camera %1 is outside [0, %2)").arg(camera).arg(count));
+}
+
+} // namespace
+
+int RolloutDataset::frameCount(int index, int camera) const
+{
+    if (cameraCount(index) == 0)
         return 0;
-    return readFrameCount(index);
+    checkCamera(*this, index, camera);
+    return readCameraFrameCount(index, camera);
 }
 
 int RolloutDataset::readFrameCount(int index) const
@@ -48,16 +80,25 @@ int RolloutDataset::readFrameCount(int index) const
     return trajectory(index).numSamples;
 }
 
-cv::Mat RolloutDataset::frame(int index, int frameIndex) const
+// A reader that fills only the default-camera fields has one camera, so frame() and
+// frameCount() have already checked that `camera` is 0.
+cv::Mat RolloutDataset::readCameraFrame(int index, int, int frameIndex) const
 {
-    const TrajectoryInfo &t = trajectory(index);
-    if (t.frameSource == FrameSource::None)
-        throw DataError(m_info.path, t.key, QStringLiteral("frames"),
-                        QStringLiteral("this trajectory has no frames or video"));
-    if (auto cached = m_frameCache->find(index, frameIndex))
+    return readFrame(index, frameIndex);
+}
+
+int RolloutDataset::readCameraFrameCount(int index, int) const
+{
+    return readFrameCount(index);
+}
+
+cv::Mat RolloutDataset::frame(int index, int camera, int frameIndex) const
+{
+    checkCamera(*this, index, camera);
+    if (auto cached = m_frameCache->find(index, camera, frameIndex))
         return *cached;
-    cv::Mat image = readFrame(index, frameIndex);
-    m_frameCache->insert(index, frameIndex, image);
+    cv::Mat image = readCameraFrame(index, camera, frameIndex);
+    m_frameCache->insert(index, camera, frameIndex, image);
     return image;
 }
 

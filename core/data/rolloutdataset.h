@@ -28,9 +28,18 @@ public:
     virtual TrajectoryData loadTrajectory(int index) const = 0;
 
     // Frames of trajectory `index`, addressed by frame index (never by time x fps). Returns an
-    // RGB, 8-bit, 3-channel image that owns its pixels. Cached (small LRU).
-    int frameCount(int index) const;
-    cv::Mat frame(int index, int frameIndex) const;
+    // RGB, 8-bit, 3-channel image that owns its pixels. Cached (small LRU). These show the
+    // default camera (camera 0).
+    int frameCount(int index) const { return frameCount(index, 0); }
+    cv::Mat frame(int index, int frameIndex) const { return frame(index, 0, frameIndex); }
+
+    // Every camera of trajectory `index`, the default first (TrajectoryInfo::cameras, or one
+    // camera for a reader that fills only the default-camera fields). Cameras share the frame
+    // index: frame f of every camera is env step f.
+    int cameraCount(int index) const;
+    QStringList cameraNames(int index) const;
+    int frameCount(int index, int camera) const;
+    cv::Mat frame(int index, int camera, int frameIndex) const;
 
     void setFrameCacheCapacity(int frames);
 
@@ -38,6 +47,9 @@ protected:
     RolloutDataset();
     virtual cv::Mat readFrame(int index, int frameIndex) const = 0;
     virtual int readFrameCount(int index) const;
+    // Readers with several cameras override these; the defaults serve camera 0 only.
+    virtual cv::Mat readCameraFrame(int index, int camera, int frameIndex) const;
+    virtual int readCameraFrameCount(int index, int camera) const;
 
     DatasetInfo m_info;
     std::vector<TrajectoryInfo> m_trajectories;

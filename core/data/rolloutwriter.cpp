@@ -121,7 +121,16 @@ RolloutWriter::~RolloutWriter()
     }
 }
 
-void RolloutWriter::check(const TrajectoryInfo &t, const TrajectoryData &d, const FrameBlock &f) const
+namespace {
+
+std::string cameraDataset(const QString &name)
+{
+    return (QLatin1String(format::kObs) + u'/' + name + QLatin1String(format::kCameraSuffix)).toStdString();
+}
+
+} // namespace
+
+void RolloutWriter::check(const TrajectoryInfo &t, const TrajectoryData &d, const std::vector<CameraFrames> &cameras) const
 {
     auto bad = [&](const QString &field, const QString &message) {
         throw DataError(m_path, t.key, field, message);
@@ -145,15 +154,35 @@ void RolloutWriter::check(const TrajectoryInfo &t, const TrajectoryData &d, cons
             bad(QLatin1String(format::kEnvStep), QStringLiteral("entry %1 = %2 is not strictly increasing within [0, %3)")
                     .arg(i).arg(d.envStep[size_t(i)]).arg(n));
     }
-    if (f.rgb && f.count != n)
-        bad(QLatin1String(format::kFramesLibero), QStringLiteral("%1 frames for %2 env steps").arg(f.count).arg(n));
+    QStringList names;
+    for (const CameraFrames &c : cameras) {
+        const QString field = QString::fromStdString(cameraDataset(c.name));
+        if (c.name.isEmpty() || c.name.contains(u'/') || names.contains(c.name))
+            bad(field, QStringLiteral("a camera needs a unique, non-empty name without '/'"));
+        names << c.name;
+        if (c.frames.rgb && c.frames.count != n)
+            bad(field, QStringLiteral("%1 frames for %2 env steps").arg(c.frames.count).arg(n));
+    }
+    for (size_t i = 1; i < t.cameras.size(); ++i) {
+        const QString &name = t.cameras[i].name;
+        if (t.cameras[i].source == FrameSource::ExternalVideo && (name.isEmpty() || name.contains(u'/')))
+            bad(QStringLiteral("@video_") + name, QStringLiteral("a camera needs a non-empty name without '/'"));
+    }
     if (!d.features.allFinite() || !d.actions.allFinite() || !d.chunks.allFinite())
         bad(QString(), QStringLiteral("NaN or Inf in features, actions or chunks"));
 }
 
 void RolloutWriter::writeTrajectory(const TrajectoryInfo &t, const TrajectoryData &d, const FrameBlock &f)
 {
-    check(t, d, f);
+    std::vector<CameraFrames> cameras;
+    if (f.rgb)
+        cameras.push_back({QLatin1String(format::kDefaultCamera), f});
+    writeTrajectory(t, d, cameras);
+}
+
+void RolloutWriter::writeTrajectory(const TrajectoryInfo &t, const TrajectoryData &d, const std::vector<CameraFrames> &cameras)
+{
+    check(t, d, cameras);
     std::lock_guard lock(libraryMutex());
     try {
         H5::Group group = m_file->openGroup("data").createGroup(t.key.toStdString());
@@ -170,6 +199,12 @@ void RolloutWriter::writeTrajectory(const TrajectoryInfo &t, const TrajectoryDat
         }
         if (t.frameSource == FrameSource::ExternalVideo)
             writeString(group, format::kVideo, t.frameLocation);
+        for (size_t i = 1; i < t.cameras.size(); ++i) {
+            if (t.cameras[i].source == FrameSource::ExternalVideo) {
+                const std::string attribute = format::kVideoCameraPrefix + t.cameras[i].name.toStdString();
+                writeString(group, attribute.c_str(), t.cameras[i].location);
+            }
+        }
         // Without actions the dataset is (N, 0), as some robosuite demos have it.
         const hsize_t rows = hsize_t(n), width = d.actions.rows() > 0 ? hsize_t(d.actions.cols()) : 0;
         writeArray(group, format::kActions, {rows, width}, H5::PredType::IEEE_F32LE,
@@ -193,12 +228,15 @@ void RolloutWriter::writeTrajectory(const TrajectoryInfo &t, const TrajectoryDat
                            H5::PredType::NATIVE_FLOAT, values.data(), 4, 1 << 20, m_level, true);
             }
         }
-        if (f.rgb && f.count > 0)
-            // One chunk per frame: a random frame inflates exactly one chunk.
-            writeArray(group, format::kFramesLibero,
-                       {hsize_t(f.count), hsize_t(f.height), hsize_t(f.width), 3},
-                       H5::PredType::NATIVE_UINT8, H5::PredType::NATIVE_UINT8, f.rgb, 1, 1,
-                       m_level, false);
+        for (const CameraFrames &c : cameras) {
+            const FrameBlock &f = c.frames;
+            if (f.rgb && f.count > 0)
+                // One chunk per frame: a random frame inflates exactly one chunk.
+                writeArray(group, cameraDataset(c.name).c_str(),
+                           {hsize_t(f.count), hsize_t(f.height), hsize_t(f.width), 3},
+                           H5::PredType::NATIVE_UINT8, H5::PredType::NATIVE_UINT8, f.rgb, 1, 1,
+                           m_level, false);
+        }
         m_totalSamples += n;
     } catch (const H5::Exception &e) {
         throw DataError(m_path, t.key, QString(), QStringLiteral("cannot write: %1").arg(describe(e)));

@@ -15,6 +15,18 @@ using RowMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::
 
 enum class FrameSource { None, InFile, ExternalVideo };
 
+// One camera of a trajectory: an (N, h, w, 3) uint8 dataset under obs/, or an external video
+// named by the group's `video` (the default camera) or `video_<camera>` attribute.
+struct CameraInfo
+{
+    QString name;             // "agentview", "eye_in_hand", "wrist", "video", ...
+    FrameSource source = FrameSource::None;
+    QString location;         // dataset path inside the group, or the video's absolute path
+    int width = 0;            // 0 for videos until opened
+    int height = 0;
+    QString field;            // where the file names it, for errors: obs/eye_in_hand_rgb, @video_wrist
+};
+
 // What a dataset knows about one trajectory without reading its arrays.
 struct TrajectoryInfo
 {
@@ -33,10 +45,14 @@ struct TrajectoryInfo
     bool hasFeatures = false;
     bool hasChunks = false;   // vla/action_chunks present (plain files derive chunks from actions)
     bool hasActions = false;
+    // The default camera (cameras[0] when there are cameras), kept for code that shows one.
     FrameSource frameSource = FrameSource::None;
     QString frameLocation;    // dataset path inside the file, or the video's absolute path
     int frameWidth = 0;
     int frameHeight = 0;
+    // Every camera, the default first. Readers fill both; a writer given no cameras uses the
+    // default-camera fields above.
+    std::vector<CameraInfo> cameras;
     // Problems found while opening: loading this trajectory fails with the first of them, but
     // the rest of the dataset stays usable.
     QStringList problems;
@@ -58,6 +74,7 @@ struct DatasetInfo
     QString envArgs;          // JSON, as LIBERO writes it
     QString problemInfo;      // JSON
     QStringList signalNames;  // named per-timestamp signals every trajectory carries
+    QStringList cameraNames;  // every camera any trajectory carries, in order of first sight
     QStringList notes;
 };
 

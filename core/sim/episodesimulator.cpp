@@ -242,7 +242,11 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
     const Eigen::VectorXf taskEmbedding = req.features ? req.features->taskEmbedding(req.task->id) : Eigen::VectorXf();
     std::vector<std::vector<Action7>> chunks;
     std::vector<Eigen::VectorXf> features;
-    const FrameRenderer renderer(req.frameSize);
+    std::vector<FrameRenderer> renderers;
+    for (const SimCamera camera : req.cameras)
+        renderers.emplace_back(req.frameSize, camera);
+    if (renderers.size() > 1)
+        out.moreFrames.resize(renderers.size() - 1);
     const size_t frameBytes = size_t(req.frameSize) * size_t(req.frameSize) * 3;
     bool success = false;
     int n = 0;
@@ -267,9 +271,10 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
         }
         chunks.push_back(overriding ? ep.overrideChunk(H) : ep.healthyChunk(H));
         for (int k = 0; k < K && n < req.stepLimit && !success; ++k, ++n) {
-            if (req.frameSize > 0) {
-                out.frames.resize(out.frames.size() + frameBytes);
-                renderer.render(ep.env, out.frames.data() + out.frames.size() - frameBytes);
+            for (size_t c = 0; req.frameSize > 0 && c < renderers.size(); ++c) {
+                std::vector<std::uint8_t> &frames = c == 0 ? out.frames : out.moreFrames[c - 1];
+                frames.resize(frames.size() + frameBytes);
+                renderers[c].render(ep.env, frames.data() + frames.size() - frameBytes);
             }
             const Action7 &a = chunks.back()[size_t(k)];
             if (!overriding)
@@ -319,10 +324,16 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
     info.hasFeatures = req.features != nullptr;
     info.hasChunks = true;
     info.hasActions = true;
-    if (req.frameSize > 0) {
+    if (req.frameSize > 0 && !req.cameras.empty()) {
         info.frameSource = FrameSource::InFile;
         info.frameWidth = info.frameHeight = req.frameSize;
         out.frameSize = req.frameSize;
+        for (const SimCamera camera : req.cameras) {
+            const QString name = FrameRenderer::cameraName(camera);
+            const QString location = QStringLiteral("obs/%1_rgb").arg(name);
+            info.cameras.push_back({name, FrameSource::InFile, location, req.frameSize, req.frameSize, location});
+        }
+        info.frameLocation = info.cameras.front().location;
     }
     return out;
 }

@@ -2,6 +2,7 @@
 
 #include "data/trajectory.h"
 #include "failuremode.h"
+#include "framerenderer.h"
 #include "policyprofile.h"
 #include "tasklibrary.h"
 
@@ -21,6 +22,8 @@ struct EpisodeRequest
     int stepLimit = 520;            // LIBERO-10's limit
     const FeatureMap *features = nullptr; // null: no vla/features
     int frameSize = 0;              // 0: no frames
+    // Rendered at every env step when frameSize > 0, the default camera first.
+    std::vector<SimCamera> cameras{SimCamera::AgentView};
 };
 
 // One simulated rollout with what the file cannot carry yet: the injected mode and where the
@@ -31,6 +34,8 @@ struct SimulatedRollout
     TrajectoryData data;
     std::vector<std::uint8_t> frames; // N x size x size x 3 RGB, empty without frames
     int frameSize = 0;
+    // The cameras after the first (request.cameras[1...]), each like `frames`.
+    std::vector<std::vector<std::uint8_t>> moreFrames;
     FailureMode mode = FailureMode::None;
     bool plannedSuccess = true;
     int overrideBegin = -1;         // timestamps [begin, end) whose chunks the mode replaced

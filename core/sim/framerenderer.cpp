@@ -9,18 +9,30 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kHalfExtent = 0.32; // metres of table visible either side of the centre
+constexpr double kHalfExtent = 0.32; // agent view: metres of table visible either side of the centre
 
 struct Projection
 {
     double scale;
+    double cx = 0.0, cy = 0.0;        // the table point at the image centre
+    double half = kHalfExtent;        // metres visible either side of it
     cv::Point at(double x, double y) const
     {
         // Camera looks down with x to the right and y away from the viewer (up in the image).
-        return {int(std::lround((x + kHalfExtent) * scale)), int(std::lround((kHalfExtent - y) * scale))};
+        // With cx = cy = 0 this is exactly the agent view's original arithmetic (x - 0.0 == x).
+        return {int(std::lround((x - cx + half) * scale)), int(std::lround((half - (y - cy)) * scale))};
     }
     int length(double metres) const { return std::max(1, int(std::lround(metres * scale))); }
 };
+
+// The wrist camera rides 6 cm above the fingertips and looks down at a point 4 cm ahead of
+// them; the half-width it sees is 0.6 x its height above the table, kept within 5 to 20 cm:
+// about 0.31 m across at the start height (0.2 m), 0.1 m when grasping near the table.
+Projection wristProjection(const TabletopEnv &env, int size)
+{
+    const double half = std::clamp(0.6 * (env.ee.z() + 0.06), 0.05, 0.2);
+    return {size / (2 * half), env.ee.x(), env.ee.y() + 0.04, half};
+}
 
 cv::Scalar rgb(int r, int g, int b) { return cv::Scalar(r, g, b); }
 
@@ -63,13 +75,9 @@ void drawFixture(cv::Mat &img, const Projection &p, const SimFixture &f, const T
     }
 }
 
-} // namespace
-
-void FrameRenderer::render(const TabletopEnv &env, std::uint8_t *out) const
+void drawScene(cv::Mat &img, const Projection &p, const TabletopEnv &env)
 {
-    cv::Mat img(m_size, m_size, CV_8UC3, out);
     img.setTo(rgb(185, 150, 110)); // wooden table
-    const Projection p{m_size / (2 * kHalfExtent)};
     for (const SimFixture &f : env.task->fixtures)
         drawFixture(img, p, f, env);
 
@@ -89,7 +97,10 @@ void FrameRenderer::render(const TabletopEnv &env, std::uint8_t *out) const
             drawObject(i);
     if (env.held >= 0)
         drawObject(size_t(env.held));
+}
 
+void drawGripper(cv::Mat &img, const Projection &p, const TabletopEnv &env)
+{
     // Gripper: a shadow on the table, a palm and two fingers whose gap is the opening.
     const double grow = 1.0 + 2.5 * env.ee.z();
     cv::circle(img, p.at(env.ee.x(), env.ee.y() - 0.3 * env.ee.z()), p.length(0.02), rgb(120, 95, 70), cv::FILLED);
@@ -105,6 +116,49 @@ void FrameRenderer::render(const TabletopEnv &env, std::uint8_t *out) const
     for (const double side : {-1.0, 1.0})
         cv::line(img, pt(c + side * across * gap + along * finger), pt(c + side * across * gap - along * finger * 0.6),
                  rgb(230, 230, 60), thick);
+}
+
+// The fingers as the wrist camera sees them: fixed in the image, entering from the bottom edge,
+// their gap the opening.
+void drawWristFingers(cv::Mat &img, const TabletopEnv &env)
+{
+    const int s = img.rows;
+    const int gap = int(std::lround(s * (0.08 + 0.22 * env.opening)));
+    const int width = std::max(2, s / 14);
+    const int top = int(std::lround(s * 0.72));
+    for (const int side : {-1, 1}) {
+        const int x = s / 2 + side * gap;
+        cv::rectangle(img, cv::Point(x - width / 2, top), cv::Point(x + width / 2, s - 1), rgb(230, 230, 60), cv::FILLED);
+        cv::rectangle(img, cv::Point(x - width / 2, top), cv::Point(x + width / 2, s - 1), rgb(40, 40, 45), 1);
+    }
+}
+
+} // namespace
+
+void FrameRenderer::render(const TabletopEnv &env, std::uint8_t *out) const
+{
+    cv::Mat img(m_size, m_size, CV_8UC3, out);
+    if (m_camera == SimCamera::Wrist) {
+        drawScene(img, wristProjection(env, m_size), env);
+        drawWristFingers(img, env);
+        return;
+    }
+    const Projection p{m_size / (2 * kHalfExtent)};
+    drawScene(img, p, env);
+    drawGripper(img, p, env);
+}
+
+QString FrameRenderer::cameraName(SimCamera camera)
+{
+    return camera == SimCamera::Wrist ? QStringLiteral("wrist") : QStringLiteral("agentview");
+}
+
+std::optional<SimCamera> FrameRenderer::cameraByName(const QString &name)
+{
+    for (const SimCamera c : {SimCamera::AgentView, SimCamera::Wrist})
+        if (cameraName(c) == name)
+            return c;
+    return std::nullopt;
 }
 
 } // namespace failurespot

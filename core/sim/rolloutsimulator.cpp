@@ -25,6 +25,12 @@ RolloutSimulator::RolloutSimulator(const SimulationOptions &options)
         throw std::invalid_argument("the feature dimension must be 0 to 4096");
     if (options.frameSize != 0 && (options.frameSize < 16 || options.frameSize > 256))
         throw std::invalid_argument("the frame size must be 16 to 256");
+    if (options.cameras.empty())
+        throw std::invalid_argument("at least one camera is needed (use no frames instead)");
+    for (size_t i = 0; i < options.cameras.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (options.cameras[i] == options.cameras[j])
+                throw std::invalid_argument("a camera is listed twice");
     if (options.featureDim > 0)
         m_features = std::make_unique<FeatureMap>(options.featureDim);
     if (m_options.threads <= 0)
@@ -58,6 +64,7 @@ SimulatedRollout RolloutSimulator::simulate(int index) const
     request.stepLimit = m_options.stepLimit;
     request.features = m_features.get();
     request.frameSize = m_options.frameSize;
+    request.cameras = m_options.cameras;
     SimulatedRollout rollout = EpisodeSimulator::simulate(request);
     rollout.info.index = index;
     rollout.info.key = QStringLiteral("demo_%1").arg(index);
@@ -103,9 +110,14 @@ SimulationSummary RolloutSimulator::write(const QString &path, const ProgressCal
     RolloutWriter writer(path, datasetInfo());
     SimulationSummary summary;
     run([&](SimulatedRollout &&r) {
-            const FrameBlock frames{r.frames.empty() ? nullptr : r.frames.data(), int(r.data.actions.rows()),
-                                    r.frameSize, r.frameSize};
-            writer.writeTrajectory(r.info, r.data, frames);
+            std::vector<CameraFrames> cameras;
+            const int n = int(r.data.actions.rows());
+            for (size_t c = 0; !r.frames.empty() && c < m_options.cameras.size(); ++c) {
+                const std::vector<std::uint8_t> &pixels = c == 0 ? r.frames : r.moreFrames[c - 1];
+                cameras.push_back({FrameRenderer::cameraName(m_options.cameras[c]),
+                                   FrameBlock{pixels.data(), n, r.frameSize, r.frameSize}});
+            }
+            writer.writeTrajectory(r.info, r.data, cameras);
             ++summary.written;
             summary.successes += r.info.success ? 1 : 0;
             summary.modes.push_back(r.mode);

@@ -64,6 +64,62 @@ private Q_SLOTS:
         QVERIFY(r.err.contains("not an HDF5 file"));
     }
 
+    void simulateCamerasAndInspect_data()
+    {
+        QTest::addColumn<QString>("cameras"); // --cameras; empty: the option left out
+        QTest::addColumn<QStringList>("expected");
+        QTest::newRow("default: the agent view") << QString() << QStringList{QStringLiteral("agentview")};
+        QTest::newRow("agent view and wrist") << QStringLiteral("agentview,wrist")
+                                              << QStringList{QStringLiteral("agentview"), QStringLiteral("wrist")};
+        QTest::newRow("wrist first") << QStringLiteral("wrist,agentview")
+                                     << QStringList{QStringLiteral("wrist"), QStringLiteral("agentview")};
+    }
+
+    void simulateCamerasAndInspect()
+    {
+        QFETCH(QString, cameras);
+        QFETCH(QStringList, expected);
+        const QString path = m_dir.filePath(QStringLiteral("cameras-%1.h5").arg(QTest::currentDataTag()).replace(u' ', u'-'));
+        QStringList args{QStringLiteral("simulate"), QStringLiteral("--policy"), QStringLiteral("pi0"), QStringLiteral("--tasks"),
+                         QStringLiteral("1"), QStringLiteral("--rollouts"), QStringLiteral("2"), QStringLiteral("--feature-dim"),
+                         QStringLiteral("8"), QStringLiteral("--frame-size"), QStringLiteral("16"), QStringLiteral("-o"), path};
+        if (!cameras.isEmpty())
+            args << QStringLiteral("--cameras") << cameras;
+        const Result s = run(args);
+        QVERIFY2(s.code == 0, s.err.constData());
+        const Result j = run({QStringLiteral("inspect"), path, QStringLiteral("--json")});
+        QCOMPARE(j.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(j.out).object();
+        QCOMPARE(o[QStringLiteral("cameras")].toVariant().toStringList(), expected);
+        const QJsonArray perTrajectory = o[QStringLiteral("trajectories")].toArray()[0].toObject()[QStringLiteral("cameras")].toArray();
+        QCOMPARE(perTrajectory.size(), expected.size());
+        for (int c = 0; c < expected.size(); ++c) {
+            const QJsonObject camera = perTrajectory[c].toObject();
+            QCOMPARE(camera[QStringLiteral("name")].toString(), expected[c]);
+            QCOMPARE(camera[QStringLiteral("location")].toString(), QStringLiteral("obs/%1_rgb").arg(expected[c]));
+            QCOMPARE(camera[QStringLiteral("width")].toInt(), 16);
+        }
+        const Result t = run({QStringLiteral("inspect"), path});
+        QVERIFY2(t.out.contains("cameras     " + expected.join(QStringLiteral(", ")).toUtf8()), t.out.constData());
+        // Conversion keeps every camera.
+        const QString copy = path + QStringLiteral(".copy.h5");
+        QCOMPARE(run({QStringLiteral("convert"), path, QStringLiteral("-o"), copy}).code, 0);
+        QJsonObject converted = QJsonDocument::fromJson(run({QStringLiteral("inspect"), copy, QStringLiteral("--json")}).out).object();
+        QJsonObject original = o;
+        converted.remove(QStringLiteral("file"));
+        original.remove(QStringLiteral("file"));
+        QCOMPARE(converted, original);
+    }
+
+    void simulateRefusesAnUnknownCamera()
+    {
+        const Result r = run({QStringLiteral("simulate"), QStringLiteral("--policy"), QStringLiteral("pi0"), QStringLiteral("--cameras"),
+                              QStringLiteral("agentview,top"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("never.h5"))});
+        QVERIFY(r.code != 0);
+        QVERIFY2(r.err.contains("unknown camera 'top'"), r.err.constData());
+        QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("never.h5"))));
+    }
+
     void convertRoundTrip()
     {
         const QString copy = m_dir.filePath(QStringLiteral("copy.h5"));

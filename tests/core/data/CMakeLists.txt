@@ -1,6 +1,7 @@
 fs_add_test(NAME tst_naturalorder SOURCES tst_naturalorder.cpp LIBS core)
 fs_add_test(NAME tst_framecache SOURCES tst_framecache.cpp LIBS core)
 fs_add_test(NAME tst_hdf5dataset SOURCES tst_hdf5dataset.cpp testfiles.cpp LIBS core)
+fs_add_test(NAME tst_hdf5camerascan SOURCES tst_hdf5camerascan.cpp LIBS core)
 fs_add_test(NAME tst_badinput SOURCES tst_badinput.cpp testfiles.cpp LIBS core)
 fs_add_test(NAME tst_robosuitedemos SOURCES tst_robosuitedemos.cpp LIBS core)
 # more data tests below this line

@@ -29,6 +29,28 @@ private Q_SLOTS:
         QCOMPARE(cache.find(1, 0)->at<cv::Vec3b>(0, 0)[0], 10);
         QCOMPARE(cache.find(0, 1)->at<cv::Vec3b>(0, 0)[0], 20);
     }
+    void camerasDoNotCollide_data()
+    {
+        QTest::addColumn<int>("trajectory");
+        QTest::addColumn<int>("frame");
+        QTest::newRow("first frame") << 0 << 0;
+        QTest::newRow("large trajectory index") << 70000 << 20;
+        QTest::newRow("frame beyond 16 bits") << 3 << 100000;
+    }
+    void camerasDoNotCollide()
+    {
+        QFETCH(int, trajectory);
+        QFETCH(int, frame);
+        FrameCache cache(8);
+        for (int camera = 0; camera < 4; ++camera)
+            cache.insert(trajectory, camera, frame, cv::Mat(1, 1, CV_8UC3, cv::Scalar(10 + camera)));
+        QCOMPARE(cache.size(), 4);
+        for (int camera = 0; camera < 4; ++camera)
+            QCOMPARE(int(cache.find(trajectory, camera, frame)->at<cv::Vec3b>(0, 0)[0]), 10 + camera);
+        // The two-index calls are camera 0.
+        QCOMPARE(int(cache.find(trajectory, frame)->at<cv::Vec3b>(0, 0)[0]), 10);
+        QVERIFY(!cache.find(trajectory + 1, 0, frame));
+    }
     void shrinkingEvicts()
     {
         FrameCache cache(4);

@@ -59,6 +59,28 @@ private Q_SLOTS:
         }
     }
 
+    // Camera discovery on the real files: these demos carry states and actions but no images
+    // (the shared data's README), so no dataset of theirs, states arrays included, may be taken
+    // for a camera, and each trajectory must still open without problems.
+    void camerasAreTheImageDatasetsOnly()
+    {
+        if (!m_dir.exists())
+            QSKIP("../shared/data/robosuite-demos is absent: camera discovery on real files not tested");
+        int trajectories = 0;
+        for (const QString &name : m_dir.entryList({QStringLiteral("*.hdf5")}, QDir::Files)) {
+            auto dataset = openRolloutDataset(m_dir.filePath(name));
+            QVERIFY2(dataset->info().cameraNames.isEmpty(), qPrintable(name + u' ' + dataset->info().cameraNames.join(u',')));
+            for (const TrajectoryInfo &t : dataset->trajectories()) {
+                ++trajectories;
+                QVERIFY(t.problems.isEmpty());
+                QCOMPARE(dataset->cameraCount(t.index), 0);
+                QCOMPARE(dataset->frameCount(t.index), 0);
+                QCOMPARE(t.frameSource, FrameSource::None);
+            }
+        }
+        QVERIFY(trajectories > 0);
+    }
+
     void statesOnlyAndZeroWidthAreExplained()
     {
         if (!m_dir.exists())

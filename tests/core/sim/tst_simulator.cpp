@@ -8,9 +8,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <limits>
 
 using namespace failurespot;
+
+Q_DECLARE_METATYPE(std::vector<failurespot::SimCamera>)
 
 namespace {
 
@@ -262,6 +266,86 @@ private Q_SLOTS:
         cv::hconcat(sheet, row);
         cv::cvtColor(row, bgr, cv::COLOR_RGB2BGR);
         cv::imwrite(FS_TEST_BINARY_DIR "/tst_simulator_frames.png", bgr);
+    }
+
+    void wristCameraFollowsTheGripper()
+    {
+        SimulationOptions one = small(QStringLiteral("pi0"), 1);
+        one.frameSize = 64;
+        SimulationOptions two = one;
+        two.cameras = {SimCamera::AgentView, SimCamera::Wrist};
+        const SimulatedRollout a = RolloutSimulator(one).simulate(2);
+        const SimulatedRollout b = RolloutSimulator(two).simulate(2);
+        const SimulatedRollout again = RolloutSimulator(two).simulate(2);
+        // A second camera changes nothing else: same actions, same agent view.
+        QCOMPARE(b.data.actions, a.data.actions);
+        QVERIFY(b.frames == a.frames);
+        QVERIFY(a.moreFrames.empty());
+        QCOMPARE(b.moreFrames.size(), size_t(1));
+        const std::vector<std::uint8_t> &wrist = b.moreFrames[0];
+        QCOMPARE(wrist.size(), b.frames.size());
+        QVERIFY(wrist == again.moreFrames[0]); // deterministic per seed
+        const size_t bytes = 64 * 64 * 3;
+        const auto image = [&](const std::vector<std::uint8_t> &frames, int f) {
+            return cv::Mat(64, 64, CV_8UC3, const_cast<std::uint8_t *>(frames.data() + size_t(f) * bytes));
+        };
+        const int later = std::min(40, b.info.numSamples - 1);
+        QVERIFY(cv::norm(image(wrist, 0), image(b.frames, 0), cv::NORM_L1) > 1000); // another view
+        QVERIFY(cv::norm(image(wrist, 0), image(wrist, later), cv::NORM_L1) > 1000); // it moves
+        // Agent view over wrist view every 20th frame, for looking at the cameras by eye.
+        std::vector<cv::Mat> top, bottom;
+        for (int i = 0; i < b.info.numSamples; i += 20) {
+            top.push_back(image(b.frames, i));
+            bottom.push_back(image(wrist, i));
+        }
+        cv::Mat rows[2], sheet, bgr;
+        cv::hconcat(top, rows[0]);
+        cv::hconcat(bottom, rows[1]);
+        cv::vconcat(rows, 2, sheet);
+        cv::cvtColor(sheet, bgr, cv::COLOR_RGB2BGR);
+        cv::imwrite(FS_TEST_BINARY_DIR "/tst_simulator_cameras.png", bgr);
+    }
+
+    void camerasAreChecked_data()
+    {
+        QTest::addColumn<std::vector<SimCamera>>("cameras");
+        QTest::newRow("none") << std::vector<SimCamera>{};
+        QTest::newRow("repeated") << std::vector<SimCamera>{SimCamera::Wrist, SimCamera::Wrist};
+    }
+
+    void camerasAreChecked()
+    {
+        QFETCH(std::vector<SimCamera>, cameras);
+        SimulationOptions o = small(QStringLiteral("pi0"), 1);
+        o.cameras = cameras;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, RolloutSimulator{o});
+        QVERIFY(FrameRenderer::cameraByName(QStringLiteral("wrist")) == std::optional<SimCamera>(SimCamera::Wrist));
+        QVERIFY(!FrameRenderer::cameraByName(QStringLiteral("top")));
+    }
+
+    void twoCameraFileReadsBack()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("cameras.h5"));
+        SimulationOptions o = small(QStringLiteral("pi0"), 2);
+        o.tasks = 1;
+        o.cameras = {SimCamera::AgentView, SimCamera::Wrist};
+        const RolloutSimulator simulator(o);
+        simulator.write(path, {});
+        const auto dataset = openRolloutDataset(path);
+        QCOMPARE(dataset->info().cameraNames, QStringList({QStringLiteral("agentview"), QStringLiteral("wrist")}));
+        const size_t bytes = 32 * 32 * 3;
+        for (int i = 0; i < dataset->size(); ++i) {
+            QCOMPARE(dataset->cameraNames(i), dataset->info().cameraNames);
+            const SimulatedRollout expected = simulator.simulate(i);
+            const int f = dataset->trajectory(i).numSamples / 2;
+            for (int c = 0; c < 2; ++c) {
+                QCOMPARE(dataset->frameCount(i, c), dataset->trajectory(i).numSamples);
+                const cv::Mat frame = dataset->frame(i, c, f);
+                const std::vector<std::uint8_t> &pixels = c == 0 ? expected.frames : expected.moreFrames[0];
+                QVERIFY(std::memcmp(frame.data, pixels.data() + size_t(f) * bytes, bytes) == 0);
+            }
+        }
     }
 
     void writtenFileReopens()
