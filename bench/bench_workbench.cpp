@@ -3,12 +3,17 @@
 // redrawing the score panel for a 1,000-step trajectory. Usage:
 //   QT_QPA_PLATFORM=offscreen bench_workbench ROLLOUTS.h5 WORKDIR [SHARED_DATA]
 // With SHARED_DATA, frame steps are also timed on a real AV1 robot video (a one-trajectory
-// rollout file that names the video), where a random frame costs ~30 ms to decode.
+// rollout file that names the video), where a random frame costs ~30 ms to decode. Frame steps
+// are also timed on a simulated two-camera file (agentview + wrist, written here), where a step
+// is done when both views have painted the new frame.
 #include "benchutil.h"
 
 #include "data/rolloutwriter.h"
 #include "data/videoframereader.h"
+#include "sim/rolloutsimulator.h"
 
+#include "frameprefetcher.h"
+#include "frameview.h"
 #include "playbackcontroller.h"
 #include "scorechartview.h"
 #include "scorepanel.h"
@@ -26,6 +31,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include <algorithm>
 #include <random>
 
 using namespace failurespot;
@@ -81,24 +87,45 @@ QString writeVideoRollout(const QDir &work, const QString &video)
 }
 
 // Median key-to-painted time of 200 steps on the window's current trajectory (50 forward,
-// 50 back, ...), as an annotator scrubs.
+// 50 back, ...), as an annotator scrubs. A step ends when every camera view on screen has
+// painted the new frame and the chart's playhead has moved.
 double medianStepMs(WorkbenchWindow &window)
 {
     WorkbenchController *c = window.controller();
-    int painted = -1;
-    const QMetaObject::Connection watch =
-        QObject::connect(window.videoPanel(), &VideoPanel::framePainted, &window, [&](int f) { painted = f; });
-    window.videoPanel()->setFocus();
+    VideoPanel *video = window.videoPanel();
+    std::vector<int> painted(size_t(video->visibleViewCount()), -1);
+    std::vector<QMetaObject::Connection> watches;
+    for (int slot = 0; slot < video->visibleViewCount(); ++slot)
+        watches.push_back(QObject::connect(video->view(slot), &FrameView::framePainted, &window,
+                                           [&painted, slot](int f) { painted[size_t(slot)] = f; }));
+    video->setFocus();
     const int frames = c->playback()->frameCount();
     const double step = medianMs(200, [&](int r) {
         const bool back = (r / 50) % 2 == 1 || c->playback()->frame() + 1 >= frames;
         const int target = c->playback()->frame() + (back ? -1 : 1);
         QTest::keyClick(QApplication::focusWidget(), back ? Qt::Key_Left : Qt::Key_Right);
         const double expected = c->timeAxis().positionOfFrame(target);
-        spinUntil([&] { return painted == target && window.scorePanel()->playhead() == expected; });
+        spinUntil([&] {
+            return std::all_of(painted.begin(), painted.end(), [&](int f) { return f == target; })
+                   && window.scorePanel()->playhead() == expected;
+        });
     });
-    QObject::disconnect(watch);
+    for (const QMetaObject::Connection &watch : watches)
+        QObject::disconnect(watch);
     return step;
+}
+
+// 50 pi0 rollouts (5 tasks x 10) with 128 px agentview and wrist frames.
+QString writeTwoCameraRollouts(const QDir &work)
+{
+    SimulationOptions o;
+    o.tasks = 5;
+    o.rolloutsPerTask = 10;
+    o.threads = 0;
+    o.cameras = {SimCamera::AgentView, SimCamera::Wrist};
+    const QString path = work.filePath(QStringLiteral("two-cameras.h5"));
+    RolloutSimulator(o).write(path);
+    return path;
 }
 
 void activate(WorkbenchWindow &window)
@@ -147,6 +174,15 @@ int main(int argc, char *argv[])
     const double step = medianStepMs(window);
     printResult("workbench frame step (key to painted)", step, "ms", "< 16 ms");
     } // the window (and its training thread) is gone before the chart is measured alone
+    {
+        WorkbenchWindow window;
+        activate(window);
+        window.openDataset(writeTwoCameraRollouts(work), work.filePath(QStringLiteral("two-cameras.db")));
+        spinUntil([&] { return window.isReady(); });
+        if (window.videoPanel()->visibleViewCount() != 2)
+            std::fprintf(stderr, "bench_workbench: expected two camera views, found %d\n", window.videoPanel()->visibleViewCount());
+        printResult("workbench frame step, two cameras (both painted)", medianStepMs(window), "ms", "< 16 ms");
+    }
     if (argc > 3) {
         const QString video = QDir(QDir(QString::fromLocal8Bit(argv[3])).absolutePath()).filePath(QStringLiteral("robot-videos/unitree-g1/episode_000001.mp4"));
         WorkbenchWindow window;

@@ -79,7 +79,7 @@ private Q_SLOTS:
     {
         QFETCH(QString, cameras);
         QFETCH(QStringList, expected);
-        const QString path = m_dir.filePath(QStringLiteral("cameras-%1.h5").arg(QTest::currentDataTag()).replace(u' ', u'-'));
+        const QString path = m_dir.filePath(QStringLiteral("cameras-%1.h5").arg(QString::fromLatin1(QTest::currentDataTag())).replace(u' ', u'-'));
         QStringList args{QStringLiteral("simulate"), QStringLiteral("--policy"), QStringLiteral("pi0"), QStringLiteral("--tasks"),
                          QStringLiteral("1"), QStringLiteral("--rollouts"), QStringLiteral("2"), QStringLiteral("--feature-dim"),
                          QStringLiteral("8"), QStringLiteral("--frame-size"), QStringLiteral("16"), QStringLiteral("-o"), path};

@@ -97,6 +97,8 @@ void registerWorkbenchActions(ActionRegistry &registry)
     view(viewZoomIn, "Zoom in", keys({Qt::CTRL | Qt::Key_Equal, Qt::CTRL | Qt::Key_Plus}));
     view(viewZoomOut, "Zoom out", keys({Qt::CTRL | Qt::Key_Minus}));
     view(viewZoomReset, "Reset zoom", keys({Qt::CTRL | Qt::Key_0}));
+    // C for camera: the next camera becomes the large view (remembered per dataset).
+    view(viewNextCamera, "Show the next camera large", keys({Qt::Key_C}));
 
     const Registrar file{registry, tr("File")};
     file(fileOpen, "Open rollout file…", standard(QKeySequence::Open, Qt::CTRL | Qt::Key_O));

@@ -49,6 +49,7 @@ inline constexpr const char *viewReview = "view.review";
 inline constexpr const char *viewZoomIn = "view.zoomIn";
 inline constexpr const char *viewZoomOut = "view.zoomOut";
 inline constexpr const char *viewZoomReset = "view.zoomReset";
+inline constexpr const char *viewNextCamera = "view.nextCamera";
 
 inline constexpr const char *fileOpen = "file.open";
 inline constexpr const char *fileOpenFolder = "file.openFolder";

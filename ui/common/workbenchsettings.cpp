@@ -1,5 +1,6 @@
 #include "workbenchsettings.h"
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
 
@@ -17,7 +18,25 @@ QString splitterKey(const QString &name)
     return QStringLiteral("window/splitters/") + name;
 }
 
+// Paths hold slashes, which QSettings reads as groups: the key is a hash of the cleaned path.
+SettingValue<QString> primaryCameraOf(const QString &dataset)
+{
+    const QString clean = QDir::cleanPath(QFileInfo(dataset).absoluteFilePath());
+    const QByteArray hash = QCryptographicHash::hash(clean.toUtf8(), QCryptographicHash::Sha1).toHex().left(16);
+    return {QStringLiteral("video/primaryCamera/") + QString::fromLatin1(hash), QString()};
+}
+
 } // namespace
+
+QString WorkbenchSettings::primaryCamera(const QString &dataset)
+{
+    return primaryCameraOf(dataset).get();
+}
+
+void WorkbenchSettings::setPrimaryCamera(const QString &dataset, const QString &camera)
+{
+    primaryCameraOf(dataset).set(camera);
+}
 
 QString WorkbenchSettings::defaultAnnotatorName()
 {

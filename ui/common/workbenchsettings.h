@@ -42,6 +42,9 @@ public:
     static SettingValue<Theme> theme();
     static SettingValue<QByteArray> windowGeometry();
     static SettingValue<QByteArray> windowState();
+    // The camera shown large for a dataset ("" = its default camera), by the dataset's path.
+    static QString primaryCamera(const QString &dataset);
+    static void setPrimaryCamera(const QString &dataset, const QString &camera);
     static QByteArray splitterState(const QString &name);
     static void setSplitterState(const QString &name, const QByteArray &state);
 

@@ -67,25 +67,101 @@ std::shared_ptr<const RolloutDataset> FramePrefetcher::dataset() const
 void FramePrefetcher::setTrajectory(int index)
 {
     int count = 0;
+    QStringList names;
     std::shared_ptr<const RolloutDataset> dataset = this->dataset();
     if (!dataset || index < 0 || index >= dataset->size()) {
         index = -1;
     } else {
         // Reading the count may open the trajectory's video; a broken one simply has no frames
-        // here, and the panel shows its placeholder.
+        // here, and the panel shows its placeholder. Every camera shares camera 0's count.
         try {
             count = std::max(0, dataset->frameCount(index));
+            names = dataset->cameraNames(index).mid(0, maxCameras);
         } catch (const std::exception &) {
             count = 0;
         }
     }
+    int primary = 0;
+    QString name;
     {
         std::lock_guard lock(m_mutex);
         resetLocked(index);
         m_frameCount = count;
+        m_cameraNames = count > 0 ? names : QStringList();
+        m_cameraCount = int(m_cameraNames.size());
+        m_primary = std::max(0, int(m_cameraNames.indexOf(m_preferred)));
+        primary = m_primary;
+        name = m_cameraNames.value(primary);
     }
     m_wake.notify_all();
     Q_EMIT trajectoryChanged(index);
+    Q_EMIT primaryCameraChanged(primary, name);
+}
+
+int FramePrefetcher::cameraCount() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_cameraCount;
+}
+
+QStringList FramePrefetcher::cameraNames() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_cameraNames;
+}
+
+int FramePrefetcher::primaryCamera() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_primary;
+}
+
+void FramePrefetcher::setPrimaryCamera(int camera)
+{
+    QString name;
+    {
+        std::lock_guard lock(m_mutex);
+        if (camera < 0 || camera >= m_cameraCount || camera == m_primary)
+            return;
+        m_primary = camera;
+        m_preferred = name = m_cameraNames.value(camera);
+    }
+    m_wake.notify_all();
+    Q_EMIT primaryCameraChanged(camera, name);
+}
+
+void FramePrefetcher::nextCamera()
+{
+    int next = 0;
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_cameraCount < 2)
+            return;
+        next = (m_primary + 1) % m_cameraCount;
+    }
+    setPrimaryCamera(next);
+}
+
+void FramePrefetcher::setPreferredCamera(const QString &name)
+{
+    int primary = -1;
+    {
+        std::lock_guard lock(m_mutex);
+        m_preferred = name;
+        const int index = int(m_cameraNames.indexOf(name));
+        if (index >= 0 && index != m_primary)
+            primary = m_primary = index;
+    }
+    if (primary >= 0) {
+        m_wake.notify_all();
+        Q_EMIT primaryCameraChanged(primary, name);
+    }
+}
+
+QString FramePrefetcher::preferredCamera() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_preferred;
 }
 
 void FramePrefetcher::resetLocked(int trajectory)
@@ -94,8 +170,13 @@ void FramePrefetcher::resetLocked(int trajectory)
     m_trajectory = trajectory;
     m_frameCount = 0;
     m_playhead = 0;
-    m_cache.clear();
-    m_failures.clear();
+    m_cameraCount = 0;
+    m_cameraNames.clear();
+    m_primary = 0;
+    for (auto &cache : m_cache)
+        cache.clear();
+    for (auto &failures : m_failures)
+        failures.clear();
 }
 
 int FramePrefetcher::trajectory() const
@@ -128,20 +209,24 @@ int FramePrefetcher::playhead() const
     return m_playhead;
 }
 
-std::optional<QImage> FramePrefetcher::frame(int frame) const
+std::optional<QImage> FramePrefetcher::frame(int camera, int frame) const
 {
     std::lock_guard lock(m_mutex);
-    const auto it = m_cache.find(frame);
-    if (it == m_cache.end())
+    if (camera < 0 || camera >= maxCameras)
+        return std::nullopt;
+    const auto it = m_cache[size_t(camera)].find(frame);
+    if (it == m_cache[size_t(camera)].end())
         return std::nullopt;
     return it->second;
 }
 
-std::optional<QString> FramePrefetcher::failure(int frame) const
+std::optional<QString> FramePrefetcher::failure(int camera, int frame) const
 {
     std::lock_guard lock(m_mutex);
-    const auto it = m_failures.find(frame);
-    if (it == m_failures.end())
+    if (camera < 0 || camera >= maxCameras)
+        return std::nullopt;
+    const auto it = m_failures[size_t(camera)].find(frame);
+    if (it == m_failures[size_t(camera)].end())
         return std::nullopt;
     return it->second;
 }
@@ -159,28 +244,34 @@ std::vector<int> FramePrefetcher::wantedOrderLocked() const
     return order;
 }
 
-int FramePrefetcher::nextWantedLocked() const
+FramePrefetcher::Wanted FramePrefetcher::nextWantedLocked() const
 {
     if (!m_dataset || m_trajectory < 0)
-        return -1;
+        return {};
     for (int f : wantedOrderLocked()) {
         if (f < 0 || f >= m_frameCount)
             continue;
-        if (m_cache.count(f) == 0 && m_failures.count(f) == 0)
-            return f;
+        // The large view's frame first, then the same frame of the others.
+        for (int k = 0; k < m_cameraCount; ++k) {
+            const int camera = (m_primary + k) % m_cameraCount;
+            const size_t c = size_t(camera);
+            if (m_cache[c].count(f) == 0 && m_failures[c].count(f) == 0)
+                return {camera, f};
+        }
     }
-    return -1;
+    return {};
 }
 
-void FramePrefetcher::evictLocked()
+void FramePrefetcher::evictLocked(int camera)
 {
-    while (int(m_cache.size()) > cacheCapacity) {
-        auto farthest = m_cache.begin();
-        for (auto it = m_cache.begin(); it != m_cache.end(); ++it) {
+    std::map<int, QImage> &cache = m_cache[size_t(camera)];
+    while (int(cache.size()) > cacheCapacity) {
+        auto farthest = cache.begin();
+        for (auto it = cache.begin(); it != cache.end(); ++it) {
             if (std::abs(it->first - m_playhead) > std::abs(farthest->first - m_playhead))
                 farthest = it;
         }
-        m_cache.erase(farthest);
+        cache.erase(farthest);
     }
 }
 
@@ -188,20 +279,21 @@ void FramePrefetcher::run()
 {
     std::unique_lock lock(m_mutex);
     for (;;) {
-        int wanted = -1;
-        m_wake.wait(lock, [&] { return m_stop || (wanted = nextWantedLocked()) >= 0; });
+        Wanted next;
+        m_wake.wait(lock, [&] { return m_stop || (next = nextWantedLocked()).camera >= 0; });
         if (m_stop)
             return;
 
         const quint64 generation = m_generation;
         const int trajectory = m_trajectory;
         const std::shared_ptr<const RolloutDataset> dataset = m_dataset;
+        const int camera = next.camera, wanted = next.frame;
         lock.unlock();
 
         QImage image;
         QString error;
         try {
-            image = toImage(dataset->frame(trajectory, wanted), &error);
+            image = toImage(dataset->frame(trajectory, camera, wanted), &error);
         } catch (const DataError &e) {
             error = e.text();
         } catch (const std::exception &e) {
@@ -215,31 +307,36 @@ void FramePrefetcher::run()
         if (generation != m_generation)
             continue;
         if (failed) {
-            m_failures[wanted] = error;
+            m_failures[size_t(camera)][wanted] = error;
         } else {
-            m_cache[wanted] = image;
-            evictLocked();
+            m_cache[size_t(camera)][wanted] = image;
+            evictLocked(camera);
         }
         lock.unlock();
         // Queued to this object: if it is destroyed first, Qt discards the pending call.
         QMetaObject::invokeMethod(
-            this, [this, generation, trajectory, wanted, error, failed] {
-                deliver(generation, trajectory, wanted, error, failed);
+            this, [this, generation, trajectory, camera, wanted, error, failed] {
+                deliver(generation, trajectory, camera, wanted, error, failed);
             },
             Qt::QueuedConnection);
         lock.lock();
     }
 }
 
-void FramePrefetcher::deliver(quint64 generation, int trajectory, int frame, const QString &error,
-                              bool failed)
+void FramePrefetcher::deliver(quint64 generation, int trajectory, int camera, int frame,
+                              const QString &error, bool failed)
 {
     if (generation != m_generation)
         return;
-    if (failed)
-        Q_EMIT frameFailed(trajectory, frame, error);
-    else
-        Q_EMIT frameReady(trajectory, frame);
+    if (failed) {
+        Q_EMIT cameraFrameFailed(trajectory, camera, frame, error);
+        if (camera == 0)
+            Q_EMIT frameFailed(trajectory, frame, error);
+    } else {
+        Q_EMIT cameraFrameReady(trajectory, camera, frame);
+        if (camera == 0)
+            Q_EMIT frameReady(trajectory, frame);
+    }
 }
 
 } // namespace failurespot

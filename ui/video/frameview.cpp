@@ -1,5 +1,6 @@
 #include "frameview.h"
 
+#include <QMouseEvent>
 #include <QPainter>
 
 namespace failurespot {
@@ -39,6 +40,21 @@ void FrameView::setOverlayText(const QString &text)
     update();
 }
 
+void FrameView::setCaption(const QString &caption)
+{
+    if (caption == m_caption)
+        return;
+    m_caption = caption;
+    update();
+}
+
+void FrameView::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::LeftButton)
+        Q_EMIT clicked();
+    QWidget::mousePressEvent(event);
+}
+
 QSize FrameView::sizeHint() const
 {
     return {480, 360};
@@ -71,6 +87,14 @@ void FrameView::paintEvent(QPaintEvent *)
             painter.fillRect(box, QColor(0, 0, 0, 170));
         painter.setPen(m_image.isNull() ? palette().color(QPalette::BrightText) : QColor(Qt::white));
         painter.drawText(area, Qt::AlignCenter | Qt::TextWordWrap, m_overlay);
+    }
+
+    if (!m_caption.isEmpty()) {
+        QRect box = painter.fontMetrics().boundingRect(m_caption).adjusted(-6, -3, 6, 3);
+        box.moveTopLeft(QPoint(4, 4));
+        painter.fillRect(box, QColor(0, 0, 0, 150));
+        painter.setPen(QColor(Qt::white));
+        painter.drawText(box, Qt::AlignCenter, m_caption);
     }
 
     if (m_frame >= 0 && m_frame != m_paintedFrame) {

@@ -24,13 +24,34 @@ VideoPanel::VideoPanel(PlaybackController *playback, FramePrefetcher *frames, QW
 {
     m_view = new FrameView(this);
     m_view->setObjectName(QStringLiteral("frameView"));
+    m_views.push_back(m_view);
+    auto *views = new QHBoxLayout;
+    views->setSpacing(4);
+    views->addWidget(m_view, 3);
+    // A widget, not a bare layout, so that with one camera the hidden column takes no width.
+    m_column = new QWidget(this);
+    m_column->hide();
+    auto *column = new QVBoxLayout(m_column);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(4);
+    for (int slot = 1; slot < FramePrefetcher::maxCameras; ++slot) {
+        auto *small = new FrameView(m_column);
+        small->setObjectName(QStringLiteral("cameraView%1").arg(slot));
+        small->setToolTip(tr("Click to show this camera large"));
+        small->setMinimumSize(96, 72);
+        small->hide();
+        column->addWidget(small, 1);
+        m_views.push_back(small);
+        connect(small, &FrameView::clicked, this, [this, slot] { m_frames->setPrimaryCamera(cameraOfSlot(slot)); });
+    }
+    views->addWidget(m_column, 1);
     auto *bar = new QWidget(this);
     buildTransport(bar);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(4);
-    layout->addWidget(m_view, 1);
+    layout->addLayout(views, 1);
     layout->addWidget(bar);
 
     connect(m_view, &FrameView::framePainted, this, &VideoPanel::framePainted);
@@ -42,9 +63,16 @@ VideoPanel::VideoPanel(PlaybackController *playback, FramePrefetcher *frames, QW
     connect(m_playback, &PlaybackController::frameCountChanged, this, &VideoPanel::updateTransport);
     connect(m_playback, &PlaybackController::playingChanged, this, &VideoPanel::updatePlayButton);
     connect(m_playback, &PlaybackController::speedChanged, this, &VideoPanel::updateSpeed);
-    connect(m_frames, &FramePrefetcher::frameReady, this, &VideoPanel::onFrameReady);
-    connect(m_frames, &FramePrefetcher::frameFailed, this, &VideoPanel::onFrameFailed);
+    // The prefetcher keeps failure messages; showFrame reads them from there, so returning to a
+    // broken frame later shows the same text without a new decode attempt.
+    connect(m_frames, &FramePrefetcher::cameraFrameReady, this, &VideoPanel::onFrameReady);
+    connect(m_frames, &FramePrefetcher::cameraFrameFailed, this,
+            [this](int trajectory, int camera, int frame, const QString &) { onFrameReady(trajectory, camera, frame); });
     connect(m_frames, &FramePrefetcher::trajectoryChanged, this, &VideoPanel::onTrajectoryChanged);
+    connect(m_frames, &FramePrefetcher::primaryCameraChanged, this, [this] {
+        updateCameraViews();
+        showCurrentFrame();
+    });
 
     updatePlayButton(m_playback->isPlaying());
     updateSpeed(m_playback->speed());
@@ -148,56 +176,95 @@ QString VideoPanel::overlayText() const
     return m_view->overlayText();
 }
 
+int VideoPanel::visibleViewCount() const
+{
+    return std::clamp(m_frames->cameraCount(), 1, int(m_views.size()));
+}
+
+FrameView *VideoPanel::view(int slot) const
+{
+    return slot >= 0 && slot < int(m_views.size()) ? m_views[size_t(slot)] : nullptr;
+}
+
+int VideoPanel::cameraOfSlot(int slot) const
+{
+    // The large view shows the primary camera; the small ones the others in the file's order.
+    const int primary = m_frames->primaryCamera();
+    if (slot == 0)
+        return primary;
+    return slot <= primary ? slot - 1 : slot;
+}
+
+void VideoPanel::updateCameraViews()
+{
+    const int shown = visibleViewCount();
+    const QStringList names = m_frames->cameraNames();
+    m_column->setVisible(shown > 1);
+    for (int slot = 0; slot < int(m_views.size()); ++slot) {
+        FrameView *v = m_views[size_t(slot)];
+        v->clearImage();
+        v->setOverlayText({});
+        v->setCaption(names.size() > 1 && slot < shown ? names.value(cameraOfSlot(slot)) : QString());
+        if (slot > 0)
+            v->setVisible(slot < shown);
+    }
+}
+
+void VideoPanel::showPlaceholder(const QString &text)
+{
+    for (FrameView *v : m_views)
+        v->clearImage();
+    m_view->setOverlayText(text);
+}
+
 void VideoPanel::showCurrentFrame()
 {
     if (m_frames->trajectory() < 0) {
-        m_view->clearImage();
-        m_view->setOverlayText(tr("No trajectory selected"));
+        showPlaceholder(tr("No trajectory selected"));
         return;
     }
     if (m_frames->frameCount() == 0) {
-        m_view->clearImage();
-        m_view->setOverlayText(tr("This trajectory has no frames"));
+        showPlaceholder(tr("This trajectory has no frames"));
         return;
     }
     const int frame = m_playback->frame();
     if (frame >= m_frames->frameCount()) {
-        m_view->clearImage();
-        m_view->setOverlayText(tr("frame %1 is past the last of %2 frames")
-                                   .arg(frame)
-                                   .arg(m_frames->frameCount()));
+        showPlaceholder(tr("frame %1 is past the last of %2 frames").arg(frame).arg(m_frames->frameCount()));
         return;
     }
-    if (const std::optional<QImage> image = m_frames->frame(frame)) {
-        m_view->setImage(frame, *image);
-        m_view->setOverlayText({});
-    } else if (const std::optional<QString> error = m_frames->failure(frame)) {
-        m_view->clearImage();
-        m_view->setOverlayText(tr("frame %1 could not be decoded: %2").arg(frame).arg(*error));
+    for (int slot = 0; slot < visibleViewCount(); ++slot)
+        showFrame(slot, frame);
+}
+
+void VideoPanel::showFrame(int slot, int frame)
+{
+    FrameView *v = m_views[size_t(slot)];
+    const int camera = cameraOfSlot(slot);
+    if (const std::optional<QImage> image = m_frames->frame(camera, frame)) {
+        v->setImage(frame, *image);
+        v->setOverlayText({});
+    } else if (const std::optional<QString> error = m_frames->failure(camera, frame)) {
+        v->clearImage();
+        v->setOverlayText(tr("frame %1 could not be decoded: %2").arg(frame).arg(*error));
     } else {
         // Not decoded yet: the previous image stays until frameReady brings this one.
-        m_view->setOverlayText({});
+        v->setOverlayText({});
     }
 }
 
-void VideoPanel::onFrameReady(int trajectory, int frame)
+void VideoPanel::onFrameReady(int trajectory, int camera, int frame)
 {
-    if (trajectory == m_frames->trajectory() && frame == m_playback->frame())
-        showCurrentFrame();
-}
-
-void VideoPanel::onFrameFailed(int trajectory, int frame, const QString &)
-{
-    // The prefetcher keeps the message; showCurrentFrame reads it from there, so returning to
-    // a broken frame later shows the same text without a new decode attempt.
-    if (trajectory == m_frames->trajectory() && frame == m_playback->frame())
-        showCurrentFrame();
+    if (trajectory != m_frames->trajectory() || frame != m_playback->frame() || frame >= m_frames->frameCount())
+        return;
+    for (int slot = 0; slot < visibleViewCount(); ++slot)
+        if (cameraOfSlot(slot) == camera)
+            showFrame(slot, frame);
 }
 
 void VideoPanel::onTrajectoryChanged()
 {
     // A frame of the previous trajectory must not stand in for one of the new trajectory.
-    m_view->clearImage();
+    updateCameraViews();
     m_frames->setPlayhead(m_playback->frame());
     showCurrentFrame();
     updateTransport();

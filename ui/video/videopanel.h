@@ -3,6 +3,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <vector>
 
 class QComboBox;
 class QLabel;
@@ -19,6 +20,8 @@ class PlaybackController;
 // prefetcher for that frame and paints it when it is decoded; it never waits for a decode.
 // The integrator owns both objects: it sets the prefetcher's trajectory and the controller's
 // frame count; the panel creates no shortcuts (the action registry does).
+// With several cameras the primary one is shown large and up to three more beside it, all at
+// the playhead's frame; clicking a small one (or FramePrefetcher::nextCamera) makes it large.
 class VideoPanel : public QWidget
 {
     Q_OBJECT
@@ -35,15 +38,22 @@ public:
     int displayedFrame() const;
     QString overlayText() const;
 
+    // Slot 0 is the large view; slots 1.. the small ones (hidden when unused).
+    int visibleViewCount() const;
+    FrameView *view(int slot) const;
+    int cameraOfSlot(int slot) const;
+
 Q_SIGNALS:
     void framePainted(int frame);
 
 private:
     void buildTransport(QWidget *bar);
     void showCurrentFrame();
-    void onFrameReady(int trajectory, int frame);
-    void onFrameFailed(int trajectory, int frame, const QString &message);
+    void showFrame(int slot, int frame);
+    void showPlaceholder(const QString &text);
+    void onFrameReady(int trajectory, int camera, int frame);
     void onTrajectoryChanged();
+    void updateCameraViews();
     void updateTransport();
     void updatePlayButton(bool playing);
     void updateSpeed(double speed);
@@ -53,7 +63,9 @@ private:
 
     PlaybackController *m_playback;
     FramePrefetcher *m_frames;
-    FrameView *m_view = nullptr;
+    FrameView *m_view = nullptr;        // m_views[0]
+    std::vector<FrameView *> m_views;
+    QWidget *m_column = nullptr;        // holds the small views
     QToolButton *m_playButton = nullptr;
     QComboBox *m_speedCombo = nullptr;
     QSpinBox *m_frameSpin = nullptr;

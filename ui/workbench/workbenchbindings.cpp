@@ -6,6 +6,7 @@
 #include "workbenchwindow.h"
 
 #include "actionregistry.h"
+#include "frameprefetcher.h"
 #include "playbackcontroller.h"
 #include "queuefilterproxy.h"
 #include "queuemodel.h"
@@ -49,6 +50,7 @@ void bindWorkbenchActions(WorkbenchWindow &window)
     bind(playbackEnd, [playback] { playback->end(); });
     bind(playbackSlower, [playback] { playback->slower(); });
     bind(playbackFaster, [playback] { playback->faster(); });
+    bind(viewNextCamera, [c] { c->frames()->nextCamera(); });
     bind(playbackJump, [&window, c] {
         if (c->currentTrajectory() < 0)
             return;

@@ -33,6 +33,11 @@ WorkbenchController::WorkbenchController(QObject *parent)
     connect(m_playback, &PlaybackController::frameChanged, this, [this](int frame) {
         Q_EMIT playheadMoved(m_axis.positionOfFrame(frame));
     });
+    // The camera the annotator chose to see large is remembered per dataset.
+    connect(m_frames, &FramePrefetcher::primaryCameraChanged, this, [this] {
+        if (m_session && !m_frames->preferredCamera().isEmpty())
+            WorkbenchSettings::setPrimaryCamera(m_session->datasetPath(), m_frames->preferredCamera());
+    });
     connect(m_retraining, &RetrainingController::started, this, [this](bool scoreOnly) {
         Q_EMIT trainingStarted(scoreOnly ? tr("Scoring with the saved model") : tr("Training the detector"));
     });
@@ -90,6 +95,7 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
         const auto [labeled, budget] = m_session->budgetProgress();
         Q_EMIT budgetChanged(labeled, budget);
     });
+    m_frames->setPreferredCamera(WorkbenchSettings::primaryCamera(m_session->datasetPath()));
     m_frames->setDataset(m_session->dataset());
     m_labelsSinceTraining = 0;
     watchOtherAnnotators();

@@ -63,7 +63,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
 {
     ActionRegistry registry;
     registerWorkbenchActions(registry);
-    QCOMPARE(registry.ids().size(), 42); // 10 playback, 14 labeling, 3 queue, 2 edit, 2 model, 5 view, 6 file
+    QCOMPARE(registry.ids().size(), 43); // 10 playback, 14 labeling, 3 queue, 2 edit, 2 model, 6 view, 6 file
     QCOMPARE(registry.ids().first(), QStringLiteral("playback.toggle"));
     for (const QString &id : registry.ids()) {
         QAction *action = registry.action(id);
@@ -76,6 +76,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
     QCOMPARE(registry.shortcuts(QLatin1String(actions::labelSaveNext)),
              (QList<QKeySequence>{QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)}));
     QCOMPARE(registry.shortcuts(QLatin1String(actions::labelMarkDev)), QList<QKeySequence>{QKeySequence(Qt::Key_D)});
+    QCOMPARE(registry.shortcuts(QLatin1String(actions::viewNextCamera)), QList<QKeySequence>{QKeySequence(Qt::Key_C)});
     const QList<QKeySequence> redo = registry.shortcuts(QLatin1String(actions::editRedo));
     QCOMPARE(redo.count(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)), 1);
     QVERIFY(registry.action(actions::viewInspection)->isCheckable());

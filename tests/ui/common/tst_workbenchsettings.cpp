@@ -32,6 +32,7 @@ private Q_SLOTS:
     void resetFollowsDefaultAgain();
     void annotatorNameDefaultsToTheUser();
     void splitterStatesAreSeparate();
+    void primaryCameraIsPerDataset();
 
     void recentFilesMostRecentFirstWithoutDuplicates();
     void recentFilesKeepAtMostTen();
@@ -162,6 +163,21 @@ void TestWorkbenchSettings::annotatorNameDefaultsToTheUser()
     if (!userName.isNull()) {
         qputenv("USERNAME", userName);
     }
+}
+
+void TestWorkbenchSettings::primaryCameraIsPerDataset()
+{
+    const QString a = QStringLiteral("/data/run-a/rollouts.h5");
+    const QString b = QStringLiteral("/data/run-b/rollouts.h5");
+    QCOMPARE(WorkbenchSettings::primaryCamera(a), QString());
+    WorkbenchSettings::setPrimaryCamera(a, QStringLiteral("wrist"));
+    QCOMPARE(WorkbenchSettings::primaryCamera(a), QStringLiteral("wrist"));
+    // The same file by another spelling of its path, but not another file.
+    QCOMPARE(WorkbenchSettings::primaryCamera(QStringLiteral("/data/run-a/../run-a/rollouts.h5")), QStringLiteral("wrist"));
+    QCOMPARE(WorkbenchSettings::primaryCamera(b), QString());
+    WorkbenchSettings::setPrimaryCamera(b, QStringLiteral("agentview"));
+    QCOMPARE(WorkbenchSettings::primaryCamera(a), QStringLiteral("wrist"));
+    QCOMPARE(WorkbenchSettings::primaryCamera(b), QStringLiteral("agentview"));
 }
 
 void TestWorkbenchSettings::splitterStatesAreSeparate()

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <mutex>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace failurespot {
 
@@ -18,7 +20,9 @@ namespace failurespot {
 class FakeDataset : public RolloutDataset
 {
 public:
-    explicit FakeDataset(int trajectories = 2, int frames = 50)
+    // `cameras` names the cameras of every trajectory; empty: one camera given only by the
+    // default-camera fields, as a reader that predates cameras fills them.
+    explicit FakeDataset(int trajectories = 2, int frames = 50, const QStringList &cameras = {})
     {
         m_info.path = QStringLiteral("fake.h5");
         for (int i = 0; i < trajectories; ++i) {
@@ -29,16 +33,18 @@ public:
             t.frameSource = frames > 0 ? FrameSource::InFile : FrameSource::None;
             t.frameWidth = 6;
             t.frameHeight = 4;
+            for (const QString &name : cameras)
+                t.cameras.push_back({name, t.frameSource, name, 6, 4, name});
             m_trajectories.push_back(t);
         }
     }
 
     TrajectoryData loadTrajectory(int) const override { return {}; }
 
-    // The pixel value that identifies (trajectory, frame).
-    static cv::Vec3b colour(int index, int frameIndex)
+    // The pixel value that identifies (trajectory, camera, frame).
+    static cv::Vec3b colour(int index, int frameIndex, int camera = 0)
     {
-        return {uchar(frameIndex % 256), uchar(index * 50), uchar(7)};
+        return {uchar(frameIndex % 256), uchar(index * 50), uchar(7 + 40 * camera)};
     }
 
     std::atomic<int> delayMs{0};
@@ -47,6 +53,13 @@ public:
     mutable std::atomic<int> inFlight{0};
     mutable std::atomic<int> decoded{0};
 
+    // (camera, frame) in decoding order.
+    std::vector<std::pair<int, int>> decodeOrder() const
+    {
+        std::lock_guard lock(m_threadsMutex);
+        return m_order;
+    }
+
     bool decodedOn(QThread *thread) const
     {
         std::lock_guard lock(m_threadsMutex);
@@ -54,12 +67,14 @@ public:
     }
 
 protected:
-    cv::Mat readFrame(int index, int frameIndex) const override
+    cv::Mat readFrame(int index, int frameIndex) const override { return readCameraFrame(index, 0, frameIndex); }
+    cv::Mat readCameraFrame(int index, int camera, int frameIndex) const override
     {
         ++inFlight;
         {
             std::lock_guard lock(m_threadsMutex);
             m_threads.insert(QThread::currentThread());
+            m_order.emplace_back(camera, frameIndex);
         }
         // Bounded so a test that forgets to release cannot hang the suite.
         for (int i = 0; hold && i < 500; ++i)
@@ -70,12 +85,13 @@ protected:
         if (frameIndex == failFrame)
             throw DataError(m_info.path, m_trajectories[size_t(index)].key, QStringLiteral("frames"),
                             QStringLiteral("corrupt frame %1").arg(frameIndex));
-        return cv::Mat(4, 6, CV_8UC3, cv::Scalar(colour(index, frameIndex)));
+        return cv::Mat(4, 6, CV_8UC3, cv::Scalar(colour(index, frameIndex, camera)));
     }
 
 private:
     mutable std::mutex m_threadsMutex;
     mutable QSet<QThread *> m_threads;
+    mutable std::vector<std::pair<int, int>> m_order;
 };
 
 } // namespace failurespot

@@ -19,13 +19,18 @@ QImage toQImage(const cv::Mat &mat)
     return QImage(mat.data, mat.cols, mat.rows, int(mat.step), QImage::Format_RGB888).copy();
 }
 
-bool hasFrames(const FramePrefetcher &p, int from, int to)
+bool hasFrames(const FramePrefetcher &p, int from, int to, int camera = 0)
 {
     for (int f = from; f <= to; ++f) {
-        if (!p.frame(f))
+        if (!p.frame(camera, f))
             return false;
     }
     return true;
+}
+
+QStringList names(const char *list)
+{
+    return QString::fromLatin1(list).split(u',', Qt::SkipEmptyParts);
 }
 
 int cachedCount(const FramePrefetcher &p)
@@ -226,6 +231,92 @@ private Q_SLOTS:
         QTest::qWait(100);
         QCOMPARE(fake->decoded.load(), decoded);
         QCOMPARE(delivered, deliveredBeforeDestruction);
+    }
+
+    void everyCameraIsPrefetchedInStep_data()
+    {
+        QTest::addColumn<QStringList>("cameras");
+        QTest::addColumn<int>("shown");
+        QTest::newRow("default-camera fields only") << QStringList() << 1;
+        QTest::newRow("two cameras") << names("agentview,eye_in_hand") << 2;
+        QTest::newRow("four cameras") << names("a,b,c,d") << 4;
+        QTest::newRow("five cameras: four decoded") << names("a,b,c,d,e") << 4;
+    }
+
+    void everyCameraIsPrefetchedInStep()
+    {
+        QFETCH(QStringList, cameras);
+        QFETCH(int, shown);
+        auto dataset = std::make_shared<FakeDataset>(1, 80, cameras);
+        FramePrefetcher p;
+        p.setDataset(dataset);
+        p.setTrajectory(0);
+        p.setPlayhead(30);
+        QCOMPARE(p.cameraCount(), shown);
+        if (!cameras.isEmpty())
+            QCOMPARE(p.cameraNames(), cameras.mid(0, shown));
+        for (int c = 0; c < shown; ++c) {
+            // The same window around the playhead for every camera, each with its own pixels.
+            QTRY_VERIFY(hasFrames(p, 30 - FramePrefetcher::backwardFrames, 30 + FramePrefetcher::forwardFrames, c));
+            const QImage image = *p.frame(c, 31);
+            const cv::Vec3b expected = FakeDataset::colour(0, 31, c);
+            QCOMPARE(image.pixelColor(0, 0), QColor(expected[0], expected[1], expected[2]));
+        }
+        QVERIFY(!p.frame(shown, 31).has_value());
+    }
+
+    void primaryCameraIsDecodedFirstAtEachFrame_data()
+    {
+        QTest::addColumn<QString>("preferred");
+        QTest::addColumn<int>("primary");
+        QTest::newRow("no preference: the default camera") << QString() << 0;
+        QTest::newRow("preferred second camera") << QStringLiteral("wrist") << 1;
+        QTest::newRow("preferred camera absent") << QStringLiteral("side") << 0;
+    }
+
+    void primaryCameraIsDecodedFirstAtEachFrame()
+    {
+        QFETCH(QString, preferred);
+        QFETCH(int, primary);
+        auto dataset = std::make_shared<FakeDataset>(1, 60, names("agentview,wrist"));
+        FramePrefetcher p;
+        p.setDataset(dataset);
+        p.setPreferredCamera(preferred);
+        p.setTrajectory(0);
+        QCOMPARE(p.primaryCamera(), primary);
+        QTRY_VERIFY(hasFrames(p, 0, FramePrefetcher::forwardFrames, 1 - primary));
+        const auto order = dataset->decodeOrder();
+        QVERIFY(order.size() >= 4);
+        QCOMPARE(order[0], std::make_pair(primary, 0));
+        QCOMPARE(order[1], std::make_pair(1 - primary, 0));
+        QCOMPARE(order[2], std::make_pair(primary, 1));
+        QCOMPARE(order[3], std::make_pair(1 - primary, 1));
+    }
+
+    void nextCameraWrapsAndThePreferenceFollowsTrajectories()
+    {
+        auto three = std::make_shared<FakeDataset>(2, 30, names("a,b,c"));
+        FramePrefetcher p;
+        QSignalSpy changed(&p, &FramePrefetcher::primaryCameraChanged);
+        p.setDataset(three);
+        p.setTrajectory(0);
+        p.nextCamera();
+        QCOMPARE(p.primaryCamera(), 1);
+        QCOMPARE(p.preferredCamera(), QStringLiteral("b"));
+        QCOMPARE(changed.last(), (QList<QVariant>{1, QStringLiteral("b")}));
+        p.nextCamera();
+        p.nextCamera();
+        QCOMPARE(p.primaryCamera(), 0);
+        p.setPrimaryCamera(2);
+        p.setTrajectory(1);
+        QCOMPARE(p.primaryCamera(), 2);
+        // A dataset without that camera shows its default one but keeps the preference.
+        p.setDataset(std::make_shared<FakeDataset>(1, 30, names("a,b")));
+        p.setTrajectory(0);
+        QCOMPARE(p.primaryCamera(), 0);
+        QCOMPARE(p.preferredCamera(), QStringLiteral("c"));
+        p.setPrimaryCamera(5); // out of range: ignored
+        QCOMPARE(p.primaryCamera(), 0);
     }
 
     void noDatasetOrTrajectoryIsHarmless()

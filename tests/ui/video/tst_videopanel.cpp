@@ -2,6 +2,7 @@
 #include "frameprefetcher.h"
 #include "playbackcontroller.h"
 #include "videopanel.h"
+#include "frameview.h"
 
 #include "data/rolloutdataset.h"
 #include "sim/rolloutsimulator.h"
@@ -19,7 +20,13 @@ using namespace failurespot;
 
 namespace {
 
-std::shared_ptr<const RolloutDataset> simulate(const QTemporaryDir &dir, const QString &name, int frameSize)
+QImage toQImage(const cv::Mat &mat)
+{
+    return QImage(mat.data, mat.cols, mat.rows, int(mat.step), QImage::Format_RGB888).copy();
+}
+
+std::shared_ptr<const RolloutDataset> simulate(const QTemporaryDir &dir, const QString &name, int frameSize,
+                                               std::vector<SimCamera> cameras = {SimCamera::AgentView})
 {
     const QString path = dir.filePath(name);
     SimulationOptions o;
@@ -27,6 +34,7 @@ std::shared_ptr<const RolloutDataset> simulate(const QTemporaryDir &dir, const Q
     o.rolloutsPerTask = 2;
     o.featureDim = 8;
     o.frameSize = frameSize;
+    o.cameras = std::move(cameras);
     RolloutSimulator(o).write(path);
     return std::shared_ptr<const RolloutDataset>(openRolloutDataset(path));
 }
@@ -66,6 +74,7 @@ private:
     QTemporaryDir m_dir;
     std::shared_ptr<const RolloutDataset> m_withFrames;
     std::shared_ptr<const RolloutDataset> m_withoutFrames;
+    std::shared_ptr<const RolloutDataset> m_twoCameras;
 
 private Q_SLOTS:
     void initTestCase()
@@ -73,6 +82,8 @@ private Q_SLOTS:
         QVERIFY(m_dir.isValid());
         m_withFrames = simulate(m_dir, QStringLiteral("frames.h5"), 64);
         m_withoutFrames = simulate(m_dir, QStringLiteral("noframes.h5"), 0);
+        m_twoCameras = simulate(m_dir, QStringLiteral("cameras.h5"), 48, {SimCamera::AgentView, SimCamera::Wrist});
+        QCOMPARE(m_twoCameras->cameraCount(0), 2);
         QVERIFY(m_withFrames->frameCount(0) > 40);
         QCOMPARE(m_withoutFrames->frameCount(0), 0);
     }
@@ -99,6 +110,55 @@ private Q_SLOTS:
         const QString status = rig.child<QLabel>("statusLabel")->text();
         QVERIFY2(status.startsWith(QStringLiteral("frame %1 / %2").arg(frame).arg(rig.frames.frameCount())),
                  qPrintable(status));
+    }
+
+    void oneCameraShowsNoSmallViews()
+    {
+        Rig rig(m_withFrames);
+        QCOMPARE(rig.panel.visibleViewCount(), 1);
+        QVERIFY(!rig.child<FrameView>("cameraView1")->isVisible());
+        QVERIFY(rig.panel.view(0)->caption().isEmpty());
+    }
+
+    void everyCameraShowsThePlayheadFrame()
+    {
+        Rig rig(m_twoCameras);
+        QCOMPARE(rig.panel.visibleViewCount(), 2);
+        QVERIFY(rig.child<FrameView>("cameraView1")->isVisible());
+        QVERIFY(!rig.child<FrameView>("cameraView2")->isVisible());
+        QCOMPARE(rig.panel.view(0)->caption(), QStringLiteral("agentview"));
+        QCOMPARE(rig.panel.view(1)->caption(), QStringLiteral("wrist"));
+        rig.playback.seek(17);
+        for (int slot = 0; slot < 2; ++slot) {
+            QTRY_COMPARE(rig.panel.view(slot)->displayedFrame(), 17);
+            QCOMPARE(rig.panel.view(slot)->image(), toQImage(m_twoCameras->frame(0, slot, 17)));
+        }
+        QVERIFY(rig.panel.view(0)->image() != rig.panel.view(1)->image());
+    }
+
+    void switchingMakesTheOtherCameraLarge_data()
+    {
+        QTest::addColumn<bool>("click");
+        QTest::newRow("next camera (the C key's command)") << false;
+        QTest::newRow("click the small view") << true;
+    }
+
+    void switchingMakesTheOtherCameraLarge()
+    {
+        QFETCH(bool, click);
+        Rig rig(m_twoCameras);
+        QVERIFY(QTest::qWaitForWindowExposed(&rig.panel));
+        rig.playback.seek(9);
+        QTRY_COMPARE(rig.panel.view(1)->displayedFrame(), 9);
+        if (click)
+            QTest::mouseClick(rig.panel.view(1), Qt::LeftButton);
+        else
+            rig.frames.nextCamera();
+        QCOMPARE(rig.frames.primaryCamera(), 1);
+        QCOMPARE(rig.panel.view(0)->caption(), QStringLiteral("wrist"));
+        QCOMPARE(rig.panel.view(1)->caption(), QStringLiteral("agentview"));
+        QTRY_COMPARE(rig.panel.view(0)->image(), toQImage(m_twoCameras->frame(0, 1, 9)));
+        QTRY_COMPARE(rig.panel.view(1)->image(), toQImage(m_twoCameras->frame(0, 0, 9)));
     }
 
     void buttonsAndFrameSpinMoveThePlayhead()

@@ -3,6 +3,7 @@ fs_add_test(NAME tst_workbenchretraining SOURCES tst_workbenchretraining.cpp wor
 fs_add_test(NAME tst_workbenchchart SOURCES tst_workbenchchart.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_workbencherrors SOURCES tst_workbencherrors.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_workbenchwindow SOURCES tst_workbenchwindow.cpp workbenchtestdata.h LIBS ui)
+fs_add_test(NAME tst_workbenchcameras SOURCES tst_workbenchcameras.cpp workbenchtestdata.h LIBS ui)
 # The workbench against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
 fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h ../../core/store/pgtestserver.cpp LIBS ui)
 target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
