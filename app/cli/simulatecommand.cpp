@@ -41,7 +41,7 @@ int runSimulate(const QStringList &arguments)
     const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("worker threads (default: one per core)"), QStringLiteral("N"));
     const QCommandLineOption noFrames(QStringLiteral("no-frames"), QStringLiteral("leave frames out"));
     const QCommandLineOption cameras(QStringLiteral("cameras"),
-                                     QStringLiteral("cameras to render, the default first: agentview, wrist "
+                                     QStringLiteral("cameras to render, comma-separated: agentview, wrist "
                                                     "(default agentview)"),
                                      QStringLiteral("LIST"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("the file to write"), QStringLiteral("FILE.h5"));

@@ -31,6 +31,9 @@ RolloutSimulator::RolloutSimulator(const SimulationOptions &options)
         for (size_t j = 0; j < i; ++j)
             if (options.cameras[i] == options.cameras[j])
                 throw std::invalid_argument("a camera is listed twice");
+    // The file lists obs/agentview_rgb first whatever order it was written in (the readers'
+    // default camera), so the rollouts keep that order too: frames is always the default camera.
+    std::sort(m_options.cameras.begin(), m_options.cameras.end());
     if (options.featureDim > 0)
         m_features = std::make_unique<FeatureMap>(options.featureDim);
     if (m_options.threads <= 0)

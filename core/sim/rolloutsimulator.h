@@ -21,7 +21,8 @@ struct SimulationOptions
     std::uint64_t seed = 0;
     int featureDim = 256;                   // 0: no vla/features
     int frameSize = 128;                    // 0: no frames
-    // The cameras rendered when there are frames, the default first. Only the agent view by
+    // The cameras rendered when there are frames, in any order: the agent view, when rendered,
+    // is the default camera (first in SimulatedRollout and in the file). Only the agent view by
     // default, so files written without --cameras stay byte for byte what they were.
     std::vector<SimCamera> cameras{SimCamera::AgentView};
     int threads = 1;                        // 0: one per core

@@ -71,8 +71,10 @@ private Q_SLOTS:
         QTest::newRow("default: the agent view") << QString() << QStringList{QStringLiteral("agentview")};
         QTest::newRow("agent view and wrist") << QStringLiteral("agentview,wrist")
                                               << QStringList{QStringLiteral("agentview"), QStringLiteral("wrist")};
+        // The agent view is the default camera whatever the order asked for.
         QTest::newRow("wrist first") << QStringLiteral("wrist,agentview")
-                                     << QStringList{QStringLiteral("wrist"), QStringLiteral("agentview")};
+                                     << QStringList{QStringLiteral("agentview"), QStringLiteral("wrist")};
+        QTest::newRow("wrist only") << QStringLiteral("wrist") << QStringList{QStringLiteral("wrist")};
     }
 
     void simulateCamerasAndInspect()
