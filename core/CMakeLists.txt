@@ -13,6 +13,7 @@ add_library(core STATIC
   data/hdf5dataset.cpp
   data/hdf5trajectoryscan.cpp
   data/lowdimfeatures.cpp
+  data/hdf5camerascan.cpp
   data/naturalorder.cpp
   data/rolloutdataset.cpp
   data/rolloutwriter.cpp

@@ -139,7 +139,7 @@ void WorkbenchWindow::buildMenus()
     buildExampleMenu(file->addMenu(tr("Open e&xample")));
     add(file, {nullptr, fileQuit});
     add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
-    add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset});
+    add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset, nullptr, viewNextCamera});
     add(menuBar()->addMenu(tr("&Playback")), {playbackToggle, nullptr, playbackStepBack, playbackStepForward, playbackStepBack10,
                                               playbackStepForward10, playbackHome, playbackEnd, nullptr, playbackSlower,
                                               playbackFaster, playbackJump});
