@@ -68,7 +68,14 @@ add_library(core STATIC
   store/sqlitesupport.cpp
   store/storebackend.cpp
   store/schemamigrator.cpp
+  store/labelstorerows.cpp
   store/labelstore.cpp
+  store/labelstoreevents.cpp
+  store/labelstorerecords.cpp
+  store/annotationvalidation.cpp
+  store/failuretaxonomy.cpp
+  store/taxonomystore.cpp
+  store/moderesolver.cpp
   store/storemigration.cpp
   store/datasetregistration.cpp
   store/labelcsv.cpp
@@ -88,7 +95,8 @@ qt_add_resources(core "schema"
   BASE "${PROJECT_SOURCE_DIR}/resources"
   FILES "${PROJECT_SOURCE_DIR}/resources/schema/001_initial.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql"
-        "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql")
+        "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/004_failure_taxonomy.sql")
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})

@@ -1,5 +1,6 @@
 #include "command.h"
 #include "labelsmigrate.h"
+#include "labelsmodes.h"
 #include "labelsoverlap.h"
 
 #include "data/dataerror.h"
@@ -8,10 +9,12 @@
 #include "store/agreement.h"
 #include "store/labelexport.h"
 #include "store/labelimport.h"
+#include "store/moderesolver.h"
 #include "store/storebackend.h"
 #include "store/storeerror.h"
 
 #include <QCommandLineParser>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 
@@ -24,10 +27,12 @@ const QString kCommand = QStringLiteral("labels");
 QString usage()
 {
     return QStringLiteral(
-        "Usage: failurespot-cli labels <export|import|agreement|migrate|overlap> ...\n"
+        "Usage: failurespot-cli labels <export|import|modes|agreement|migrate|overlap> ...\n"
         "  labels export DB --format csv|json|label-studio|elan -o FILE [--dataset FINGERPRINT]\n"
         "  labels import DB FILE [--format csv|json] [--dataset ROLLOUTS.h5] [--annotator NAME] [--force] [--dry-run]\n"
         "  labels import DB --from-ground-truth ROLLOUTS.h5 [--annotator simulated] [--force] [--dry-run]\n"
+        "      (both: [--strict-modes] [--mode-map MAP.csv])\n"
+        "  labels modes DB [--add ID NAME [--description TEXT] | --rename ID NAME | --retire ID | --restore ID] [--json]\n"
         "  labels agreement DB [--dataset FINGERPRINT] [--json]\n"
         "  labels migrate --from DB1 --to DB2 [--force]\n"
         "  labels overlap DB [FRACTION] [--dataset FINGERPRINT]   (team mode's double-labeled share)\n"
@@ -42,6 +47,30 @@ bool databaseExists(const QString &path)
 {
     return StoreBackend::isServerLocation(path) || QFileInfo::exists(path);
 }
+
+// Removes a SQLite database that did not exist before unless keep() was called, also when an
+// exception leaves the command: the store must be closed by then (runImport resets it first).
+class NewDatabaseGuard
+{
+public:
+    explicit NewDatabaseGuard(const QString &location)
+        : m_path(databaseExists(location) ? QString() : location)
+    {
+    }
+    ~NewDatabaseGuard()
+    {
+        if (m_path.isEmpty())
+            return;
+        for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm"), QStringLiteral("-journal")})
+            QFile::remove(m_path + suffix);
+    }
+    NewDatabaseGuard(const NewDatabaseGuard &) = delete;
+    NewDatabaseGuard &operator=(const NewDatabaseGuard &) = delete;
+    void keep() { m_path.clear(); }
+
+private:
+    QString m_path;
+};
 
 int runExport(const QStringList &arguments)
 {
@@ -102,7 +131,11 @@ int runImport(const QStringList &arguments)
                                        QStringLiteral("NAME"));
     const QCommandLineOption force(QStringLiteral("force"), QStringLiteral("overwrite conflicting labels (never writes invalid ones)"));
     const QCommandLineOption dryRun(QStringLiteral("dry-run"), QStringLiteral("validate only, write nothing"));
-    parser.addOptions({format, dataset, groundTruth, annotator, force, dryRun});
+    const QCommandLineOption strictModes(QStringLiteral("strict-modes"),
+                                         QStringLiteral("refuse failure modes DB does not know instead of adding them"));
+    const QCommandLineOption modeMap(QStringLiteral("mode-map"), QStringLiteral("CSV (name,mode) mapping the file's mode names onto DB's ids"),
+                                     QStringLiteral("MAP"));
+    parser.addOptions({format, dataset, groundTruth, annotator, force, dryRun, strictModes, modeMap});
     parser.process(arguments);
     const QStringList positional = parser.positionalArguments();
     const bool fromTruth = parser.isSet(groundTruth);
@@ -110,8 +143,15 @@ int runImport(const QStringList &arguments)
         err() << parser.helpText();
         return Usage;
     }
-    LabelStore store(positional.first());
+    // A refused import must not leave a new, empty database behind (a typo in DB would
+    // otherwise look like a database next time).
+    const QString db = positional.first();
+    NewDatabaseGuard guard(db);
+    auto store = std::make_unique<LabelStore>(db);
     LabelImportOptions options;
+    options.strictModes = parser.isSet(strictModes);
+    if (parser.isSet(modeMap))
+        options.modeMap = readModeMap(parser.value(modeMap), store->taxonomy());
     options.force = parser.isSet(force);
     options.annotator = parser.value(annotator);
     std::vector<ImportProblem> problems;
@@ -145,7 +185,13 @@ int runImport(const QStringList &arguments)
         rows = readLabelFile(origin, chosen, problems);
     }
     options.dryRun = parser.isSet(dryRun);
-    const LabelImportResult result = importLabels(store, rows, options, problems);
+    const LabelImportResult result = importLabels(*store, rows, options, problems);
+    for (const ModeDefinition &m : result.ok() ? result.newModes : std::vector<ModeDefinition>{})
+        err() << QStringLiteral("labels: new failure mode '%1' (\"%2\")%3\n")
+                     .arg(m.id, m.name, options.dryRun ? QStringLiteral(" would be added") : QString());
+    if (result.ok() && !options.dryRun)
+        guard.keep();
+    store.reset();
     if (!result.ok()) {
         out().flush();
         for (const ImportProblem &p : result.problems)
@@ -223,6 +269,8 @@ int runLabels(const QStringList &arguments)
             return runLabelsMigrate(rest);
         if (sub == QLatin1String("overlap"))
             return runLabelsOverlap(rest);
+        if (sub == QLatin1String("modes"))
+            return runLabelsModes(rest);
     } catch (const StoreError &e) {
         return fail(kCommand, e.text());
     } catch (const DataError &e) {

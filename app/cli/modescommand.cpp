@@ -263,6 +263,11 @@ int runModes(const QStringList &arguments)
                           << "; using its ground truth" << Qt::endl;
             }
             analyses.push_back(analyseModes(d, options, callback));
+            if (store) {
+                const FailureTaxonomy taxonomy = store->taxonomy();
+                for (const ModeDefinition &m : taxonomy.modes())
+                    analyses.back().modeNames[m.id] = m.name;
+            }
         }
         progress.finish();
         QDir dir(QFileInfo(parser.value(output)).absoluteFilePath());

@@ -86,6 +86,9 @@ struct ModeAnalysis
     std::vector<ModeRepresentative> representatives; // one per entry of counts
     std::vector<MethodModeResult> methods;
     QStringList notes;
+    // Display names of the modes from the label database's taxonomy (`modes --labels DB`);
+    // modes not in it (and every mode without a database) use the built-in titles.
+    std::map<QString, QString> modeNames;
 };
 
 // Per trajectory: a label wins, else the simulator's ground truth (gt_mode "none" = no mode),

@@ -19,8 +19,10 @@ QString cell(double v, int decimals, double scale = 1.0)
     return std::isfinite(v) ? QString::number(v * scale, 'f', decimals) : QStringLiteral("--");
 }
 
-QString modeTitle(const QString &mode)
+QString modeTitle(const ModeAnalysis &a, const QString &mode)
 {
+    if (const auto named = a.modeNames.find(mode); named != a.modeNames.end())
+        return named->second;
     const QString title = failureModeTitle(mode);
     return title.isEmpty() ? mode : title;
 }
@@ -43,7 +45,7 @@ QJsonObject toJson(const ModeAnalysis &a)
         for (const auto &[source, n] : c.bySource)
             sources.insert(modeSourceName(source), n);
         counts.append(QJsonObject{{QStringLiteral("mode"), c.mode},
-                                  {QStringLiteral("title"), modeTitle(c.mode)},
+                                  {QStringLiteral("title"), modeTitle(a, c.mode)},
                                   {QStringLiteral("count"), c.count},
                                   {QStringLiteral("share"), number(a.deviating > 0 ? double(c.count) / a.deviating : NAN)},
                                   {QStringLiteral("sources"), sources}});
@@ -108,7 +110,7 @@ QString renderModeMarkdown(const std::vector<ModeAnalysis> &analyses)
           << a.trajectories << " trajectories, " << a.deviating << " deviating (failures and recovered deviations).\n\n"
           << "| Mode | Count | Share | Source |\n|---|---:|---:|---|\n";
         for (const ModeCount &c : a.counts)
-            s << "| " << modeTitle(c.mode) << " (" << c.mode << ") | " << c.count << " | "
+            s << "| " << modeTitle(a, c.mode) << " (" << c.mode << ") | " << c.count << " | "
               << cell(a.deviating > 0 ? double(c.count) / a.deviating : NAN, 1, 100.0) << " % | " << sourcesText(c) << " |\n";
         s << "\nDiscovery over " << a.clustered << " deviating trajectories (" << a.tagged << " with a known mode): "
           << (a.criterion.isEmpty() ? QStringLiteral("k = %1").arg(a.clusterCount) : a.criterion) << "; silhouette "

@@ -17,6 +17,16 @@ struct Span
     int beginSlot = 0, endSlot = 0;
 };
 
+// "failure", or with a mode "failure: object slip [object-slip]": ELAN shows one text per
+// annotation, and both the name people read and the id the store keeps must survive.
+QString segmentValue(const Annotation &a, const FailureTaxonomy &taxonomy)
+{
+    const QString outcome = outcomeName(*a.outcome);
+    if (a.failureMode.isEmpty())
+        return outcome;
+    return QStringLiteral("%1: %2 [%3]").arg(outcome, taxonomy.displayName(a.failureMode), a.failureMode);
+}
+
 } // namespace
 
 QByteArray elanDocument(const LabelSet &labels, int msPerTimestamp)
@@ -48,7 +58,7 @@ QByteArray elanDocument(const LabelSet &labels, int msPerTimestamp)
             continue;
         const qint64 base = offsets[{a.dataset, a.trajectory}];
         tier.push_back({base + qint64(segment->first) * msPerTimestamp, base + qint64(segment->second + 1) * msPerTimestamp,
-                        outcomeName(*a.outcome)});
+                        segmentValue(a, labels.taxonomy)});
     }
 
     // Time slots in time order, as ELAN writes them; each span gets its own pair.

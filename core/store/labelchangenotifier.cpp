@@ -13,6 +13,7 @@ LabelChangeNotifier::LabelChangeNotifier(const QString &location, int pollInterv
     // What exists now is not news: only later events are reported.
     for (const QString &fingerprint : m_store->datasets())
         m_seen[fingerprint] = m_store->latestEventId(fingerprint);
+    m_seenTaxonomy = m_store->latestTaxonomyEventId();
     if (m_server)
         subscribe();
     m_timer.setInterval(std::max(10, pollIntervalMs));
@@ -38,7 +39,10 @@ void LabelChangeNotifier::onNotification(const QString &name, QSqlDriver::Notifi
     if (name != StoreBackend::notificationChannel())
         return;
     try {
-        reportNewEvents(payload.toString());
+        if (payload.toString() == TaxonomyStore::notificationPayload())
+            reportTaxonomyChange();
+        else
+            reportNewEvents(payload.toString());
     } catch (const StoreError &) {
         // The server went away between NOTIFY and this read; the next poll catches up.
     }
@@ -48,6 +52,7 @@ void LabelChangeNotifier::poll()
 {
     try {
         reportNewEvents();
+        reportTaxonomyChange();
         if (!m_server)
             return;
         // A reconnect (after a restart) opened a new session that listens to nothing.
@@ -70,6 +75,15 @@ void LabelChangeNotifier::reportNewEvents(const QString &onlyFingerprint)
             seen = latest;
             Q_EMIT changed(fingerprint);
         }
+    }
+}
+
+void LabelChangeNotifier::reportTaxonomyChange()
+{
+    const qint64 latest = m_store->latestTaxonomyEventId();
+    if (latest > m_seenTaxonomy) {
+        m_seenTaxonomy = latest;
+        Q_EMIT taxonomyChanged();
     }
 }
 

@@ -36,6 +36,9 @@ public:
 
 Q_SIGNALS:
     void changed(const QString &fingerprint);
+    // The failure-mode taxonomy changed (a mode added, renamed, retired or restored, by an edit
+    // or an import); it belongs to the database, not to a dataset.
+    void taxonomyChanged();
 
 private:
     void poll();
@@ -43,12 +46,14 @@ private:
     void onNotification(const QString &name, QSqlDriver::NotificationSource source, const QVariant &payload);
     // Emits changed for every dataset whose newest event is past the last one reported.
     void reportNewEvents(const QString &onlyFingerprint = {});
+    void reportTaxonomyChange();
 
     std::unique_ptr<LabelStore> m_store;
     QTimer m_timer;
     bool m_server = false;
     bool m_listening = false;
     std::map<QString, qint64> m_seen; // fingerprint -> newest event id reported
+    qint64 m_seenTaxonomy = 0;        // newest taxonomy event id reported
 };
 
 } // namespace failurespot

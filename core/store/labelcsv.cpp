@@ -1,6 +1,7 @@
 #include "labelcsv.h"
 
 #include "annotationcodec.h"
+#include "labelexport.h"
 #include "storeerror.h"
 
 #include <QJsonValue>
@@ -13,7 +14,7 @@ const QStringList &labelCsvColumns()
     static const QStringList columns = {
         QStringLiteral("trajectory"), QStringLiteral("dataset"),   QStringLiteral("outcome"),      QStringLiteral("status"),
         QStringLiteral("t_dev"),      QStringLiteral("t_rec"),     QStringLiteral("annotator"),    QStringLiteral("note"),
-        QStringLiteral("failure_mode"), QStringLiteral("seconds_spent"), QStringLiteral("source"), QStringLiteral("created"),
+        QStringLiteral("failure_mode"), QStringLiteral("failure_mode_name"), QStringLiteral("seconds_spent"), QStringLiteral("source"), QStringLiteral("created"),
         QStringLiteral("updated")};
     return columns;
 }
@@ -43,12 +44,12 @@ QString jsonField(const QJsonValue &v)
 
 } // namespace
 
-QByteArray annotationsToCsv(const std::vector<Annotation> &annotations)
+QByteArray annotationsToCsv(const std::vector<Annotation> &annotations, const FailureTaxonomy &taxonomy)
 {
     QString text = labelCsvColumns().join(QLatin1Char(',')) + QLatin1Char('\n');
     for (const Annotation &a : annotations) {
         // The JSON codec is the single definition of each field's text; CSV only flattens it.
-        const QJsonObject o = annotationToJson(a);
+        const QJsonObject o = annotationToExportJson(a, taxonomy);
         QStringList fields;
         for (const QString &column : labelCsvColumns())
             fields << quoted(jsonField(o.value(column)));

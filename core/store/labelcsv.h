@@ -1,6 +1,7 @@
 #pragma once
 
 #include "annotation.h"
+#include "failuretaxonomy.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -11,9 +12,10 @@
 namespace failurespot {
 
 // The CSV label format (docs/labels.md): RFC 4180 quoting, UTF-8, one header row with these
-// columns, "no value" as an empty field.
+// columns, "no value" as an empty field. failure_mode_name is written from `taxonomy` and
+// ignored on reading unless the id is unknown to the importing database (labelimport.h).
 const QStringList &labelCsvColumns();
-QByteArray annotationsToCsv(const std::vector<Annotation> &annotations);
+QByteArray annotationsToCsv(const std::vector<Annotation> &annotations, const FailureTaxonomy &taxonomy = {});
 
 // Splits CSV text into records (quoted fields may hold commas, quotes and line breaks).
 // Throws StoreError(Validation) naming `origin` on an unterminated quote.

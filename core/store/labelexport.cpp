@@ -45,6 +45,7 @@ LabelSet collectLabels(LabelStore &store, const QString &fingerprint)
         throw StoreError(StoreError::NotFound, store.path(), QString(), QStringLiteral("dataset"),
                          QStringLiteral("no dataset with fingerprint %1 in this database").arg(fingerprint));
     set.datasets = fingerprint.isEmpty() ? known : QStringList{fingerprint};
+    set.taxonomy = store.taxonomy();
     for (const QString &d : set.datasets) {
         set.trajectories[d] = store.trajectories(d);
         for (Annotation &a : store.annotations(d))
@@ -53,11 +54,19 @@ LabelSet collectLabels(LabelStore &store, const QString &fingerprint)
     return set;
 }
 
-QByteArray annotationsToJsonDocument(const std::vector<Annotation> &annotations)
+QJsonObject annotationToExportJson(const Annotation &a, const FailureTaxonomy &taxonomy)
+{
+    QJsonObject o = annotationToJson(a);
+    // A mode the taxonomy does not know (an empty one: no store) is named by its id.
+    o.insert(QStringLiteral("failure_mode_name"), a.failureMode.isEmpty() ? QJsonValue() : QJsonValue(taxonomy.displayName(a.failureMode)));
+    return o;
+}
+
+QByteArray annotationsToJsonDocument(const std::vector<Annotation> &annotations, const FailureTaxonomy &taxonomy)
 {
     QJsonArray rows;
     for (const Annotation &a : annotations)
-        rows.append(annotationToJson(a));
+        rows.append(annotationToExportJson(a, taxonomy));
     const QJsonObject document{{QStringLiteral("format"), QStringLiteral("failurespot-labels")},
                                {QStringLiteral("version"), 1},
                                {QStringLiteral("annotations"), rows}};
@@ -68,9 +77,9 @@ QByteArray exportLabels(const LabelSet &labels, LabelFormat format)
 {
     switch (format) {
     case LabelFormat::Csv:
-        return annotationsToCsv(labels.annotations);
+        return annotationsToCsv(labels.annotations, labels.taxonomy);
     case LabelFormat::Json:
-        return annotationsToJsonDocument(labels.annotations);
+        return annotationsToJsonDocument(labels.annotations, labels.taxonomy);
     case LabelFormat::LabelStudio:
         return labelStudioTasks(labels);
     case LabelFormat::Elan:

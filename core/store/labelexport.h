@@ -22,6 +22,7 @@ struct LabelSet
     QStringList datasets; // fingerprints
     std::map<QString, std::vector<TrajectoryRecord>> trajectories;
     std::vector<Annotation> annotations;
+    FailureTaxonomy taxonomy; // the store's, so exports carry each mode's name next to its id
 
     const TrajectoryRecord *trajectory(const QString &dataset, const QString &key) const;
 };
@@ -30,8 +31,11 @@ struct LabelSet
 // an unknown fingerprint.
 LabelSet collectLabels(LabelStore &store, const QString &fingerprint = {});
 
-// The JSON label document: {"format": "failurespot-labels", "version": 1, "annotations": [...]}.
-QByteArray annotationsToJsonDocument(const std::vector<Annotation> &annotations);
+// The JSON label document: {"format": "failurespot-labels", "version": 1, "annotations": [...]};
+// each row with a failure mode also carries "failure_mode_name" from `taxonomy`.
+QByteArray annotationsToJsonDocument(const std::vector<Annotation> &annotations, const FailureTaxonomy &taxonomy = {});
+// An annotation's codec JSON plus "failure_mode_name" (the taxonomy's name; null without a mode).
+QJsonObject annotationToExportJson(const Annotation &a, const FailureTaxonomy &taxonomy);
 
 QByteArray exportLabels(const LabelSet &labels, LabelFormat format);
 // Writes the export to `file`; throws StoreError(Io) naming the file.

@@ -1,8 +1,10 @@
 #include "labelimport.h"
 
 #include "annotationcodec.h"
+#include "annotationvalidation.h"
 #include "datasetregistration.h"
 #include "labelcsv.h"
+#include "moderesolver.h"
 #include "sqlitesupport.h"
 #include "storeerror.h"
 
@@ -69,7 +71,7 @@ void readRow(const QJsonObject &o, int row, const QString &file, std::vector<Imp
         if (!seconds.isUndefined() && !seconds.isNull() && (!seconds.isDouble() || seconds.toDouble() < 0))
             throw StoreError(StoreError::Validation, file, a.trajectory, QStringLiteral("seconds_spent"),
                              QStringLiteral("expected a number of seconds >= 0"));
-        rows.push_back({row, a});
+        rows.push_back({row, a, o.value(QStringLiteral("failure_mode_name")).toString()});
     } catch (const StoreError &e) {
         problems.push_back(problemFrom(row, e, file));
     }
@@ -158,8 +160,10 @@ LabelImportResult importLabels(LabelStore &store, const std::vector<ImportRow> &
     };
     std::vector<Pending> pending;
     std::map<std::tuple<QString, QString, QString>, int> seen; // (dataset, trajectory, annotator) -> row
+    ModeResolver modes(store.taxonomy(), options.modeMap, options.strictModes);
     for (const ImportRow &row : input) {
         Annotation a = row.annotation;
+        a.failureMode = modes.resolve(a.failureMode, row.failureModeName);
         auto problem = [&](const QString &field, const QString &message) {
             problems.push_back({row.row, a.trajectory, field, message});
         };
@@ -183,7 +187,7 @@ LabelImportResult importLabels(LabelStore &store, const std::vector<ImportRow> &
             continue;
         }
         try {
-            store.validate(a, record->second);
+            validateAnnotation(a, record->second, modes.taxonomy(), store.path());
         } catch (const StoreError &e) {
             problems.push_back(problemFrom(row.row, e, store.path()));
             continue;
@@ -209,6 +213,7 @@ LabelImportResult importLabels(LabelStore &store, const std::vector<ImportRow> &
         pending.push_back({a, bool(stored)});
     }
     result.problems = std::move(problems);
+    result.newModes = modes.newModes();
     if (!result.ok()) {
         result.unchanged = 0;
         return result;
@@ -228,7 +233,7 @@ LabelImportResult importLabels(LabelStore &store, const std::vector<ImportRow> &
         batch.push_back(p.annotation);
         ++(p.replaces ? result.replaced : result.added);
     }
-    store.saveAll(batch, true);
+    store.saveAll(batch, true, NewModes{modes.newModes(), options.annotator.isEmpty() ? QStringLiteral("import") : options.annotator});
     return result;
 }
 
@@ -261,7 +266,7 @@ std::vector<ImportRow> groundTruthRows(const RolloutDataset &dataset, const QStr
         }
         if (*a.outcome != Outcome::CleanSuccess && t.gtMode != QLatin1String("none"))
             a.failureMode = t.gtMode;
-        rows.push_back({t.index + 1, a});
+        rows.push_back({t.index + 1, a, QString()});
     }
     if (skipped)
         *skipped = without;

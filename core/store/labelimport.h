@@ -4,6 +4,8 @@
 
 #include "data/rolloutdataset.h"
 
+#include <map>
+
 namespace failurespot {
 
 // One thing wrong with one row of an import. Rows count from 1: the first data row of a CSV
@@ -23,6 +25,7 @@ struct ImportRow
 {
     int row = 0;
     Annotation annotation;
+    QString failureModeName{}; // the file's failure_mode_name: names the mode if it is new here
 };
 
 struct LabelImportOptions
@@ -34,6 +37,11 @@ struct LabelImportOptions
     const RolloutDataset *rollouts = nullptr;
     QString annotator;         // annotator for rows that name none
     bool dryRun = false;       // validate and count only
+    // Failure modes (docs/labels.md "Failure modes"): a mode the database does not know joins
+    // its taxonomy, unless strictModes (then the row is refused); modeMap (readModeMap) maps
+    // foreign names onto existing ids first.
+    bool strictModes = false;
+    std::map<QString, QString> modeMap;
 };
 
 struct LabelImportResult
@@ -41,6 +49,7 @@ struct LabelImportResult
     int added = 0;
     int replaced = 0;
     int unchanged = 0;         // the stored label already equals the row's
+    std::vector<ModeDefinition> newModes; // added to the taxonomy (dry run: would be)
     std::vector<ImportProblem> problems;
 
     bool ok() const { return problems.empty(); }

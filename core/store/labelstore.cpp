@@ -1,13 +1,14 @@
 #include "labelstore.h"
 
 #include "annotationcodec.h"
+#include "annotationvalidation.h"
+#include "labelstorerows.h"
+#include "labelstoretransaction.h"
 #include "schemamigrator.h"
 #include "sqlitesupport.h"
+#include "taxonomystore.h"
 
-#include <QElapsedTimer>
-#include <QJsonDocument>
 #include <QSqlError>
-#include <QThread>
 
 #include <set>
 #include <thread>
@@ -15,64 +16,11 @@
 namespace failurespot {
 
 using namespace sql;
+using namespace storerows;
 
 namespace {
 
 std::atomic<int> g_storeSerial{0};
-
-const QString kAnnotationColumns = QStringLiteral(
-    "a.id, t.trajectory_key, a.outcome, a.t_dev, a.t_rec, a.status, a.annotator, a.note, a.failure_mode, "
-    "a.seconds_spent, a.source, a.created_at, a.updated_at, d.fingerprint");
-
-Annotation annotationFromRow(const QSqlQuery &q)
-{
-    Annotation a;
-    a.id = q.value(0).toLongLong();
-    a.trajectory = q.value(1).toString();
-    if (!q.value(2).isNull())
-        a.outcome = parseOutcome(q.value(2).toString());
-    a.tDev = q.value(3).isNull() ? -1 : q.value(3).toInt();
-    a.tRec = q.value(4).isNull() ? -1 : q.value(4).toInt();
-    a.status = parseStatus(q.value(5).toString()).value_or(AnnotationStatus::Unlabeled);
-    a.annotator = q.value(6).toString();
-    a.note = q.value(7).toString();
-    a.failureMode = q.value(8).toString();
-    a.secondsSpent = q.value(9).toDouble();
-    a.source = parseSource(q.value(10).toString()).value_or(AnnotationSource::Human);
-    a.created = parseTime(q.value(11));
-    a.updated = parseTime(q.value(12));
-    a.dataset = q.value(13).toString();
-    return a;
-}
-
-// A trajectories row read as (key, task_id, task, length, success) from column `first` on.
-TrajectoryRecord recordFromRow(const QSqlQuery &q, int first)
-{
-    TrajectoryRecord t{q.value(first).toString(), q.value(first + 1).toInt(), q.value(first + 2).toString(),
-                       q.value(first + 3).toInt(), std::nullopt};
-    if (!q.value(first + 4).isNull())
-        t.success = q.value(first + 4).toInt() != 0;
-    return t;
-}
-
-QString jsonText(const QJsonObject &o)
-{
-    return o.isEmpty() ? QString() : QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
-}
-
-QJsonObject parseJson(const QVariant &v)
-{
-    return QJsonDocument::fromJson(v.toString().toUtf8()).object();
-}
-
-// QSQLITE binds a null QString as SQL NULL, which the NOT NULL text columns (path, policy,
-// task) reject; callers such as saveUnsavedTo pass QString() for "no value".
-QString nonNull(const QString &s)
-{
-    return s.isNull() ? QStringLiteral("") : s;
-}
-
-const QStringList &kFailureModes = failureModeNames();
 
 } // namespace
 
@@ -141,33 +89,6 @@ int LabelStore::schemaVersion()
 {
     QSqlDatabase db = connection();
     return SchemaMigrator::currentVersion(db);
-}
-
-template <typename Work>
-auto LabelStore::writeTransaction(const QString &trajectory, Work &&work)
-{
-    QSqlDatabase db = connection();
-    QElapsedTimer waited;
-    waited.start();
-    for (int attempt = 0;; ++attempt) {
-        try {
-            m_backend.beginWrite(db, m_path, trajectory);
-            try {
-                auto result = work(db);
-                StoreBackend::commit(db, m_path, trajectory);
-                return result;
-            } catch (...) {
-                StoreBackend::rollback(db);
-                throw;
-            }
-        } catch (const StoreError &e) {
-            // SQLite can report busy without waiting (a lock it cannot queue for), PostgreSQL a
-            // lock timeout or serialization failure; retry those until the time budget is spent.
-            if (e.kind() != StoreError::Busy || waited.elapsed() >= m_busyTimeoutMs)
-                throw;
-            std::this_thread::sleep_for(std::chrono::milliseconds(10 * (attempt + 1)));
-        }
-    }
 }
 
 void LabelStore::registerDataset(const QString &fingerprint, const QString &datasetPath, const QString &policy,
@@ -253,51 +174,6 @@ qint64 LabelStore::trajectoryId(const QString &fingerprint, const QString &traje
     return q.value(0).toLongLong();
 }
 
-void LabelStore::validate(const Annotation &a, const TrajectoryRecord &t) const
-{
-    auto bad = [&](const char *field, const QString &message) {
-        throw StoreError(StoreError::Validation, m_path, a.trajectory, QLatin1String(field), message);
-    };
-    if (a.annotator.trimmed().isEmpty())
-        bad("annotator", QStringLiteral("every annotation needs an annotator"));
-    if (a.status == AnnotationStatus::Labeled && !a.outcome)
-        bad("outcome", QStringLiteral("a labeled trajectory needs an outcome (clean success, recovered or failure)"));
-    if (a.tDev >= t.length || a.tDev < -1)
-        bad("t_dev", QStringLiteral("%1 is outside [0, T = %2)").arg(a.tDev).arg(t.length));
-    if (a.tRec >= t.length || a.tRec < -1)
-        bad("t_rec", QStringLiteral("%1 is outside [0, T = %2)").arg(a.tRec).arg(t.length));
-    if (a.tRec >= 0 && a.outcome != Outcome::Recovered)
-        bad("t_rec", QStringLiteral("only a recovered success has a recovery time"));
-    if (!kFailureModes.contains(a.failureMode) && !a.failureMode.isEmpty())
-        bad("failure_mode", QStringLiteral("'%1' is not one of: %2").arg(a.failureMode, kFailureModes.join(QStringLiteral(", "))));
-    if (!a.outcome)
-        return;
-    if (t.success && *t.success && *a.outcome == Outcome::Failure)
-        bad("outcome", QStringLiteral("the rollout succeeded, so it cannot be labeled a failure"));
-    if (t.success && !*t.success && *a.outcome != Outcome::Failure)
-        bad("outcome", QStringLiteral("the rollout failed, so it can only be labeled a failure"));
-    switch (*a.outcome) {
-    case Outcome::CleanSuccess:
-        if (a.tDev >= 0)
-            bad("t_dev", QStringLiteral("a clean success has no failure onset"));
-        if (!a.failureMode.isEmpty())
-            bad("failure_mode", QStringLiteral("a clean success has no failure mode"));
-        break;
-    case Outcome::Recovered:
-        if (a.tDev < 0 && a.status == AnnotationStatus::Labeled)
-            bad("t_dev", QStringLiteral("a recovered success needs its failure onset"));
-        if (a.tRec < 0 && a.status == AnnotationStatus::Labeled)
-            bad("t_rec", QStringLiteral("a recovered success needs its recovery time"));
-        if (a.tRec >= 0 && a.tRec <= a.tDev)
-            bad("t_rec", QStringLiteral("t_rec = %1 must come after t_dev = %2").arg(a.tRec).arg(a.tDev));
-        break;
-    case Outcome::Failure:
-        if (a.tDev < 0 && a.status == AnnotationStatus::Labeled)
-            bad("t_dev", QStringLiteral("a failure needs its onset"));
-        break;
-    }
-}
-
 void LabelStore::applyState(qint64 trajectoryId, const QString &annotator, const QJsonObject &state)
 {
     QSqlDatabase db = connection();
@@ -348,10 +224,10 @@ Annotation LabelStore::save(const Annotation &input)
     return saveAll({input}, false).front();
 }
 
-std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &inputs, bool keepTimes)
+std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &inputs, bool keepTimes, const NewModes &newModes)
 {
     try {
-        return writeAll(inputs, keepTimes);
+        return writeAll(inputs, keepTimes, newModes);
     } catch (const StoreError &e) {
         if (e.kind() == StoreError::ReadOnly || e.kind() == StoreError::Io || e.kind() == StoreError::Busy) {
             std::lock_guard lock(m_mutex);
@@ -371,7 +247,7 @@ std::vector<Annotation> LabelStore::retryUnsaved()
     size_t k = 0;
     try {
         for (; k < pending.size(); ++k)
-            stored.push_back(writeAll({pending[k]}, false).front());
+            stored.push_back(writeAll({pending[k]}, false, {}).front());
     } catch (...) {
         // Ahead of anything kept meanwhile by other threads: the list stays oldest first.
         std::lock_guard lock(m_mutex);
@@ -381,17 +257,24 @@ std::vector<Annotation> LabelStore::retryUnsaved()
     return stored;
 }
 
-std::vector<Annotation> LabelStore::writeAll(const std::vector<Annotation> &inputs, bool keepTimes)
+std::vector<Annotation> LabelStore::writeAll(const std::vector<Annotation> &inputs, bool keepTimes, const NewModes &newModes)
 {
     // Everything is validated before anything is written, and all of it is written in one
-    // transaction: a batch lands whole or not at all.
+    // transaction: a batch lands whole or not at all, with the modes it introduces. Modes are
+    // never removed (only retired), so the taxonomy read here can only grow before the write.
+    FailureTaxonomy accepted = taxonomy();
+    for (const ModeDefinition &m : newModes.modes)
+        accepted.append(m);
     std::vector<qint64> ids;
     for (const Annotation &a : inputs) {
         TrajectoryRecord record;
         ids.push_back(trajectoryId(a.dataset, a.trajectory, &record));
-        validate(a, record);
+        validateAnnotation(a, record, accepted, m_path);
     }
     return writeTransaction(inputs.size() == 1 ? inputs.front().trajectory : QString(), [&](QSqlDatabase &db) {
+        TaxonomyStore modes(db, m_path);
+        for (const ModeDefinition &m : newModes.modes)
+            modes.add(m, newModes.author);
         std::vector<Annotation> stored;
         std::set<QString> changed;
         for (size_t k = 0; k < inputs.size(); ++k) {
@@ -410,7 +293,7 @@ std::optional<Annotation> LabelStore::find(const QString &fingerprint, const QSt
     QSqlQuery q = run(db,
                       QStringLiteral("SELECT %1 FROM annotations a JOIN trajectories t ON t.id = a.trajectory_id "
                                      "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? AND t.trajectory_key = ? AND a.annotator = ?")
-                          .arg(kAnnotationColumns),
+                          .arg(annotationColumns()),
                       {fingerprint, trajectory, annotator}, m_path, trajectory);
     if (!q.next())
         return std::nullopt;
@@ -424,169 +307,13 @@ std::vector<Annotation> LabelStore::annotations(const QString &fingerprint)
     q.setForwardOnly(true);
     q.prepare(QStringLiteral("SELECT %1 FROM annotations a JOIN trajectories t ON t.id = a.trajectory_id "
                              "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? ORDER BY t.id, a.annotator")
-                  .arg(kAnnotationColumns));
+                  .arg(annotationColumns()));
     q.addBindValue(fingerprint);
     if (!q.exec())
         throw failure(db, q, m_path, QString());
     std::vector<Annotation> out;
     while (q.next())
         out.push_back(annotationFromRow(q));
-    return out;
-}
-
-std::optional<UndoResult> LabelStore::revert(const QString &annotator, bool redo)
-{
-    return writeTransaction(QString(), [&](QSqlDatabase &db) -> std::optional<UndoResult> {
-        // Undo: the annotator's latest change still in effect. Redo: the change their latest
-        // undo reverted, if nothing new happened since.
-        QSqlQuery target = redo
-            ? run(db, QStringLiteral("SELECT t.id, t.trajectory_id, t.after_json FROM events u JOIN events t ON t.id = u.reverts "
-                                     "WHERE u.annotator = ? AND u.kind = 'undo' AND t.undone = 1 AND t.redoable = 1 ORDER BY u.id DESC LIMIT 1"),
-                  {annotator}, m_path)
-            : run(db, QStringLiteral("SELECT id, trajectory_id, before_json FROM events WHERE annotator = ? AND kind = 'save' AND undone = 0 "
-                                     "ORDER BY id DESC LIMIT 1"),
-                  {annotator}, m_path);
-        if (!target.next())
-            return std::nullopt;
-        const qint64 eventId = target.value(0).toLongLong(), tid = target.value(1).toLongLong();
-        const QJsonObject state = parseJson(target.value(2));
-        QSqlQuery key = run(db, QStringLiteral("SELECT t.trajectory_key, d.fingerprint FROM trajectories t JOIN datasets d ON d.id = t.dataset_id WHERE t.id = ?"),
-                            {tid}, m_path);
-        key.next();
-        UndoResult result{key.value(1).toString(), key.value(0).toString(), std::nullopt};
-        const std::optional<Annotation> current = find(result.dataset, result.trajectory, annotator);
-        applyState(tid, annotator, state);
-        run(db, QStringLiteral("UPDATE events SET undone = ? WHERE id = ?"), {redo ? 0 : 1, eventId}, m_path);
-        run(db, QStringLiteral("INSERT INTO events (trajectory_id, annotator, kind, before_json, after_json, at, reverts) VALUES (?, ?, ?, ?, ?, ?, ?)"),
-            {tid, annotator, redo ? QStringLiteral("redo") : QStringLiteral("undo"), jsonText(current ? annotationToJson(*current) : QJsonObject()),
-             jsonText(state), now(), eventId},
-            m_path);
-        result.state = find(result.dataset, result.trajectory, annotator);
-        StoreBackend::notifyChanged(db, result.dataset, m_path);
-        return result;
-    });
-}
-
-std::optional<UndoResult> LabelStore::undo(const QString &annotator)
-{
-    return revert(annotator, false);
-}
-
-std::optional<UndoResult> LabelStore::redo(const QString &annotator)
-{
-    return revert(annotator, true);
-}
-
-std::vector<StoreEvent> LabelStore::events(const QString &fingerprint, const QString &trajectory)
-{
-    return queryEvents(fingerprint, trajectory, 0);
-}
-
-std::vector<StoreEvent> LabelStore::eventsSince(const QString &fingerprint, qint64 afterId)
-{
-    return queryEvents(fingerprint, QString(), std::max<qint64>(0, afterId));
-}
-
-qint64 LabelStore::latestEventId(const QString &fingerprint)
-{
-    QSqlDatabase db = connection();
-    // Walks events backwards by primary key and stops at the first of this dataset: with one
-    // dataset per database (the usual case) that is the last row. The dataset test is a
-    // subquery per event on purpose: as a join, PostgreSQL (with stale statistics) hashed every
-    // trajectory of the dataset first, 10 ms at 30,000 trajectories instead of 0.1 ms.
-    QSqlQuery q = run(db,
-                      QStringLiteral("SELECT e.id FROM events e WHERE (SELECT t.dataset_id FROM trajectories t WHERE t.id = e.trajectory_id) = "
-                                     "(SELECT id FROM datasets WHERE fingerprint = ?) ORDER BY e.id DESC LIMIT 1"),
-                      {fingerprint}, m_path);
-    return q.next() ? q.value(0).toLongLong() : 0;
-}
-
-std::vector<StoreEvent> LabelStore::queryEvents(const QString &fingerprint, const QString &trajectory, qint64 afterId)
-{
-    QSqlDatabase db = connection();
-    // The whole log (events) is read through the dataset's trajectories; the tail
-    // (eventsSince, polled) from the events after the id, each checked by a subquery, for the
-    // reason given in latestEventId.
-    QSqlQuery q = afterId > 0
-        ? run(db,
-              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
-                             "JOIN trajectories t ON t.id = e.trajectory_id WHERE e.id > ? AND "
-                             "(SELECT x.dataset_id FROM trajectories x WHERE x.id = e.trajectory_id) = (SELECT id FROM datasets WHERE fingerprint = ?) "
-                             "ORDER BY e.id"),
-              {afterId, fingerprint}, m_path)
-        : run(db,
-              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
-                             "JOIN trajectories t ON t.id = e.trajectory_id JOIN datasets d ON d.id = t.dataset_id "
-                             "WHERE d.fingerprint = ? AND (coalesce(?, '') = '' OR t.trajectory_key = ?) ORDER BY e.id"),
-              {fingerprint, trajectory, trajectory}, m_path);
-    std::vector<StoreEvent> out;
-    while (q.next())
-        out.push_back(StoreEvent{q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), q.value(3).toString(),
-                                 parseJson(q.value(4)), parseJson(q.value(5)), parseTime(q.value(6)), q.value(7).toInt() != 0});
-    return out;
-}
-
-qint64 LabelStore::addModelVersion(const ModelVersion &m)
-{
-    const qint64 dataset = m.dataset.isEmpty() ? 0 : datasetId(m.dataset);
-    return writeTransaction(QString(), [&](QSqlDatabase &db) {
-        return insertId(db, QStringLiteral("INSERT INTO model_versions (dataset_id, kind, parent_id, config_json, metrics_json, file_path, created_at) "
-                                           "VALUES (?, ?, ?, ?, ?, ?, ?)"),
-                   {dataset ? QVariant(dataset) : QVariant(QMetaType(QMetaType::LongLong)), m.kind,
-                    m.parent ? QVariant(m.parent) : QVariant(QMetaType(QMetaType::LongLong)),
-                    QString::fromUtf8(QJsonDocument(m.config).toJson(QJsonDocument::Compact)),
-                    QString::fromUtf8(QJsonDocument(m.metrics).toJson(QJsonDocument::Compact)),
-                    nonNull(m.filePath), now()},
-                   m_path);
-    });
-}
-
-std::vector<ModelVersion> LabelStore::modelVersions(const QString &fingerprint)
-{
-    QSqlDatabase db = connection();
-    QSqlQuery q = run(db, QStringLiteral("SELECT m.id, m.kind, m.parent_id, m.config_json, m.metrics_json, m.file_path, m.created_at "
-                                         "FROM model_versions m JOIN datasets d ON d.id = m.dataset_id WHERE d.fingerprint = ? ORDER BY m.id"),
-                      {fingerprint}, m_path);
-    std::vector<ModelVersion> out;
-    while (q.next())
-        out.push_back(ModelVersion{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toLongLong(),
-                                   parseJson(q.value(3)), parseJson(q.value(4)), q.value(5).toString(), parseTime(q.value(6))});
-    return out;
-}
-
-qint64 LabelStore::addRound(const SelectionRound &r)
-{
-    const qint64 dataset = datasetId(r.dataset);
-    std::vector<qint64> ids;
-    for (const auto &[key, u] : r.queue)
-        ids.push_back(trajectoryId(r.dataset, key));
-    return writeTransaction(QString(), [&](QSqlDatabase &db) {
-        const qint64 id = insertId(db, QStringLiteral("INSERT INTO rounds (dataset_id, strategy, budget, model_version_id, created_at) VALUES (?, ?, ?, ?, ?)"),
-                                   {dataset, r.strategy, r.budget, r.modelVersion ? QVariant(r.modelVersion) : QVariant(QMetaType(QMetaType::LongLong)), now()},
-                                   m_path);
-        for (size_t k = 0; k < ids.size(); ++k)
-            run(db, QStringLiteral("INSERT INTO round_entries (round_id, rank, trajectory_id, uncertainty) VALUES (?, ?, ?, ?)"),
-                {id, int(k) + 1, ids[k], r.queue[k].second}, m_path);
-        return id;
-    });
-}
-
-std::vector<SelectionRound> LabelStore::rounds(const QString &fingerprint)
-{
-    QSqlDatabase db = connection();
-    QSqlQuery q = run(db, QStringLiteral("SELECT r.id, r.strategy, r.budget, r.model_version_id, r.created_at FROM rounds r "
-                                         "JOIN datasets d ON d.id = r.dataset_id WHERE d.fingerprint = ? ORDER BY r.id"),
-                      {fingerprint}, m_path);
-    std::vector<SelectionRound> out;
-    while (q.next()) {
-        SelectionRound r{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toInt(), q.value(3).toLongLong(), {}, parseTime(q.value(4))};
-        QSqlQuery e = run(db, QStringLiteral("SELECT t.trajectory_key, e.uncertainty FROM round_entries e JOIN trajectories t ON t.id = e.trajectory_id "
-                                             "WHERE e.round_id = ? ORDER BY e.rank"),
-                          {r.id}, m_path);
-        while (e.next())
-            r.queue.emplace_back(e.value(0).toString(), e.value(1).toDouble());
-        out.push_back(std::move(r));
-    }
     return out;
 }
 
@@ -625,6 +352,44 @@ void LabelStore::saveUnsavedTo(LabelStore &other)
     }
     std::lock_guard lock(m_mutex);
     m_unsaved.erase(m_unsaved.begin(), m_unsaved.begin() + long(std::min(pending.size(), m_unsaved.size())));
+}
+
+void LabelStore::validate(const Annotation &a, const TrajectoryRecord &t)
+{
+    validateAnnotation(a, t, taxonomy(), m_path);
+}
+
+FailureTaxonomy LabelStore::taxonomy()
+{
+    QSqlDatabase db = connection();
+    return TaxonomyStore(db, m_path).read();
+}
+
+ModeDefinition LabelStore::addMode(const ModeDefinition &mode, const QString &author)
+{
+    return writeTransaction(QString(), [&](QSqlDatabase &db) { return TaxonomyStore(db, m_path).add(mode, nonNull(author)); });
+}
+
+ModeDefinition LabelStore::renameMode(const QString &id, const QString &name, const QString &author)
+{
+    return writeTransaction(QString(), [&](QSqlDatabase &db) { return TaxonomyStore(db, m_path).rename(id, name, nonNull(author)); });
+}
+
+ModeDefinition LabelStore::setModeRetired(const QString &id, bool retired, const QString &author)
+{
+    return writeTransaction(QString(), [&](QSqlDatabase &db) { return TaxonomyStore(db, m_path).setRetired(id, retired, nonNull(author)); });
+}
+
+std::vector<TaxonomyEvent> LabelStore::taxonomyEvents(qint64 afterId)
+{
+    QSqlDatabase db = connection();
+    return TaxonomyStore(db, m_path).events(afterId);
+}
+
+qint64 LabelStore::latestTaxonomyEventId()
+{
+    QSqlDatabase db = connection();
+    return TaxonomyStore(db, m_path).latestEventId();
 }
 
 } // namespace failurespot

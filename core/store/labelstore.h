@@ -1,7 +1,9 @@
 #pragma once
 
 #include "annotation.h"
+#include "failuretaxonomy.h"
 #include "storebackend.h"
+#include "taxonomystore.h"
 #include "workassignment.h"
 #include "workqueue.h"
 
@@ -62,6 +64,13 @@ struct StoreEvent
     bool undone = false;
 };
 
+// Failure modes an import introduces, written with its labels (LabelStore::saveAll).
+struct NewModes
+{
+    std::vector<ModeDefinition> modes;
+    QString author;               // recorded in the mode events
+};
+
 // What undo or redo changed: the trajectory and its annotation now (nullopt = none).
 struct UndoResult
 {
@@ -101,13 +110,15 @@ public:
     QStringList datasets();
     QString datasetPath(const QString &fingerprint);
 
-    // Throws StoreError(Validation) with the field when the annotation cannot be stored.
-    void validate(const Annotation &a, const TrajectoryRecord &t) const;
+    // Throws StoreError(Validation) with the field when the annotation cannot be stored
+    // (against the database's taxonomy; annotationvalidation.h for a given one).
+    void validate(const Annotation &a, const TrajectoryRecord &t);
     // Inserts or replaces the annotation of (dataset, trajectory, annotator). Returns it as stored.
     Annotation save(const Annotation &a);
     // Validates every annotation, then writes all of them in one transaction (all or none).
     // With keepTimes, valid created/updated times of the inputs are stored as given (imports).
-    std::vector<Annotation> saveAll(const std::vector<Annotation> &annotations, bool keepTimes);
+    // `newModes` join the taxonomy in the same transaction (an import's unknown modes).
+    std::vector<Annotation> saveAll(const std::vector<Annotation> &annotations, bool keepTimes, const NewModes &newModes = {});
     std::optional<Annotation> find(const QString &fingerprint, const QString &trajectory, const QString &annotator);
     std::vector<Annotation> annotations(const QString &fingerprint);
 
@@ -149,6 +160,17 @@ public:
     // "Needs review" flags and disagreements between annotators, in the order a reviewer works.
     std::vector<ReviewItem> reviewQueue(const QString &fingerprint);
 
+    // The failure-mode taxonomy (failuretaxonomy.h, docs/label-store.md "Failure-mode
+    // taxonomy"). Each change is one transaction with its row in the taxonomy's event log and
+    // a live-update notification; errors are StoreError(Validation or NotFound).
+    FailureTaxonomy taxonomy();
+    ModeDefinition addMode(const ModeDefinition &mode, const QString &author);
+    ModeDefinition renameMode(const QString &id, const QString &name, const QString &author);
+    // A retired mode stays valid for the labels that carry it; it is not offered for new ones.
+    ModeDefinition setModeRetired(const QString &id, bool retired, const QString &author);
+    std::vector<TaxonomyEvent> taxonomyEvents(qint64 afterId = 0);
+    qint64 latestTaxonomyEventId();
+
     qint64 addModelVersion(const ModelVersion &m);
     std::vector<ModelVersion> modelVersions(const QString &fingerprint);
     qint64 addRound(const SelectionRound &r);
@@ -174,7 +196,7 @@ private:
     template <typename Work>
     auto writeTransaction(const QString &trajectory, Work &&work);
     void applyState(qint64 trajectoryId, const QString &annotator, const QJsonObject &state);
-    std::vector<Annotation> writeAll(const std::vector<Annotation> &annotations, bool keepTimes);
+    std::vector<Annotation> writeAll(const std::vector<Annotation> &annotations, bool keepTimes, const NewModes &newModes);
     Annotation writeOne(QSqlDatabase &db, qint64 trajectoryId, const Annotation &a, bool keepTimes);
     std::optional<UndoResult> revert(const QString &annotator, bool redo);
     std::vector<StoreEvent> queryEvents(const QString &fingerprint, const QString &trajectory, qint64 afterId);

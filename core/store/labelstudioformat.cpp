@@ -61,6 +61,7 @@ QByteArray labelStudioTasks(const LabelSet &labels)
                         {QStringLiteral("t_dev"), orNull(a.tDev)},
                         {QStringLiteral("t_rec"), orNull(a.tRec)},
                         {QStringLiteral("failure_mode"), orNull(a.failureMode)},
+                        {QStringLiteral("failure_mode_name"), a.failureMode.isEmpty() ? QJsonValue() : QJsonValue(labels.taxonomy.displayName(a.failureMode))},
                         {QStringLiteral("note"), a.note},
                         {QStringLiteral("source"), sourceName(a.source)},
                     }},

@@ -27,7 +27,15 @@ struct Table
 constexpr Table kTables[] = {
     {"datasets", "id"},         {"trajectories", "id"}, {"annotations", "id"},         {"events", "id"},
     {"model_versions", "id"},   {"rounds", "id"},       {"round_entries", "round_id, rank"},
+    {"failure_modes", "id"},    {"mode_events", "id"},
 };
+
+// Every new database holds the seed taxonomy; only edits (which leave mode events) make a
+// target worth protecting.
+bool seededOnly(const Table &t)
+{
+    return std::string_view(t.name) == "failure_modes";
+}
 
 QString tableName(const Table &t)
 {
@@ -62,7 +70,7 @@ qint64 copyLabelStore(LabelStore &from, LabelStore &to, bool force, const Progre
         try {
             bool empty = true;
             for (const Table &t : kTables)
-                empty = empty && count(target, tableName(t), to.path()) == 0;
+                empty = empty && (seededOnly(t) || count(target, tableName(t), to.path()) == 0);
             if (!empty && !force)
                 throw StoreError(StoreError::Conflict, to.path(), QString(), QString(),
                                  QStringLiteral("the target database is not empty; use --force to replace its contents"));

@@ -1,6 +1,7 @@
 #include "testfiles.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -57,7 +58,7 @@ private Q_SLOTS:
         // A second annotator whose onset for demo_2 is one timestamp later (3 instead of 2).
         QByteArray csv = readAll(path("first.csv"));
         csv.replace("failure,labeled,2,,simulated,", "failure,labeled,3,,bob,");
-        csv.replace(",simulated,,,0,simulated,", ",bob,,,0,human,");
+        csv.replace(",simulated,,,,0,simulated,", ",bob,,,,0,human,"); // note, failure_mode, its name: empty
         const QString bob = path("bob.csv");
         testfiles::writeBytes(bob, csv);
         r = run({QStringLiteral("import"), db, bob});
@@ -84,6 +85,66 @@ private Q_SLOTS:
         r = run({QStringLiteral("import"), db, bob, QStringLiteral("--force")});
         QVERIFY2(r.code == 0, r.err.constData());
         QVERIFY(r.err.contains("1 replaced"));
+    }
+
+    // The taxonomy from the command line: list, add, rename, retire, and the one line per new
+    // mode an import prints; --strict-modes and --mode-map; a refused import into a new path
+    // leaves no database behind.
+    void modesAndUnknownModes()
+    {
+        testfiles::Sample sample = testfiles::makeSample();
+        sample.trajectories[1].gtMode = QStringLiteral("object slip");
+        const QString foreign = testfiles::writeSample(path("foreign.h5"), sample);
+
+        const QString fresh = path("never.db");
+        Result r = run({QStringLiteral("import"), fresh, QStringLiteral("--from-ground-truth"), foreign, QStringLiteral("--strict-modes")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("field 'failure_mode': 'object slip' is not one of: repeated-grasp"), r.err.constData());
+        QVERIFY(r.err.contains("nothing was imported"));
+        QVERIFY(!QFileInfo::exists(fresh));
+        QVERIFY(run({QStringLiteral("modes"), fresh}).code != 0); // listing does not create it either
+        QVERIFY(!QFileInfo::exists(fresh));
+
+        const QString map = path("map.csv");
+        testfiles::writeBytes(map, "name,mode\nObject Slip,drop\n");
+        const QString mapped = path("mapped.db");
+        r = run({QStringLiteral("import"), mapped, QStringLiteral("--from-ground-truth"), foreign, QStringLiteral("--strict-modes"),
+                 QStringLiteral("--mode-map"), map});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(!r.err.contains("new failure mode"));
+
+        const QString db = path("modes.db");
+        r = run({QStringLiteral("import"), db, QStringLiteral("--from-ground-truth"), foreign});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.err.count("new failure mode"), 1);
+        QVERIFY(r.err.contains("new failure mode 'object-slip' (\"object slip\")"));
+        r = run({QStringLiteral("modes"), db, QStringLiteral("--json")});
+        QCOMPARE(r.code, 0);
+        const QJsonArray modes = QJsonDocument::fromJson(r.out).array();
+        QCOMPARE(modes.size(), 6);
+        QCOMPARE(modes.last().toObject().value(QStringLiteral("id")).toString(), QStringLiteral("object-slip"));
+
+        r = run({QStringLiteral("modes"), db, QStringLiteral("--add"), QStringLiteral("collision"), QStringLiteral("collision with the table"),
+                 QStringLiteral("--description"), QStringLiteral("the arm hits the table")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(r.out.contains("collision with the table"));
+        QVERIFY(r.out.contains("the arm hits the table"));
+        r = run({QStringLiteral("modes"), db, QStringLiteral("--rename"), QStringLiteral("object-slip"), QStringLiteral("slip")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        r = run({QStringLiteral("modes"), db, QStringLiteral("--retire"), QStringLiteral("object-slip")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        bool retired = false;
+        for (const QByteArray &line : r.out.split('\n'))
+            retired = retired || (line.contains(" object-slip ") && line.contains(" slip ") && line.endsWith("retired"));
+        QVERIFY2(retired, r.out.constData());
+        r = run({QStringLiteral("modes"), db, QStringLiteral("--add"), QStringLiteral("big-swings"), QStringLiteral("Large amplitude motion")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("already failure mode 'swinging'"), r.err.constData());
+        QCOMPARE(run({QStringLiteral("modes"), db, QStringLiteral("--retire"), QStringLiteral("a"), QStringLiteral("extra")}).code, 2);
+
+        // Exports carry the id and the current name.
+        QCOMPARE(run({QStringLiteral("export"), db, QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("-o"), path("modes.csv")}).code, 0);
+        QVERIFY(readAll(path("modes.csv")).contains(",object-slip,slip,"));
     }
 
     void overlapShowsAndSets()

@@ -42,13 +42,23 @@ ModeTable::ModeTable(QWidget *parent) : QWidget(parent), m_summary(new QLabel(th
     layout->addWidget(m_table, 1);
 }
 
+void ModeTable::setTaxonomy(const FailureTaxonomy &taxonomy)
+{
+    m_taxonomy = taxonomy;
+    for (int row = 0; row < m_table->rowCount(); ++row)
+        if (QTableWidgetItem *item = m_table->item(row, 0); item && item->data(Qt::UserRole).isValid())
+            item->setText(m_taxonomy.displayName(item->data(Qt::UserRole).toString()));
+}
+
 void ModeTable::setMetrics(const std::vector<ModeMetrics> &metrics, const QString &summary)
 {
     m_summary->setText(summary);
     m_table->setRowCount(int(metrics.size()));
     for (int row = 0; row < int(metrics.size()); ++row) {
         const ModeMetrics &m = metrics[size_t(row)];
-        m_table->setItem(row, 0, new QTableWidgetItem(failureModeTitle(m.mode)));
+        auto *name = new QTableWidgetItem(m_taxonomy.displayName(m.mode));
+        name->setData(Qt::UserRole, m.mode); // renamed later by setTaxonomy
+        m_table->setItem(row, 0, name);
         m_table->setItem(row, 1, numberItem(m.count, 0));
         m_table->setItem(row, 2, numberItem(100.0 * m.detectionRate, 0, QStringLiteral(" %")));
         m_table->setItem(row, 3, numberItem(m.medianDelay, 1));

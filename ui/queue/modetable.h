@@ -1,6 +1,7 @@
 #pragma once
 
 #include "eval/permodemetrics.h"
+#include "store/failuretaxonomy.h"
 
 #include <QWidget>
 
@@ -22,10 +23,12 @@ public:
 
     void setMetrics(const std::vector<ModeMetrics> &metrics, const QString &summary);
     QTableWidget *table() const { return m_table; }
+    void setTaxonomy(const FailureTaxonomy &taxonomy); // the names the mode column shows
 
 private:
     QLabel *m_summary;
     QTableWidget *m_table;
+    FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();
 };
 
 } // namespace failurespot

@@ -42,6 +42,13 @@ bool QueueModel::sameRow(const QueueRow &a, const QueueRow &b)
            a.suggestedMode == b.suggestedMode;
 }
 
+void QueueModel::setTaxonomy(const FailureTaxonomy &taxonomy)
+{
+    m_taxonomy = taxonomy;
+    if (!m_rows.empty())
+        Q_EMIT dataChanged(index(0, ModeColumn), index(int(m_rows.size()) - 1, ModeColumn), {Qt::DisplayRole});
+}
+
 void QueueModel::setRows(std::vector<QueueRow> rows)
 {
     bool sameIdentity = rows.size() == m_rows.size();
@@ -123,8 +130,8 @@ QVariant QueueModel::displayValue(const QueueRow &r, int column) const
     case DetectionColumn: return r.detection == DetectionOutcome::Unknown ? kNone : detectionOutcomeName(r.detection);
     case DetectedOnsetColumn: return onsetText(r.detectedOnset);
     case AnnotatedOnsetColumn: return onsetText(r.annotatedOnset);
-    case ModeColumn: return !r.mode.isEmpty() ? failureModeTitle(r.mode)
-                            : !r.suggestedMode.isEmpty() ? tr("%1 (suggested)").arg(failureModeTitle(r.suggestedMode))
+    case ModeColumn: return !r.mode.isEmpty() ? m_taxonomy.displayName(r.mode)
+                            : !r.suggestedMode.isEmpty() ? tr("%1 (suggested)").arg(m_taxonomy.displayName(r.suggestedMode))
                                                          : kNone;
     case ColumnCount: break;
     }

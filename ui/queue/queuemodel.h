@@ -2,6 +2,8 @@
 
 #include "queuerow.h"
 
+#include "store/failuretaxonomy.h"
+
 #include <QAbstractTableModel>
 #include <QHash>
 
@@ -40,6 +42,8 @@ public:
     // Same dataset indices in the same order (a re-rank, new U_i, new statuses): dataChanged for
     // the rows that differ, so views keep their current index and selection. Otherwise a reset.
     void setRows(std::vector<QueueRow> rows);
+    // The names the mode column shows (the label database's taxonomy).
+    void setTaxonomy(const FailureTaxonomy &taxonomy);
     // Matched by QueueRow::index; ignored when the trajectory is not in the model.
     void updateRow(const QueueRow &row);
     int rowOfIndex(int datasetIndex) const; // -1 when absent
@@ -60,6 +64,7 @@ private:
     void rebuildLookup();
 
     std::vector<QueueRow> m_rows;
+    FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();
     QHash<int, int> m_rowOfIndex; // dataset index -> row
 };
 

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QSignalBlocker>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -66,6 +67,21 @@ QueuePanel::QueuePanel(QWidget *parent) : QWidget(parent), m_proxy(new QueueFilt
     setMode(QueueFilterProxy::Mode::Queue);
 }
 
+void QueuePanel::setTaxonomy(const FailureTaxonomy &taxonomy)
+{
+    const QString current = m_modeCombo->currentData().toString();
+    const QSignalBlocker blocker(m_modeCombo); // the filter stays as it is unless its mode is gone
+    m_modeCombo->clear();
+    m_modeCombo->addItem(tr("All modes"), QString());
+    for (const ModeDefinition &m : taxonomy.modes())
+        m_modeCombo->addItem(m.retired ? tr("%1 (retired)").arg(m.name) : m.name, m.id);
+    m_modeCombo->setCurrentIndex(std::max(0, m_modeCombo->findData(current)));
+    if (m_modeCombo->currentData().toString() != current)
+        m_proxy->setModeFilter(QString());
+    if (m_model)
+        m_model->setTaxonomy(taxonomy);
+}
+
 void QueuePanel::buildFilterBar(QWidget *bar)
 {
     m_search = new QLineEdit(bar);
@@ -96,9 +112,7 @@ void QueuePanel::buildFilterBar(QWidget *bar)
 
     m_modeCombo = new QComboBox(bar);
     m_modeCombo->setObjectName(QStringLiteral("modeFilter"));
-    m_modeCombo->addItem(tr("All modes"), QString());
-    for (const QString &mode : failureModeNames())
-        m_modeCombo->addItem(failureModeTitle(mode), mode);
+    setTaxonomy(FailureTaxonomy::builtIn());
     m_modeCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_modeCombo->setMinimumContentsLength(10);
     connect(m_modeCombo, &QComboBox::currentIndexChanged, this,

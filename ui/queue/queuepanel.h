@@ -2,6 +2,8 @@
 
 #include "queuefilterproxy.h"
 
+#include "store/failuretaxonomy.h"
+
 #include <QWidget>
 
 class QComboBox;
@@ -26,6 +28,8 @@ public:
     explicit QueuePanel(QWidget *parent = nullptr);
 
     void setModel(QueueModel *model); // not owned
+    // The mode filter offers every mode of the taxonomy (retired ones too: old labels have them).
+    void setTaxonomy(const FailureTaxonomy &taxonomy);
     void setMode(QueueFilterProxy::Mode mode);
     void focusSearch();
     void setBudgetProgress(int labeled, int budget); // (0, 0) hides the budget

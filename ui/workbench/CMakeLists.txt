@@ -4,6 +4,7 @@ add_library(ui STATIC
   workbenchsession.cpp
   annotationcontroller.cpp
   annotationpanel.cpp
+  modesdialog.cpp
   retrainingworker.cpp
   retrainingcontroller.cpp
   workbenchcontroller.cpp

@@ -194,16 +194,26 @@ void AnnotationController::setFailureMode(const QString &mode)
     commit(next);
 }
 
+void AnnotationController::setTaxonomy(const FailureTaxonomy &taxonomy)
+{
+    m_taxonomy = taxonomy;
+    // A suggestion for a mode retired meanwhile is no longer offered.
+    if (!m_modeSuggestion.isEmpty() && !m_taxonomy.activeIds().contains(m_modeSuggestion))
+        m_modeSuggestion.clear();
+    if (m_index >= 0)
+        Q_EMIT annotationShown(m_draft);
+}
+
 void AnnotationController::nextFailureMode()
 {
-    const QStringList &modes = failureModeNames();
-    const int at = int(modes.indexOf(m_draft.failureMode)); // -1 for none
-    setFailureMode(at + 1 < int(modes.size()) ? modes[at + 1] : QString());
+    setFailureMode(m_taxonomy.nextActive(m_draft.failureMode));
 }
 
 void AnnotationController::setModeSuggestion(const QString &mode)
 {
-    m_modeSuggestion = mode;
+    // The discovery names clusters with the built-in ids; a database that retired or never
+    // had that mode gets no suggestion.
+    m_modeSuggestion = m_taxonomy.activeIds().contains(mode) ? mode : QString();
     Q_EMIT annotationShown(m_draft);
 }
 

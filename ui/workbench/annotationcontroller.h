@@ -1,6 +1,7 @@
 #pragma once
 
 #include "store/annotation.h"
+#include "store/failuretaxonomy.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -40,8 +41,11 @@ public:
     void toggleUnclear();
     void toggleNeedsReview();
     void setNote(const QString &note);
-    // The failure mode ("" = none): cycles none -> each mode -> none; the suggestion comes
-    // from the clustering of failed trajectories (empty = none).
+    // The failure mode ("" = none): cycles none -> each active mode of the database's
+    // taxonomy -> none; the suggestion comes from the clustering of failed trajectories
+    // (empty = none) and is only offered when that mode is active.
+    void setTaxonomy(const FailureTaxonomy &taxonomy);
+    const FailureTaxonomy &taxonomy() const { return m_taxonomy; }
     void setFailureMode(const QString &mode);
     void nextFailureMode();
     void setModeSuggestion(const QString &mode);
@@ -71,6 +75,7 @@ private:
     int m_index = -1;
     int m_suggestion = -1;
     QString m_modeSuggestion;
+    FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();
     Annotation m_draft;
     QElapsedTimer m_clock; // time on the current trajectory since the last save
 };

@@ -73,12 +73,18 @@ AnnotationPanel::AnnotationPanel(QWidget *parent)
     times->addRow(tr("Detector onset τ"), row(m_suggestion, m_accept));
     times->addRow(QString(), clear);
     // The mode right below the onset it belongs to; F cycles it, G takes the suggestion.
-    m_mode->addItem(tr("none"), QString());
-    for (const QString &mode : failureModeNames())
-        m_mode->addItem(failureModeTitle(mode), mode);
+    setTaxonomy(m_taxonomy);
     m_mode->setFocusPolicy(Qt::NoFocus);
     m_mode->setToolTip(tr("Failure mode (F cycles)"));
-    times->addRow(tr("Failure mode"), m_mode);
+    auto *editModes = new QPushButton(tr("Modes…"), timesBox);
+    editModes->setToolTip(tr("Add, rename or retire the label database's failure modes"));
+    auto *modeRow = new QWidget(timesBox);
+    auto *modeLayout = new QHBoxLayout(modeRow);
+    modeLayout->setContentsMargins(0, 0, 0, 0);
+    modeLayout->addWidget(m_mode, 1);
+    modeLayout->addWidget(editModes);
+    times->addRow(tr("Failure mode"), modeRow);
+    connect(editModes, &QPushButton::clicked, this, &AnnotationPanel::modesRequested);
     times->addRow(tr("Suggested mode"), row(m_modeSuggestion, m_acceptMode));
     connect(m_mode, &QComboBox::activated, this, [this](int i) { Q_EMIT failureModeChosen(m_mode->itemData(i).toString()); });
     connect(m_acceptMode, &QPushButton::clicked, this, &AnnotationPanel::acceptModeRequested);
@@ -137,6 +143,14 @@ void AnnotationPanel::showAnnotation(const Annotation &a, int suggestion, double
     m_tDev->setText(timeText(a.tDev));
     m_tRec->setText(timeText(a.tRec));
     m_suggestion->setText(suggestion < 0 ? tr("no alarm") : timeText(suggestion));
+    // A retired (or unknown) mode of an old label is shown, not offered to others.
+    for (int k = m_mode->count() - 1; k > 0; --k)
+        if (m_mode->itemData(k, Qt::UserRole + 1).toBool())
+            m_mode->removeItem(k);
+    if (!a.failureMode.isEmpty() && m_mode->findData(a.failureMode) < 0) {
+        m_mode->addItem(tr("%1 (retired)").arg(m_taxonomy.displayName(a.failureMode)), a.failureMode);
+        m_mode->setItemData(m_mode->count() - 1, true, Qt::UserRole + 1);
+    }
     m_mode->setCurrentIndex(std::max(0, m_mode->findData(a.failureMode)));
     m_mode->setEnabled(a.outcome != Outcome::CleanSuccess);
     m_accept->setEnabled(suggestion >= 0);
@@ -147,9 +161,23 @@ void AnnotationPanel::showAnnotation(const Annotation &a, int suggestion, double
                           .arg(secondsSpent, 0, 'f', 0));
 }
 
+void AnnotationPanel::setTaxonomy(const FailureTaxonomy &taxonomy)
+{
+    m_taxonomy = taxonomy;
+    const QString current = m_mode->currentData().toString();
+    m_mode->clear();
+    m_mode->addItem(tr("none"), QString());
+    for (const ModeDefinition &m : m_taxonomy.activeModes()) {
+        m_mode->addItem(m.name, m.id);
+        if (!m.description.isEmpty())
+            m_mode->setItemData(m_mode->count() - 1, m.description, Qt::ToolTipRole);
+    }
+    m_mode->setCurrentIndex(std::max(0, m_mode->findData(current)));
+}
+
 void AnnotationPanel::showModeSuggestion(const QString &mode)
 {
-    m_modeSuggestion->setText(mode.isEmpty() ? tr("none") : failureModeTitle(mode));
+    m_modeSuggestion->setText(mode.isEmpty() ? tr("none") : m_taxonomy.displayName(mode));
     m_acceptMode->setEnabled(!mode.isEmpty());
 }
 

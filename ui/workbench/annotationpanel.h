@@ -1,6 +1,7 @@
 #pragma once
 
 #include "store/annotation.h"
+#include "store/failuretaxonomy.h"
 
 #include <QWidget>
 
@@ -28,6 +29,8 @@ public:
     void showTrajectory(const QString &key, std::optional<bool> recordedSuccess, int timestamps);
     void showAnnotation(const Annotation &annotation, int suggestion, double secondsSpent);
     void showModeSuggestion(const QString &mode); // "" = none
+    // The modes the combo offers (the active ones) and the names it shows.
+    void setTaxonomy(const FailureTaxonomy &taxonomy);
     void showNoTrajectory();
     void focusNote();
     QLineEdit *noteEdit() const { return m_note; }
@@ -43,6 +46,7 @@ Q_SIGNALS:
     void noteEdited(const QString &note);
     void failureModeChosen(const QString &mode);
     void acceptModeRequested();
+    void modesRequested(); // "Modes…": edit the database's failure modes
     void finishRequested();
 
 private:
@@ -53,6 +57,7 @@ private:
     QLabel *m_suggestion;
     QPushButton *m_accept;
     QComboBox *m_mode;
+    FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();
     QLabel *m_modeSuggestion;
     QPushButton *m_acceptMode;
     QLineEdit *m_note;

@@ -93,6 +93,7 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     m_frames->setDataset(m_session->dataset());
     m_labelsSinceTraining = 0;
     watchOtherAnnotators();
+    refreshTaxonomy();
     refreshQueue();
     Q_EMIT opened(m_session->datasetPath());
 
@@ -124,6 +125,50 @@ void WorkbenchController::watchOtherAnnotators()
             Q_EMIT statusMessage(e.text());
         }
     });
+    connect(m_notifier.get(), &LabelChangeNotifier::taxonomyChanged, this, &WorkbenchController::refreshTaxonomy);
+}
+
+QString WorkbenchController::changeMode(const ModeChange &change)
+{
+    if (!m_session)
+        return tr("No label database is open.");
+    try {
+        LabelStore &store = m_session->store();
+        switch (change.kind) {
+        case ModeChange::Add:
+            store.addMode({change.id, change.name, change.description, 0, false}, m_session->annotator());
+            break;
+        case ModeChange::Rename:
+            store.renameMode(change.id, change.name, m_session->annotator());
+            break;
+        case ModeChange::Retire:
+        case ModeChange::Restore:
+            store.setModeRetired(change.id, change.kind == ModeChange::Retire, m_session->annotator());
+            break;
+        }
+    } catch (const StoreError &e) {
+        return e.text();
+    }
+    refreshTaxonomy();
+    return QString();
+}
+
+FailureTaxonomy WorkbenchController::taxonomy() const
+{
+    return m_annotation ? m_annotation->taxonomy() : FailureTaxonomy::builtIn();
+}
+
+void WorkbenchController::refreshTaxonomy()
+{
+    if (!m_session)
+        return;
+    try {
+        const FailureTaxonomy taxonomy = m_session->store().taxonomy();
+        m_annotation->setTaxonomy(taxonomy);
+        Q_EMIT taxonomyChanged(taxonomy);
+    } catch (const StoreError &e) {
+        Q_EMIT statusMessage(e.text());
+    }
 }
 
 void WorkbenchController::setReviewMode(bool on)

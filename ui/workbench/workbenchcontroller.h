@@ -4,6 +4,8 @@
 
 #include "active/workbenchtraining.h"
 #include "data/timeaxis.h"
+#include "modesdialog.h"
+#include "store/failuretaxonomy.h"
 
 #include <QObject>
 
@@ -32,6 +34,11 @@ class WorkbenchController : public QObject
 public:
     explicit WorkbenchController(QObject *parent = nullptr);
     ~WorkbenchController() override;
+
+    // Writes one taxonomy edit by this annotator (an event in the database) and re-reads the
+    // taxonomy (taxonomyChanged). Returns the store's error text, empty on success.
+    QString changeMode(const ModeChange &change);
+    FailureTaxonomy taxonomy() const;
 
     // Opens a rollout file or folder and its label database; false (with errorOccurred) when
     // either cannot be opened; the previous project then stays open.
@@ -85,6 +92,8 @@ Q_SIGNALS:
     void trainingStarted(const QString &what);
     void trainingProgress(const QString &phase, int epoch, int epochs, double validation);
     void trainingEnded(const QString &outcome);
+    // The database's failure-mode taxonomy, at open and whenever a client changes it.
+    void taxonomyChanged(const failurespot::FailureTaxonomy &taxonomy);
 
 private:
     // With a saved model's request, re-scores it; otherwise trains from the labels so far.
@@ -92,6 +101,7 @@ private:
     void adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly);
     void refreshQueue();
     void watchOtherAnnotators();
+    void refreshTaxonomy();
     void labelFinished();
 
     std::unique_ptr<WorkbenchSession> m_session;

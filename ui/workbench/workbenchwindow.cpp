@@ -3,6 +3,7 @@
 #include "annotationcontroller.h"
 #include "annotationpanel.h"
 #include "modelsummary.h"
+#include "modesdialog.h"
 #include "welcomepage.h"
 #include "workbenchbindings.h"
 #include "workbenchcontroller.h"
@@ -159,6 +160,14 @@ void WorkbenchWindow::connectController()
     WorkbenchController *c = m_controller;
     connect(c, &WorkbenchController::errorOccurred, this, &WorkbenchWindow::showError);
     connect(c, &WorkbenchController::statusMessage, this, [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    connect(c, &WorkbenchController::taxonomyChanged, m_annotation, &AnnotationPanel::setTaxonomy);
+    connect(c, &WorkbenchController::taxonomyChanged, m_queue, &QueuePanel::setTaxonomy);
+    connect(c, &WorkbenchController::taxonomyChanged, m_modeTable, &ModeTable::setTaxonomy);
+    connect(m_annotation, &AnnotationPanel::modesRequested, this, [this, c] {
+        ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); }, this);
+        connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);
+        dialog.exec();
+    });
     connect(c, &WorkbenchController::opened, this, [this](const QString &path) {
         WorkbenchSettings::addRecentFile(path);
         refreshRecentMenu();

@@ -1,5 +1,5 @@
 # tst_labelstore runs on SQLite and on a throwaway PostgreSQL server (pgtestserver.h).
-fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp bothbackendstest.h oldschemadatabase.h pgtestserver.cpp LIBS core)
 fs_add_test(NAME tst_storebackend SOURCES tst_storebackend.cpp LIBS core)
 fs_add_test(NAME tst_storemigration SOURCES tst_storemigration.cpp pgtestserver.cpp LIBS core)
 # Reliability: crash, concurrency, read-only and full-disk tests drive storeworker as a child.
@@ -12,7 +12,7 @@ fs_add_test(NAME tst_labelexchange SOURCES tst_labelexchange.cpp ../data/testfil
 target_include_directories(tst_labelexchange PRIVATE ../data)
 fs_add_test(NAME tst_agreement SOURCES tst_agreement.cpp LIBS core)
 # Team mode: work assignment (leases, agreement overlap) and live updates, on both backends.
-fs_add_test(NAME tst_workassignment SOURCES tst_workassignment.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
+fs_add_test(NAME tst_workassignment SOURCES tst_workassignment.cpp bothbackendstest.h oldschemadatabase.h pgtestserver.cpp LIBS core)
 fs_add_test(NAME tst_labelnotifier SOURCES tst_labelnotifier.cpp bothbackendstest.h pgtestserver.cpp LIBS core)
 add_dependencies(tst_labelnotifier storeworker)
 target_compile_definitions(tst_labelnotifier PRIVATE FS_STORE_WORKER="$<TARGET_FILE:storeworker>")
@@ -23,3 +23,8 @@ target_link_libraries(teamworker PRIVATE fs_common core)
 fs_add_test(NAME tst_teamload SOURCES tst_teamload.cpp pgtestserver.cpp LIBS core TIMEOUT 300)
 add_dependencies(tst_teamload teamworker)
 target_compile_definitions(tst_teamload PRIVATE FS_TEAM_WORKER="$<TARGET_FILE:teamworker>")
+# Failure-mode taxonomy: the value class and matcher, then the store's taxonomy on both backends
+# (edits, upgrade, imports in CSV, JSON and ground truth, exports, copies).
+fs_add_test(NAME tst_failuretaxonomy SOURCES tst_failuretaxonomy.cpp LIBS core)
+fs_add_test(NAME tst_taxonomystore SOURCES tst_taxonomystore.cpp bothbackendstest.h oldschemadatabase.h pgtestserver.cpp ../data/testfiles.cpp LIBS core)
+target_include_directories(tst_taxonomystore PRIVATE ../data)

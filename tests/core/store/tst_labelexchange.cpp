@@ -119,10 +119,10 @@ private Q_SLOTS:
     {
         roundTrip(LabelFormat::Csv, QStringLiteral(".csv"));
         const QByteArray csv = readAll(m_dir.filePath(QStringLiteral("a.csv")));
-        QVERIFY(csv.startsWith("trajectory,dataset,outcome,status,t_dev,t_rec,annotator,note,failure_mode,seconds_spent,source,created,updated\n"));
+        QVERIFY(csv.startsWith("trajectory,dataset,outcome,status,t_dev,t_rec,annotator,note,failure_mode,failure_mode_name,seconds_spent,source,created,updated\n"));
         QVERIFY(!csv.contains(",-1,"));
         // demo1, alice, clean success: no t_dev, t_rec, failure mode -> empty fields.
-        QVERIFY(csv.contains("demo1," + m_fingerprint.toUtf8() + ",clean success,labeled,,,alice,,,0,human,"));
+        QVERIFY(csv.contains("demo1," + m_fingerprint.toUtf8() + ",clean success,labeled,,,alice,,,,0,human,"));
         QVERIFY(csv.contains("\"gripper \"\"slips\"\", then\nstalls\""));
     }
 
@@ -212,14 +212,16 @@ private Q_SLOTS:
         // alice: demo_2 failure from t_dev 2 to the end -> [900, 1200).
         const auto &alice = tiers[QStringLiteral("alice")];
         QCOMPARE(int(alice.size()), 1);
-        QCOMPARE(std::get<2>(alice[0]), QStringLiteral("failure"));
+        // The value names the mode people read and the id the store keeps.
+        QCOMPARE(std::get<2>(alice[0]), QStringLiteral("failure: stagnation [stagnation]"));
         QCOMPARE(slots[std::get<0>(alice[0])], 700LL + 2 * kElanMsPerTimestamp);
         QCOMPARE(slots[std::get<1>(alice[0])], 1200LL);
         // bob: demo_2 from 3 -> [1000, 1200); demo_10 recovered 1 -> 4 -> [1300, 1600).
         const auto &bob = tiers[QStringLiteral("bob")];
         QCOMPARE(int(bob.size()), 2);
         QCOMPARE(slots[std::get<0>(bob[0])], 1000LL);
-        QCOMPARE(std::get<2>(bob[1]), QStringLiteral("recovered"));
+        QCOMPARE(std::get<2>(bob[0]), QStringLiteral("failure"));
+        QCOMPARE(std::get<2>(bob[1]), QStringLiteral("recovered: missed or dropped object [drop]"));
         QCOMPARE(slots[std::get<0>(bob[1])], 1300LL);
         QCOMPARE(slots[std::get<1>(bob[1])], 1600LL);
     }

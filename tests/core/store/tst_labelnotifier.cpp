@@ -80,6 +80,24 @@ private Q_SLOTS:
         QCOMPARE(spy.count(), 2); // no echo, no duplicate
     }
 
+    // Team mode: a taxonomy change by another client arrives as taxonomyChanged, once, and not
+    // as a label change. On PostgreSQL only the notification can deliver it in time.
+    void reportsTaxonomyChangesOfAnotherStore()
+    {
+        auto store = freshStore();
+        LabelChangeNotifier notifier(store->path(), m_postgres ? 600000 : 200);
+        QSignalSpy taxonomy(&notifier, &LabelChangeNotifier::taxonomyChanged);
+        QSignalSpy labels(&notifier, &LabelChangeNotifier::changed);
+        LabelStore other(store->path());
+        other.addMode({QStringLiteral("object-slip"), QStringLiteral("object slip"), QString(), 0, false}, QStringLiteral("lead"));
+        QTRY_COMPARE_WITH_TIMEOUT(taxonomy.count(), 1, 5000);
+        other.setModeRetired(QStringLiteral("object-slip"), true, QStringLiteral("lead"));
+        QTRY_COMPARE_WITH_TIMEOUT(taxonomy.count(), 2, 5000);
+        QTest::qWait(m_postgres ? 100 : 400);
+        QCOMPARE(taxonomy.count(), 2);
+        QCOMPARE(labels.count(), 0);
+    }
+
     void defaultIntervalReportsAChildProcessSave()
     {
         auto store = freshStore();

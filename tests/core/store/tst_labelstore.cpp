@@ -1,4 +1,5 @@
 #include "bothbackendstest.h"
+#include "oldschemadatabase.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
@@ -80,18 +81,8 @@ private Q_SLOTS:
     {
         // A version-1 database made here, with data, then opened by the current code.
         const QString path = freshLocation();
-        {
-            QSqlDatabase db = rawConnection(path, QStringLiteral("v1"));
-            SchemaMigrator::migrate(db, path, 1);
-            QCOMPARE(SchemaMigrator::currentVersion(db), 1);
-            QSqlQuery q(db);
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO datasets (fingerprint, path, registered_at) VALUES ('fp', '/x.h5', 'now')")));
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO trajectories (dataset_id, trajectory_key, length, success) VALUES (1, 'demo_0', 20, 0)")));
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO annotations (trajectory_id, annotator, outcome, t_dev, status, source, created_at, updated_at) "
-                                          "VALUES (1, 'old', 'failure', 7, 'labeled', 'human', '2026-01-01T00:00:00.000Z', '2026-01-01T00:00:00.000Z')")));
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(QStringLiteral("v1"));
+        const QString error = createOldSchemaDatabase(path, 1);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
         LabelStore store(path);
         QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
         const auto a = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));

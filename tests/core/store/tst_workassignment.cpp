@@ -1,4 +1,5 @@
 #include "bothbackendstest.h"
+#include "oldschemadatabase.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
@@ -82,18 +83,8 @@ private Q_SLOTS:
     void upgradesAVersionTwoDatabase()
     {
         const QString location = freshLocation();
-        {
-            QSqlDatabase db = StoreBackend::forLocation(location).open(QStringLiteral("v2"), 1000);
-            SchemaMigrator::migrate(db, location, 2);
-            QCOMPARE(SchemaMigrator::currentVersion(db), 2);
-            QSqlQuery q(db);
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO datasets (fingerprint, path, registered_at) VALUES ('fp', '/x.h5', 'now')")));
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO trajectories (dataset_id, trajectory_key, length, success) VALUES (1, 'demo_0', 20, 0)")));
-            QVERIFY(q.exec(QStringLiteral("INSERT INTO annotations (trajectory_id, annotator, outcome, t_dev, status, source, created_at, updated_at, failure_mode) "
-                                          "VALUES (1, 'old', 'failure', 7, 'labeled', 'human', '2026-01-01T00:00:00.000Z', '2026-01-01T00:00:00.000Z', 'drop')")));
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(QStringLiteral("v2"));
+        const QString error = createOldSchemaDatabase(location, 2, QStringLiteral("drop"));
+        QVERIFY2(error.isEmpty(), qPrintable(error));
         LabelStore store(location);
         QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
         QVERIFY(SchemaMigrator::latestVersion() >= 3);

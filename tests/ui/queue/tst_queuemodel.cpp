@@ -80,6 +80,7 @@ private Q_SLOTS:
     void panelFilteredOutCurrentIsKept();
     void panelTaskComboFilledOnReset();
     void panelColumnsSurviveReset();
+    void modesShowTheTaxonomysNames();
 };
 
 void TestQueueModel::modelAndProxyPassTester()
@@ -466,6 +467,36 @@ void TestQueueModel::panelColumnsSurviveReset()
     panel.setMode(QueueFilterProxy::Mode::Inspection);
     QVERIFY(!panel.view()->isColumnHidden(QueueModel::DetectionColumn));
     QCOMPARE(panel.proxy()->rowCount(), 6);
+}
+
+// The mode column and the mode filter use the database's names; a rename reaches rows shown.
+void TestQueueModel::modesShowTheTaxonomysNames()
+{
+    QueueModel model;
+    QueuePanel panel;
+    panel.setModel(&model);
+    std::vector<QueueRow> rows = rankedRows();
+    rows[0].mode = QStringLiteral("object-slip");
+    rows[1].suggestedMode = QStringLiteral("swinging");
+    model.setRows(rows);
+    FailureTaxonomy taxonomy = FailureTaxonomy::builtIn();
+    taxonomy.append({QStringLiteral("object-slip"), QStringLiteral("object slip"), QString(), 6, false});
+    QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+    panel.setTaxonomy(taxonomy);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(model.index(0, QueueModel::ModeColumn).data().toString(), QStringLiteral("object slip"));
+    QCOMPARE(model.index(1, QueueModel::ModeColumn).data().toString(), QStringLiteral("large-amplitude motion (suggested)"));
+    auto *filter = panel.findChild<QComboBox *>(QStringLiteral("modeFilter"));
+    QVERIFY(filter);
+    QCOMPARE(filter->count(), 7); // all modes + 6
+    QCOMPARE(filter->itemText(6), QStringLiteral("object slip"));
+    ModeDefinition renamed = *taxonomy.find(QStringLiteral("object-slip"));
+    renamed.name = QStringLiteral("slip");
+    renamed.retired = true;
+    taxonomy.replace(renamed);
+    panel.setTaxonomy(taxonomy);
+    QCOMPARE(model.index(0, QueueModel::ModeColumn).data().toString(), QStringLiteral("slip"));
+    QCOMPARE(filter->itemText(6), QStringLiteral("slip (retired)"));
 }
 
 QTEST_MAIN(TestQueueModel)

@@ -1,6 +1,7 @@
 #include "workbenchtestdata.h"
 
 #include "annotationpanel.h"
+#include "modesdialog.h"
 #include "playbackcontroller.h"
 #include "queuefilterproxy.h"
 #include "queuemodel.h"
@@ -9,7 +10,9 @@
 #include "data/rolloutdataset.h"
 #include "store/labelstore.h"
 
+#include <QComboBox>
 #include <QLineEdit>
+#include <QTableWidget>
 #include <QTableView>
 
 using namespace failurespot;
@@ -127,6 +130,49 @@ private Q_SLOTS:
         press(window, Qt::Key_Home);
         Q_EMIT window.annotationPanel()->markDevRequested();
         QCOMPARE(stored()->tDev, 0);
+    }
+
+    // F cycles the database's active modes: one added from the workbench's Modes dialog, one
+    // added by another client (live update), none retired; the combo offers the same.
+    void modeKeysFollowTheDatabaseTaxonomy()
+    {
+        WorkbenchWindow window;
+        showActive(window);
+        const QString db = m_dir.filePath(QStringLiteral("taxonomy.db"));
+        QVERIFY(window.openDataset(m_path, db));
+        WorkbenchController *c = window.controller();
+        QTRY_VERIFY_WITH_TIMEOUT(c->session()->model() != nullptr && c->currentTrajectory() >= 0, 60000);
+        ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); });
+        connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);
+        QVERIFY(dialog.request({ModeChange::Add, QStringLiteral("object-slip"), QStringLiteral("object slip"), QString()}));
+        QVERIFY(dialog.request({ModeChange::Retire, QStringLiteral("stagnation"), QString(), QString()}));
+        QVERIFY(!dialog.request({ModeChange::Add, QStringLiteral("slip"), QStringLiteral("Object_Slip"), QString()})); // matches
+        QCOMPARE(dialog.table()->rowCount(), 6);
+        QCOMPARE(dialog.table()->item(1, 3)->text(), QStringLiteral("retired"));
+        LabelStore other(db);
+        other.addMode({QStringLiteral("collision"), QStringLiteral("collision"), QString(), 0, false}, QStringLiteral("lead"));
+        QTRY_VERIFY_WITH_TIMEOUT(c->taxonomy().find(QStringLiteral("collision")), 10000);
+        QCOMPARE(dialog.table()->rowCount(), 7);
+
+        auto *combo = window.annotationPanel()->findChild<QComboBox *>();
+        QVERIFY(combo);
+        QVERIFY(combo->findData(QStringLiteral("object-slip")) > 0);
+        QCOMPARE(combo->findData(QStringLiteral("stagnation")), -1);
+
+        const int failed = firstInQueue(*c->session(), false);
+        window.queuePanel()->selectTrajectory(failed);
+        window.queuePanel()->view()->setFocus();
+        press(window, Qt::Key_End);
+        press(window, Qt::Key_D);
+        const QString key = c->session()->dataset()->trajectory(failed).key;
+        QStringList cycle;
+        for (int k = 0; k < 7; ++k) {
+            press(window, Qt::Key_F);
+            const QString mode = c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode;
+            cycle << (mode.isEmpty() ? QStringLiteral("none") : mode);
+        }
+        QCOMPARE(cycle, (QStringList{QStringLiteral("repeated-grasp"), QStringLiteral("swinging"), QStringLiteral("drop"), QStringLiteral("other"),
+                                     QStringLiteral("object-slip"), QStringLiteral("collision"), QStringLiteral("none")}));
     }
 
     void bareKeysTypeIntoTheNote()

@@ -1,0 +1,80 @@
+#include "labelstore.h"
+
+#include "labelstorerows.h"
+#include "labelstoretransaction.h"
+#include "sqlitesupport.h"
+
+#include <QJsonDocument>
+
+// LabelStore's records of what was trained and asked: model versions and selection rounds.
+
+namespace failurespot {
+
+using namespace sql;
+using namespace storerows;
+
+qint64 LabelStore::addModelVersion(const ModelVersion &m)
+{
+    const qint64 dataset = m.dataset.isEmpty() ? 0 : datasetId(m.dataset);
+    return writeTransaction(QString(), [&](QSqlDatabase &db) {
+        return insertId(db, QStringLiteral("INSERT INTO model_versions (dataset_id, kind, parent_id, config_json, metrics_json, file_path, created_at) "
+                                           "VALUES (?, ?, ?, ?, ?, ?, ?)"),
+                   {dataset ? QVariant(dataset) : QVariant(QMetaType(QMetaType::LongLong)), m.kind,
+                    m.parent ? QVariant(m.parent) : QVariant(QMetaType(QMetaType::LongLong)),
+                    QString::fromUtf8(QJsonDocument(m.config).toJson(QJsonDocument::Compact)),
+                    QString::fromUtf8(QJsonDocument(m.metrics).toJson(QJsonDocument::Compact)),
+                    nonNull(m.filePath), now()},
+                   m_path);
+    });
+}
+
+std::vector<ModelVersion> LabelStore::modelVersions(const QString &fingerprint)
+{
+    QSqlDatabase db = connection();
+    QSqlQuery q = run(db, QStringLiteral("SELECT m.id, m.kind, m.parent_id, m.config_json, m.metrics_json, m.file_path, m.created_at "
+                                         "FROM model_versions m JOIN datasets d ON d.id = m.dataset_id WHERE d.fingerprint = ? ORDER BY m.id"),
+                      {fingerprint}, m_path);
+    std::vector<ModelVersion> out;
+    while (q.next())
+        out.push_back(ModelVersion{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toLongLong(),
+                                   parseJson(q.value(3)), parseJson(q.value(4)), q.value(5).toString(), parseTime(q.value(6))});
+    return out;
+}
+
+qint64 LabelStore::addRound(const SelectionRound &r)
+{
+    const qint64 dataset = datasetId(r.dataset);
+    std::vector<qint64> ids;
+    for (const auto &[key, u] : r.queue)
+        ids.push_back(trajectoryId(r.dataset, key));
+    return writeTransaction(QString(), [&](QSqlDatabase &db) {
+        const qint64 id = insertId(db, QStringLiteral("INSERT INTO rounds (dataset_id, strategy, budget, model_version_id, created_at) VALUES (?, ?, ?, ?, ?)"),
+                                   {dataset, r.strategy, r.budget, r.modelVersion ? QVariant(r.modelVersion) : QVariant(QMetaType(QMetaType::LongLong)), now()},
+                                   m_path);
+        for (size_t k = 0; k < ids.size(); ++k)
+            run(db, QStringLiteral("INSERT INTO round_entries (round_id, rank, trajectory_id, uncertainty) VALUES (?, ?, ?, ?)"),
+                {id, int(k) + 1, ids[k], r.queue[k].second}, m_path);
+        return id;
+    });
+}
+
+std::vector<SelectionRound> LabelStore::rounds(const QString &fingerprint)
+{
+    QSqlDatabase db = connection();
+    QSqlQuery q = run(db, QStringLiteral("SELECT r.id, r.strategy, r.budget, r.model_version_id, r.created_at FROM rounds r "
+                                         "JOIN datasets d ON d.id = r.dataset_id WHERE d.fingerprint = ? ORDER BY r.id"),
+                      {fingerprint}, m_path);
+    std::vector<SelectionRound> out;
+    while (q.next()) {
+        SelectionRound r{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toInt(), q.value(3).toLongLong(), {}, parseTime(q.value(4))};
+        QSqlQuery e = run(db, QStringLiteral("SELECT t.trajectory_key, e.uncertainty FROM round_entries e JOIN trajectories t ON t.id = e.trajectory_id "
+                                             "WHERE e.round_id = ? ORDER BY e.rank"),
+                          {r.id}, m_path);
+        while (e.next())
+            r.queue.emplace_back(e.value(0).toString(), e.value(1).toDouble());
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+} // namespace failurespot
