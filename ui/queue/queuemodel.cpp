@@ -42,6 +42,12 @@ bool QueueModel::sameRow(const QueueRow &a, const QueueRow &b)
            a.suggestedMode == b.suggestedMode;
 }
 
+bool QueueModel::isActive(const QString &mode) const
+{
+    const ModeDefinition *m = mode.isEmpty() ? nullptr : m_taxonomy.find(mode);
+    return m && !m->retired;
+}
+
 void QueueModel::setTaxonomy(const FailureTaxonomy &taxonomy)
 {
     m_taxonomy = taxonomy;
@@ -131,7 +137,8 @@ QVariant QueueModel::displayValue(const QueueRow &r, int column) const
     case DetectedOnsetColumn: return onsetText(r.detectedOnset);
     case AnnotatedOnsetColumn: return onsetText(r.annotatedOnset);
     case ModeColumn: return !r.mode.isEmpty() ? m_taxonomy.displayName(r.mode)
-                            : !r.suggestedMode.isEmpty() ? tr("%1 (suggested)").arg(m_taxonomy.displayName(r.suggestedMode))
+                            // Only a mode the database still offers is suggested.
+                            : isActive(r.suggestedMode) ? tr("%1 (suggested)").arg(m_taxonomy.displayName(r.suggestedMode))
                                                          : kNone;
     case ColumnCount: break;
     }

@@ -62,6 +62,7 @@ private:
     QVariant displayValue(const QueueRow &r, int column) const;
     QVariant sortValue(const QueueRow &r, int column) const;
     void rebuildLookup();
+    bool isActive(const QString &mode) const;
 
     std::vector<QueueRow> m_rows;
     FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();

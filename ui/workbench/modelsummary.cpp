@@ -5,6 +5,7 @@
 #include "actionregistry.h"
 
 #include "store/annotation.h"
+#include "store/failuretaxonomy.h"
 
 #include <QAction>
 #include <QCoreApplication>
@@ -37,13 +38,13 @@ QString heldOutDescription(const WorkbenchSession &session)
     return text;
 }
 
-QString modeDiscoverySummary(const WorkbenchModel &model)
+QString modeDiscoverySummary(const WorkbenchModel &model, const FailureTaxonomy &taxonomy)
 {
     const ModeDiscovery &d = model.modes;
     QStringList clusters;
     for (int k = 0; k < d.clustering.k; ++k)
         clusters << tr("%1 (%2)")
-                        .arg(failureModeTitle(d.clustering.names[size_t(k)]))
+                        .arg(taxonomy.displayName(d.clustering.names[size_t(k)]))
                         .arg(std::count(d.clustering.assignment.begin(), d.clustering.assignment.end(), k));
     QString summary = tr("%1 failures in %2 clusters: %3.").arg(d.trajectories.size()).arg(d.clustering.k).arg(clusters.join(QStringLiteral(", ")));
     if (d.tagged > 0)

@@ -273,7 +273,7 @@ void WorkbenchWindow::refreshModelPanel()
     m_model->setHeldOutDescription(heldOutDescription(*s));
     const auto model = s->model();
     if (model)
-        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model));
+        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model, m_controller->taxonomy()));
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }

@@ -490,6 +490,9 @@ void TestQueueModel::modesShowTheTaxonomysNames()
     QVERIFY(filter);
     QCOMPARE(filter->count(), 7); // all modes + 6
     QCOMPARE(filter->itemText(6), QStringLiteral("object slip"));
+    ModeDefinition swinging = *taxonomy.find(QStringLiteral("swinging"));
+    swinging.retired = true; // a retired mode is no longer suggested
+    taxonomy.replace(swinging);
     ModeDefinition renamed = *taxonomy.find(QStringLiteral("object-slip"));
     renamed.name = QStringLiteral("slip");
     renamed.retired = true;
@@ -497,6 +500,7 @@ void TestQueueModel::modesShowTheTaxonomysNames()
     panel.setTaxonomy(taxonomy);
     QCOMPARE(model.index(0, QueueModel::ModeColumn).data().toString(), QStringLiteral("slip"));
     QCOMPARE(filter->itemText(6), QStringLiteral("slip (retired)"));
+    QCOMPARE(model.index(1, QueueModel::ModeColumn).data().toString(), QStringLiteral("\u2014")); // none
 }
 
 QTEST_MAIN(TestQueueModel)
