@@ -273,8 +273,11 @@ std::vector<Annotation> LabelStore::writeAll(const std::vector<Annotation> &inpu
     }
     return writeTransaction(inputs.size() == 1 ? inputs.front().trajectory : QString(), [&](QSqlDatabase &db) {
         TaxonomyStore modes(db, m_path);
+        // Another client's import may have added the same mode since it was read: keep theirs.
+        const FailureTaxonomy current = newModes.modes.empty() ? FailureTaxonomy() : modes.read();
         for (const ModeDefinition &m : newModes.modes)
-            modes.add(m, newModes.author);
+            if (!current.find(m.id))
+                modes.add(m, newModes.author);
         std::vector<Annotation> stored;
         std::set<QString> changed;
         for (size_t k = 0; k < inputs.size(); ++k) {
