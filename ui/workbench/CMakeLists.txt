@@ -5,6 +5,7 @@ add_library(ui STATIC
   annotationcontroller.cpp
   pendingedits.cpp
   annotationpanel.cpp
+  modesdialog.cpp
   retrainingworker.cpp
   retrainingcontroller.cpp
   workbenchcontroller.cpp

@@ -5,6 +5,8 @@
 #include "active/workbenchtraining.h"
 #include "store/annotation.h"
 #include "data/timeaxis.h"
+#include "modesdialog.h"
+#include "store/failuretaxonomy.h"
 
 #include <QObject>
 #include <QStringList>
@@ -35,6 +37,11 @@ class WorkbenchController : public QObject
 public:
     explicit WorkbenchController(QObject *parent = nullptr);
     ~WorkbenchController() override;
+
+    // Writes one taxonomy edit by this annotator (an event in the database) and re-reads the
+    // taxonomy (taxonomyChanged). Returns the store's error text, empty on success.
+    QString changeMode(const ModeChange &change);
+    FailureTaxonomy taxonomy() const;
 
     // Opens a rollout file or folder and its label database; false (with errorOccurred) when
     // either cannot be opened; the previous project then stays open.
@@ -103,6 +110,8 @@ Q_SIGNALS:
     void trainingUnavailableChanged(const QString &reason);
     // An edit made during an outage met a newer change when re-saved: the annotator decides.
     void editConflicted(int index, const failurespot::Annotation &mine, const QString &theirs);
+    // The database's failure-mode taxonomy, at open and whenever a client changes it.
+    void taxonomyChanged(const failurespot::FailureTaxonomy &taxonomy);
 
 private:
     // With a saved model's request, re-scores it; otherwise trains from the labels so far.
@@ -110,6 +119,7 @@ private:
     void adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly);
     void refreshQueue();
     void watchOtherAnnotators();
+    void refreshTaxonomy();
     void labelFinished();
     void trainingFailed(const QString &message);
     void setNotices(QStringList notices);

@@ -5,6 +5,7 @@
 #include "exampledatasets.h"
 #include "modelsummary.h"
 #include "pendingedits.h"
+#include "modesdialog.h"
 #include "welcomepage.h"
 #include "workbenchbindings.h"
 #include "workbenchcontroller.h"
@@ -189,6 +190,14 @@ void WorkbenchWindow::connectController()
     WorkbenchController *c = m_controller;
     connect(c, &WorkbenchController::errorOccurred, this, &WorkbenchWindow::showError);
     connect(c, &WorkbenchController::statusMessage, this, [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    connect(c, &WorkbenchController::taxonomyChanged, m_annotation, &AnnotationPanel::setTaxonomy);
+    connect(c, &WorkbenchController::taxonomyChanged, m_queue, &QueuePanel::setTaxonomy);
+    connect(c, &WorkbenchController::taxonomyChanged, m_modeTable, &ModeTable::setTaxonomy);
+    connect(m_annotation, &AnnotationPanel::modesRequested, this, [this, c] {
+        ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); }, this);
+        connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);
+        dialog.exec();
+    });
     connect(c, &WorkbenchController::opened, this, [this](const QString &path) {
         WorkbenchSettings::addRecentFile(path);
         refreshRecentMenu();
@@ -315,7 +324,7 @@ void WorkbenchWindow::refreshModelPanel()
     m_model->setHeldOutDescription(heldOutDescription(*s));
     const auto model = s->model();
     if (model)
-        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model));
+        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model, m_controller->taxonomy()));
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }
