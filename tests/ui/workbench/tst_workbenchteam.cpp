@@ -45,6 +45,27 @@ class TestWorkbenchTeam : public QObject
     QString m_path;
     std::unique_ptr<PgTestServer> m_server;
 
+    // Opens the dataset on a new server database, shows the first failed queue trajectory and
+    // marks it a failure while the server is down (kept, shown, not lost); the server is back
+    // when this returns. Retries every `retryMs`.
+    void labelDuringAnOutage(WorkbenchWindow &window, const QString &database, int retryMs, QString &url, int &index)
+    {
+        url = m_server->createDatabase(database);
+        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        showActive(window);
+        QVERIFY(openAndWait(window, m_path, url));
+        WorkbenchController *c = window.controller();
+        c->pendingEdits()->setRetryInterval(retryMs);
+        index = firstInQueue(*c->session(), false);
+        window.queuePanel()->selectTrajectory(index);
+        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
+        c->annotation()->setOutcome(Outcome::Failure);
+        QCOMPARE(c->pendingEdits()->count(), 1);
+        QCOMPARE(*c->annotation()->current().outcome, Outcome::Failure);
+        closeDialogs(window);
+        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
@@ -102,24 +123,15 @@ private Q_SLOTS:
     // itself once the server is back (nobody changed the trajectory meanwhile).
     void editDuringAnOutageIsSavedWhenTheServerIsBack()
     {
-        const QString url = m_server->createDatabase(QStringLiteral("outage"));
-        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
         WorkbenchWindow window;
-        showActive(window);
-        QVERIFY(openAndWait(window, m_path, url));
+        QString url;
+        int index = -1;
+        labelDuringAnOutage(window, QStringLiteral("outage"), 200, url, index);
+        if (QTest::currentTestFailed())
+            return;
         WorkbenchController *c = window.controller();
         WorkbenchSession *s = c->session();
-        c->pendingEdits()->setRetryInterval(200);
-        const int index = firstInQueue(*s, false);
-        window.queuePanel()->selectTrajectory(index);
         const QString key = s->dataset()->trajectory(index).key;
-
-        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
-        c->annotation()->setOutcome(Outcome::Failure);
-        QCOMPARE(c->pendingEdits()->count(), 1);
-        QCOMPARE(*c->annotation()->current().outcome, Outcome::Failure); // shown, not lost
-        closeDialogs(window);
-        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
 
         LabelStore other(url);
         QTRY_VERIFY_WITH_TIMEOUT(other.find(s->fingerprint(), key, QStringLiteral("tester")).has_value(), 30000);
@@ -131,23 +143,15 @@ private Q_SLOTS:
     // annotator sees both versions and decides.
     void editThatMetANewerChangeAsksWhichStays()
     {
-        const QString url = m_server->createDatabase(QStringLiteral("conflict"));
-        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
         WorkbenchWindow window;
-        showActive(window);
-        QVERIFY(openAndWait(window, m_path, url));
+        QString url;
+        int index = -1;
+        labelDuringAnOutage(window, QStringLiteral("conflict"), 3600 * 1000, url, index); // the test retries by hand
+        if (QTest::currentTestFailed())
+            return;
         WorkbenchController *c = window.controller();
         WorkbenchSession *s = c->session();
-        c->pendingEdits()->setRetryInterval(3600 * 1000); // the test retries by hand
-        const int index = firstInQueue(*s, false);
-        window.queuePanel()->selectTrajectory(index);
         const QString key = s->dataset()->trajectory(index).key;
-
-        QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
-        c->annotation()->setOutcome(Outcome::Failure);
-        QCOMPARE(c->pendingEdits()->count(), 1);
-        closeDialogs(window);
-        QVERIFY2(m_server->start(), qPrintable(m_server->error()));
         LabelStore other(url);
         try {
             other.save(labelBy(*s, index, QStringLiteral("alice"), Outcome::Failure, 3));
