@@ -75,6 +75,8 @@ void registerWorkbenchActions(ActionRegistry &registry)
     // Next to D on the keyboard: the mode is set right after the onset.
     labeling(labelNextMode, "Next failure mode", keys({Qt::Key_F}));
     labeling(labelAcceptMode, "Accept the suggested failure mode", keys({Qt::Key_G}));
+    // The label database's taxonomy: edited rarely, so a chord rather than a bare key.
+    labeling(labelEditModes, "Failure modes of this database…", keys({Qt::CTRL | Qt::SHIFT | Qt::Key_M}));
 
     const Registrar queue{registry, tr("Queue")};
     queue(queueNext, "Next trajectory", keys({Qt::Key_PageDown}));

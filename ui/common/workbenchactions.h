@@ -33,6 +33,7 @@ inline constexpr const char *labelNote = "label.note";
 inline constexpr const char *labelSaveNext = "label.saveNext";
 inline constexpr const char *labelNextMode = "label.nextMode";
 inline constexpr const char *labelAcceptMode = "label.acceptMode";
+inline constexpr const char *labelEditModes = "label.editModes";
 
 inline constexpr const char *queueNext = "queue.next";
 inline constexpr const char *queuePrevious = "queue.previous";

@@ -30,6 +30,7 @@
 #include "store/storeerror.h"
 #include "store/workassignment.h"
 
+#include <QAction>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -145,7 +146,8 @@ void WorkbenchWindow::buildMenus()
                                               playbackStepForward10, playbackHome, playbackEnd, nullptr, playbackSlower,
                                               playbackFaster, playbackJump});
     add(menuBar()->addMenu(tr("&Label")), {labelOutcomeClean, labelOutcomeRecovered, labelOutcomeFailure, nullptr, labelMarkDev,
-                                           labelMarkRec, labelAcceptSuggestion, labelClearMarks, nullptr, labelSkip, labelUnclear,
+                                           labelMarkRec, labelAcceptSuggestion, labelClearMarks, nullptr, labelNextMode, labelAcceptMode,
+                                           labelEditModes, nullptr, labelSkip, labelUnclear,
                                            labelNote, nullptr, labelSaveNext, queueNext, queuePrevious, queueSearch});
     add(menuBar()->addMenu(tr("&Model")), {modelRetrain, modelCancel});
     add(menuBar()->addMenu(tr("&Help")), {helpShortcuts});
@@ -193,6 +195,7 @@ void WorkbenchWindow::connectController()
     connect(c, &WorkbenchController::taxonomyChanged, m_annotation, &AnnotationPanel::setTaxonomy);
     connect(c, &WorkbenchController::taxonomyChanged, m_queue, &QueuePanel::setTaxonomy);
     connect(c, &WorkbenchController::taxonomyChanged, m_modeTable, &ModeTable::setTaxonomy);
+    connect(m_actions->action(actions::labelEditModes), &QAction::triggered, m_annotation, &AnnotationPanel::modesRequested);
     connect(m_annotation, &AnnotationPanel::modesRequested, this, [this, c] {
         ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); }, this);
         connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);

@@ -63,7 +63,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
 {
     ActionRegistry registry;
     registerWorkbenchActions(registry);
-    QCOMPARE(registry.ids().size(), 43); // 10 playback, 14 labeling, 3 queue, 2 edit, 2 model, 6 view, 6 file
+    QCOMPARE(registry.ids().size(), 44); // 10 playback, 15 labeling, 3 queue, 2 edit, 2 model, 6 view, 6 file
     QCOMPARE(registry.ids().first(), QStringLiteral("playback.toggle"));
     for (const QString &id : registry.ids()) {
         QAction *action = registry.action(id);

@@ -7,3 +7,6 @@ fs_add_test(NAME tst_workbenchcameras SOURCES tst_workbenchcameras.cpp workbench
 # The workbench against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
 fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h ../../core/store/pgtestserver.cpp LIBS ui)
 target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
+# It asserts the GUI thread never stalls for 100 ms while a retrain runs: a measurement that
+# needs the machine to itself, not shared with the 20-process team load test.
+set_tests_properties(tst_workbenchretraining PROPERTIES RUN_SERIAL TRUE)
