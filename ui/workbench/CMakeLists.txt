@@ -4,6 +4,7 @@ add_library(ui STATIC
   workbenchsession.cpp
   annotationcontroller.cpp
   pendingedits.cpp
+  editconflictdialog.cpp
   annotationpanel.cpp
   modesdialog.cpp
   retrainingworker.cpp

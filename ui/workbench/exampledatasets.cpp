@@ -1,7 +1,11 @@
 #include "exampledatasets.h"
 
+#include <QAction>
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QMap>
+#include <QMenu>
 
 namespace failurespot {
 
@@ -36,6 +40,28 @@ QList<ExampleDataset> findExampleDatasets(const QString &folder)
                                    "statistics per policy query, no frames")
                         .arg(file.completeBaseName())});
     return out;
+}
+
+void fillExampleMenu(QMenu *menu, const std::function<void(const QString &path)> &open)
+{
+    menu->setObjectName(QStringLiteral("exampleMenu"));
+    menu->setToolTipsVisible(true);
+    const QList<ExampleDataset> examples = findExampleDatasets(exampleDataFolder());
+    QMap<QString, QMenu *> groups;
+    for (const ExampleDataset &e : examples) {
+        QMenu *parent = menu;
+        if (!e.group.isEmpty()) {
+            if (!groups.contains(e.group))
+                groups[e.group] = menu->addMenu(e.group);
+            parent = groups[e.group];
+        }
+        QAction *a = parent->addAction(e.title, menu, [open, path = e.path] { open(path); });
+        a->setToolTip(e.description);
+        a->setStatusTip(e.description);
+    }
+    if (examples.isEmpty())
+        menu->addAction(QCoreApplication::translate("ExampleDatasets", "No examples found in %1").arg(exampleDataFolder()))
+            ->setEnabled(false);
 }
 
 } // namespace failurespot

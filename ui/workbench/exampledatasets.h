@@ -3,6 +3,10 @@
 #include <QList>
 #include <QString>
 
+#include <functional>
+
+class QMenu;
+
 namespace failurespot {
 
 // Real datasets a newcomer can open from File > Open example: the pi0 LIBERO-10 rollout
@@ -22,5 +26,9 @@ QString exampleDataFolder();
 
 // The examples that exist under `folder`, in menu order; empty when none does.
 QList<ExampleDataset> findExampleDatasets(const QString &folder);
+
+// File > Open example: one entry per example of exampleDataFolder() (grouped in submenus),
+// each calling `open` with its path; a disabled line when there are none.
+void fillExampleMenu(QMenu *menu, const std::function<void(const QString &path)> &open);
 
 } // namespace failurespot

@@ -2,6 +2,7 @@
 
 #include "annotationcontroller.h"
 #include "annotationpanel.h"
+#include "editconflictdialog.h"
 #include "exampledatasets.h"
 #include "modelsummary.h"
 #include "pendingedits.h"
@@ -39,12 +40,10 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QLabel>
-#include <QMap>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
-#include <QPushButton>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -138,7 +137,10 @@ void WorkbenchWindow::buildMenus()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     add(file, {fileOpen, fileOpenFolder, fileConnectTeam});
     m_recentMenu = file->addMenu(tr("Open &recent"));
-    buildExampleMenu(file->addMenu(tr("Open e&xample")));
+    // Examples are not the user's files: their labels go to the user's data folder, never
+    // into the shared data.
+    fillExampleMenu(file->addMenu(tr("Open e&xample")),
+                    [this](const QString &path) { openDataset(path, userLabelDatabasePath(path)); });
     add(file, {nullptr, fileQuit});
     add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
     add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset, nullptr, viewNextCamera});
@@ -152,29 +154,6 @@ void WorkbenchWindow::buildMenus()
     add(menuBar()->addMenu(tr("&Model")), {modelRetrain, modelCancel});
     add(menuBar()->addMenu(tr("&Help")), {helpShortcuts});
     refreshRecentMenu();
-}
-
-void WorkbenchWindow::buildExampleMenu(QMenu *menu)
-{
-    menu->setObjectName(QStringLiteral("exampleMenu"));
-    const QList<ExampleDataset> examples = findExampleDatasets(exampleDataFolder());
-    QMap<QString, QMenu *> groups;
-    for (const ExampleDataset &e : examples) {
-        QMenu *parent = menu;
-        if (!e.group.isEmpty()) {
-            if (!groups.contains(e.group))
-                groups[e.group] = menu->addMenu(e.group);
-            parent = groups[e.group];
-        }
-        // Examples are not the user's files: their labels go to the user's data folder, never
-        // into the shared data.
-        QAction *a = parent->addAction(e.title, this, [this, path = e.path] { openDataset(path, userLabelDatabasePath(path)); });
-        a->setToolTip(e.description);
-        a->setStatusTip(e.description);
-    }
-    if (examples.isEmpty())
-        menu->addAction(tr("No examples found in %1").arg(exampleDataFolder()))->setEnabled(false);
-    menu->setToolTipsVisible(true);
 }
 
 void WorkbenchWindow::refreshRecentMenu()
@@ -433,24 +412,10 @@ void WorkbenchWindow::chooseFolder()
 void WorkbenchWindow::askAboutConflict(int index, const Annotation &mine, const QString &theirs)
 {
     // Asynchronous like showError: the window keeps working while the annotator decides.
-    const QString key = m_controller->session()->dataset()->trajectory(index).key;
-    QString yours = mine.outcome ? outcomeName(*mine.outcome) : tr("an unfinished label");
-    if (mine.tDev >= 0)
-        yours += tr(", t_dev %1").arg(mine.tDev);
-    if (mine.tRec >= 0)
-        yours += tr(", t_rec %1").arg(mine.tRec);
-    auto *box = new QMessageBox(QMessageBox::Question, tr("Which label of %1 stays?").arg(key),
-                                tr("While the database was unreachable you changed %1 to: %2.\n\nMeanwhile %3.\n\n"
-                                   "Save yours over it, or keep the newer change and drop yours?")
-                                    .arg(key, yours, theirs),
-                                QMessageBox::NoButton, this);
-    box->setObjectName(QStringLiteral("conflictDialog"));
-    QPushButton *keepMine = box->addButton(tr("Save mine"), QMessageBox::AcceptRole);
-    box->addButton(tr("Keep theirs"), QMessageBox::RejectRole);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    connect(box, &QMessageBox::finished, this, [this, box, keepMine, index] {
+    auto *box = new EditConflictDialog(m_controller->session()->dataset()->trajectory(index).key, mine, theirs, this);
+    connect(box, &QMessageBox::finished, this, [this, box, index] {
         if (PendingEdits *pending = m_controller->pendingEdits())
-            pending->resolve(index, box->clickedButton() == keepMine);
+            pending->resolve(index, box->keepsMine());
     });
     box->open();
 }

@@ -83,7 +83,6 @@ private:
     void askAboutConflict(int index, const failurespot::Annotation &mine, const QString &theirs);
     void showError(const QString &title, const QString &text);
     void refreshRecentMenu();
-    void buildExampleMenu(QMenu *menu);
     void refreshModelPanel();
     void checkReady();
 

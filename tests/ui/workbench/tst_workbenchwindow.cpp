@@ -17,6 +17,8 @@
 
 #include <QAction>
 #include <QFile>
+#include <QFileInfo>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
@@ -227,6 +229,36 @@ private Q_SLOTS:
         showActive(window);
         QVERIFY(openAndWait(window, m_path, m_dir.filePath(QStringLiteral("versions.db"))));
         QTRY_COMPARE(window.modelPanel()->versionTable()->rowCount(), 1);
+    }
+
+    // File > Open example lists the real data and opens it with its labels in the user's data
+    // folder, never next to the shared files.
+    void openExampleOpensRealDataWithLabelsElsewhere()
+    {
+        const QString shared = QStringLiteral(FS_SHARED_DATA_DIR);
+        if (!QFileInfo(shared + QStringLiteral("/pi0-libero10")).isDir())
+            QSKIP(qPrintable(QStringLiteral("no shared data at %1").arg(shared)));
+        qputenv("FAILURESPOT_EXAMPLES", shared.toUtf8());
+        WorkbenchWindow window;
+        showActive(window);
+        auto *menu = window.findChild<QMenu *>(QStringLiteral("exampleMenu"));
+        QVERIFY(menu);
+        QAction *pi0 = nullptr;
+        QStringList titles;
+        for (QAction *a : menu->actions()) {
+            titles << a->text();
+            if (a->text().startsWith(QStringLiteral("pi0 on LIBERO-10")))
+                pi0 = a;
+        }
+        QVERIFY2(pi0, qPrintable(titles.join(QStringLiteral(", "))));
+        QVERIFY(titles.contains(QStringLiteral("pi0.5 on RoboCasa (real hidden states)")));
+        pi0->trigger();
+        QVERIFY(QTest::qWaitFor([&] { return window.isReady(); }, 60000));
+        const QString db = window.controller()->session()->store().path();
+        QVERIFY2(db.startsWith(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)), qPrintable(db));
+        QVERIFY(!QFileInfo::exists(shared + QStringLiteral("/pi0-libero10.labels.db")));
+        QCOMPARE(window.controller()->session()->dataset()->size(), 500);
+        qunsetenv("FAILURESPOT_EXAMPLES");
     }
 
     void delayedMarkGoesBackTheReactionTime()
