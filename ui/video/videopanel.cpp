@@ -4,6 +4,8 @@
 #include "frameview.h"
 #include "playbackcontroller.h"
 
+#include "data/rolloutdataset.h"
+
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -224,7 +226,11 @@ void VideoPanel::showCurrentFrame()
         return;
     }
     if (m_frames->frameCount() == 0) {
-        showPlaceholder(tr("This trajectory has no frames"));
+        // A file with no camera at all (statistics, hidden states) is not missing anything;
+        // one whose other trajectories have video is.
+        const auto dataset = m_frames->dataset();
+        const bool fileHasVideo = dataset && !dataset->info().cameraNames.isEmpty();
+        showPlaceholder(fileHasVideo ? tr("This trajectory has no frames") : tr("No video in this file"));
         return;
     }
     const int frame = m_playback->frame();

@@ -210,14 +210,15 @@ private Q_SLOTS:
     {
         Rig rig(m_withoutFrames);
         QCOMPARE(rig.frames.frameCount(), 0);
-        QCOMPARE(rig.panel.overlayText(), QStringLiteral("This trajectory has no frames"));
+        // No trajectory of this file has video, so the panel says the file has none.
+        QCOMPARE(rig.panel.overlayText(), QStringLiteral("No video in this file"));
         QCOMPARE(rig.panel.displayedFrame(), -1);
         // The integrator can still drive the playhead over the trajectory's steps.
         rig.playback.setFrameCount(m_withoutFrames->trajectory(0).numSamples);
         rig.child<QToolButton>("stepForward10")->click();
         QCOMPARE(rig.playback.frame(), 10);
         QCOMPARE(rig.child<QSpinBox>("frameSpin")->value(), 10);
-        QCOMPARE(rig.panel.overlayText(), QStringLiteral("This trajectory has no frames"));
+        QCOMPARE(rig.panel.overlayText(), QStringLiteral("No video in this file"));
     }
 
     void keepsThePreviousImageUntilTheNewOneIsDecoded()
