@@ -67,6 +67,12 @@ void AnnotationController::setPendingEdits(PendingEdits *pending)
         Q_EMIT message(tr("Saved the change to %1 made while the database was unreachable.")
                            .arg(m_session->dataset()->trajectory(index).key));
     });
+    connect(pending, &PendingEdits::discarded, this, [this](int index) {
+        if (index == m_index)
+            reload();
+        Q_EMIT message(tr("Kept the newer label of %1; your change made during the outage was dropped.")
+                           .arg(m_session->dataset()->trajectory(index).key));
+    });
 }
 
 bool AnnotationController::keepForLater(const Annotation &next, const QString &reason)

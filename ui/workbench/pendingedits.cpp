@@ -78,7 +78,7 @@ void PendingEdits::resolve(int index, bool keepMine)
     const Annotation mine = it->second.annotation;
     m_edits.erase(it);
     if (!keepMine) {
-        Q_EMIT saved(index, m_session->annotation(index).value_or(Annotation()));
+        Q_EMIT discarded(index);
         return;
     }
     try {

@@ -36,6 +36,8 @@ public:
 
 Q_SIGNALS:
     void saved(int index, const failurespot::Annotation &stored);
+    // The annotator kept the newer change: their edit of `index` was dropped, unsaved.
+    void discarded(int index);
     // `mine` could not be re-saved because the trajectory changed meanwhile: `theirs` says how.
     void conflicted(int index, const failurespot::Annotation &mine, const QString &theirs);
     void resolveFailed(const QString &text);
