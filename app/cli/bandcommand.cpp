@@ -30,7 +30,7 @@ int runBand(const QStringList &arguments)
         "Calibrates the one-sided functional conformal band on the score curves of the given "
         "successful trajectories and writes every intermediate value, so it can be checked from outside."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("SCORES.csv"), QStringLiteral("trajectory,t,p"));
+    parser.addPositionalArgument(QStringLiteral("SCORES.csv"), QStringLiteral("trajectory,t,score[,p] (or trajectory,t,p)"));
     const QCommandLineOption calibration(QStringLiteral("calibration"), QStringLiteral("successful calibration trajectories: K1,K2,... or @FILE"), QStringLiteral("IDS"));
     const QCommandLineOption alpha(QStringLiteral("alpha"), QStringLiteral("significance level in (0, 1)"), QStringLiteral("A"));
     const QCommandLineOption quantile(QStringLiteral("quantile"), QStringLiteral("linear (SAFE, the experiments) or rank (the conformal guarantee; default)"),

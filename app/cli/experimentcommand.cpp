@@ -24,17 +24,21 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption data(QStringLiteral("data"), QStringLiteral("rollout file (repeat for several policies)"), QStringLiteral("FILE"));
     const QCommandLineOption table(QStringLiteral("table"), QStringLiteral("overall, ablation, scaling or all (default overall)"),
                                    QStringLiteral("T"), QStringLiteral("overall"));
+    const QCommandLineOption methods(QStringLiteral("methods"), QStringLiteral("only these methods of the table, comma-separated (e.g. SAFE-MLP,STAC)"),
+                                     QStringLiteral("LIST"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("threads for the matrix products (default: all cores)"), QStringLiteral("N"));
     const QCommandLineOption epochs(QStringLiteral("epochs"), QStringLiteral("scale every method's epochs by this factor (default 1)"), QStringLiteral("X"),
                                     QStringLiteral("1"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
-    parser.addOptions({data, table, seeds, threads, epochs, output, noFigures});
+    parser.addOptions({data, table, methods, seeds, threads, epochs, output, noFigures});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
     plan.table = parser.value(table);
+    if (parser.isSet(methods))
+        plan.methods = parser.value(methods).split(u',', Qt::SkipEmptyParts);
     plan.outputDir = parser.value(output);
     bool okSeeds = false, okEpochs = false;
     plan.seeds = parser.value(seeds).toInt(&okSeeds);
@@ -47,6 +51,7 @@ int runExperiment(const QStringList &arguments)
         Eigen::setNbThreads(std::max(1, parser.value(threads).toInt()));
     auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
     plan.options.mlpEpochs = scaled(plan.options.mlpEpochs);
+    plan.options.safeMlpEpochs = scaled(plan.options.safeMlpEpochs);
     plan.options.lstmEpochs = scaled(plan.options.lstmEpochs);
     plan.options.fineTuneEpochs = scaled(plan.options.fineTuneEpochs);
     static std::atomic<bool> cancel{false};

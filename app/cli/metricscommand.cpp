@@ -19,7 +19,7 @@ int runMetrics(const QStringList &arguments)
         "the alarm metrics of the conformal band at each of the 15 alphas. Every trajectory in "
         "LABELS is evaluated; task_min_step is the shortest length per task over LABELS."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("SCORES.csv"), QStringLiteral("trajectory,t,p"));
+    parser.addPositionalArgument(QStringLiteral("SCORES.csv"), QStringLiteral("trajectory,t,score[,p] (or trajectory,t,p)"));
     parser.addPositionalArgument(QStringLiteral("LABELS.csv"), QStringLiteral("trajectory,task,success,t_dev,t_rec"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
     const QCommandLineOption calibration(QStringLiteral("calibration"), QStringLiteral("successful calibration trajectories (not evaluated): K1,K2 or @FILE"), QStringLiteral("IDS"));

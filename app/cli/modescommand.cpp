@@ -226,6 +226,7 @@ int runModes(const QStringList &arguments)
     }
     auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
     options.experiment.mlpEpochs = scaled(options.experiment.mlpEpochs);
+    options.experiment.safeMlpEpochs = scaled(options.experiment.safeMlpEpochs);
     options.experiment.lstmEpochs = scaled(options.experiment.lstmEpochs);
     options.experiment.fineTuneEpochs = scaled(options.experiment.fineTuneEpochs);
     static std::atomic<bool> cancel{false};

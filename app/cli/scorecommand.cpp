@@ -13,11 +13,11 @@ namespace failurespot::cli {
 int runScore(const QStringList &arguments)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Scores every timestep of every trajectory of FILE with model M."));
+    parser.setApplicationDescription(QStringLiteral("Scores every timestep of every trajectory of FILE with model M: score is what the band and alarms use (p_t, or s_t = sum of p_tau for a model trained with --labels cumulative, SAFE-MLP), p is p_t."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("M"), QStringLiteral("model file"));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file"));
-    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("CSV to write (trajectory,t,p)"), QStringLiteral("scores.csv"));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("CSV to write (trajectory,t,score,p)"), QStringLiteral("scores.csv"));
     parser.addOption(output);
     parser.process(arguments);
     if (parser.positionalArguments().size() != 2 || !parser.isSet(output)) {
@@ -35,15 +35,17 @@ int runScore(const QStringList &arguments)
             return fail(QStringLiteral("score"), QStringLiteral("%1: cannot write: %2").arg(file.fileName(), file.errorString()));
         QTextStream csv(&file);
         csv.setRealNumberPrecision(8);
-        csv << "trajectory,t,p\n";
+        csv << "trajectory,t,score,p\n";
         CliProgress progress(QStringLiteral("score"));
         auto report = progress.callback();
         for (const TrajectoryInfo &t : dataset->trajectories()) {
             if (!report(t.index, dataset->size(), QStringLiteral("scoring")))
                 throw Cancelled{};
-            const Eigen::VectorXf p = detector.score(dataset->loadTrajectory(t.index).features);
+            const RowMatrixXf features = dataset->loadTrajectory(t.index).features;
+            const Eigen::VectorXf p = detector.probabilities(features);
+            const Eigen::VectorXf score = detector.score(features);
             for (Eigen::Index k = 0; k < p.size(); ++k)
-                csv << t.key << ',' << k << ',' << p[k] << '\n';
+                csv << t.key << ',' << k << ',' << score[k] << ',' << p[k] << '\n';
         }
         report(dataset->size(), dataset->size(), QStringLiteral("scoring"));
         progress.finish();

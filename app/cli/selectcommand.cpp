@@ -60,7 +60,7 @@ int runSelect(const QStringList &arguments)
             if (labeled.count(t.key))
                 continue;
             const TrajectoryData d = dataset->loadTrajectory(t.index);
-            candidates.push_back({t.index, detector.score(d.features), d.features.colwise().mean().transpose()});
+            candidates.push_back({t.index, detector.probabilities(d.features), d.features.colwise().mean().transpose()});
         }
         progress.finish();
         const int count = selectionBudget(fraction, dataset->size());

@@ -18,7 +18,7 @@ std::vector<ActiveLearningRound> runActiveLearning(const Detector &pretrained, c
             if (labeled[size_t(i)])
                 continue;
             const auto rows = pool.features->middleRows(pool.offsets[size_t(i)], pool.offsets[size_t(i) + 1] - pool.offsets[size_t(i)]);
-            candidates.push_back({i, current.score(rows), rows.colwise().mean().transpose()});
+            candidates.push_back({i, current.probabilities(rows), rows.colwise().mean().transpose()});
         }
         ActiveLearningRound round;
         round.round = r;

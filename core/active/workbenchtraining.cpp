@@ -247,9 +247,12 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
     const int n = int(d.failed.size());
     int longest = 0;
     for (int i = 0; i < n; ++i) {
-        m.scores.push_back(m.detector.score(d.features.trajectory(i)));
+        const auto rows = d.features.trajectory(i);
+        m.scores.push_back(m.detector.score(rows));
         m.pseudoLabels.push_back(pseudoLabels(d.signals[size_t(i)], m.pretrained.weak));
-        m.uncertainty.push_back(trajectoryUncertainty(m.scores.back(), SelectionStrategy::Entropy));
+        // Entropy is of p_t, which is the score itself unless the detector sums it.
+        m.uncertainty.push_back(trajectoryUncertainty(m.detector.scoresCumulatively() ? m.detector.probabilities(rows) : m.scores.back(),
+                                                      SelectionStrategy::Entropy));
         longest = std::max(longest, d.rows(i));
     }
 

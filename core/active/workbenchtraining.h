@@ -65,7 +65,7 @@ struct WorkbenchModel
     Detector detector;                   // the model scores come from
     QString phase;                       // "weak pretraining", "fine-tuning" or "loaded"
     int labels = 0;                      // pool labels the detector was fine-tuned on
-    std::vector<Eigen::VectorXf> scores; // p_t
+    std::vector<Eigen::VectorXf> scores; // Detector::score: p_t (s_t for a cumulative detector)
     std::vector<Eigen::VectorXf> pseudoLabels;
     std::vector<double> uncertainty;     // U_i, mean binary entropy
     std::vector<int> detectedOnset;      // tau_alpha, -1 = no alarm or no band

@@ -22,6 +22,7 @@ const QStringList &overallMethods()
 const QStringList &ablationMethods()
 {
     static const QStringList m = {QStringLiteral("weak only (MLP)"), QStringLiteral("weak only (LSTM)"),
+                                  QStringLiteral("trajectory labels only (MLP)"), QStringLiteral("trajectory labels only (LSTM)"),
                                   QStringLiteral("weak + random fine-tuning (MLP)"), QStringLiteral("weak + random fine-tuning (LSTM)"),
                                   QStringLiteral("trajectory labels + active fine-tuning (MLP)"),
                                   QStringLiteral("trajectory labels + active fine-tuning (LSTM)"),
@@ -52,9 +53,11 @@ public:
         if (method == QLatin1String("ActProbe"))
             return actprobe();
         if (method == QLatin1String("SAFE-MLP"))
-            return scored(train(DetectorKind::Mlp, LabelSource::Cumulative, outcomeTargets(), pretrainSet()));
+            return scored(train(DetectorKind::Mlp, LabelSource::Cumulative, outcomeTargets(), pretrainSet(), m_o.safeMlpEpochs));
         if (method == QLatin1String("SAFE-LSTM"))
-            return scored(train(DetectorKind::Lstm, LabelSource::Trajectory, outcomeTargets(), pretrainSet()));
+            return scored(train(DetectorKind::Lstm, LabelSource::Trajectory, outcomeTargets(), pretrainSet(), 0, true));
+        if (method.startsWith(QLatin1String("trajectory labels only")))
+            return scored(train(lstm ? DetectorKind::Lstm : DetectorKind::Mlp, LabelSource::Trajectory, outcomeTargets(), pretrainSet()));
         if (!m_d.hasTimestampLabels && needsTimestampLabels(method)) {
             MethodOutput out;
             out.applicable = false;
@@ -135,9 +138,14 @@ private:
         return t;
     }
 
-    Detector train(DetectorKind kind, LabelSource source, const Eigen::VectorXf &targets, const std::vector<int> &labeled) const
+    // SAFE's detectors weight each outcome by its inverse frequency (balanced); the others do
+    // not, as their papers do not.
+    Detector train(DetectorKind kind, LabelSource source, const Eigen::VectorXf &targets, const std::vector<int> &labeled,
+                   int epochs = 0, bool balanced = false) const
     {
-        return trainDetector(config(kind), source, setFor(targets, labeled), nullptr, options(kind, 0, unsigned(source) + 1)).detector;
+        TrainingOptions o = options(kind, epochs, unsigned(source) + 1);
+        o.balanceOutcomes = balanced;
+        return trainDetector(config(kind), source, setFor(targets, labeled), nullptr, o).detector;
     }
 
     Detector pretrainWeak(DetectorKind kind) const
@@ -179,7 +187,7 @@ private:
     {
         std::vector<Candidate> candidates;
         for (int i : m_s.train)
-            candidates.push_back({i, d.score(m_d.features.trajectory(i)), {}});
+            candidates.push_back({i, d.probabilities(m_d.features.trajectory(i)), {}});
         std::vector<int> picked;
         for (const RankedTrajectory &r : selectTrajectories(candidates, budget(), SelectionStrategy::Entropy))
             picked.push_back(r.index);
@@ -196,8 +204,11 @@ private:
     MethodOutput scored(const Detector &d) const
     {
         MethodOutput out;
-        for (int i : evaluated())
-            out.scores[i] = d.score(m_d.features.trajectory(i));
+        for (int i : evaluated()) {
+            const auto rows = m_d.features.trajectory(i);
+            out.probabilities[i] = d.probabilities(rows);
+            out.scores[i] = d.scoresCumulatively() ? d.score(rows) : out.probabilities[i];
+        }
         return out;
     }
 
@@ -227,7 +238,7 @@ private:
         const Detector d = trainDetector(c, LabelSource::Trajectory, set, nullptr, o).detector;
         MethodOutput out;
         for (int i : evaluated())
-            out.scores[i] = d.score(m_d.actprobeInputs.middleRows(m_d.features.offsets[size_t(i)], m_d.rows(i)));
+            out.scores[i] = out.probabilities[i] = d.score(m_d.actprobeInputs.middleRows(m_d.features.offsets[size_t(i)], m_d.rows(i)));
         return out;
     }
 

@@ -14,6 +14,9 @@ struct ExperimentOptions
     double budgetFraction = 0.15;   // timestamp annotations, of the seen-task trajectories
     double pretrainFraction = 1.0;  // of the training split used for pretraining (data scaling)
     int mlpEpochs = 30;
+    // SAFE trains its MLP for 1000 full-batch Adam steps; 300 epochs of 16-trajectory batches
+    // are about as many steps on a 90-trajectory training split (docs/method.md).
+    int safeMlpEpochs = 300;
     int lstmEpochs = 12;
     int fineTuneEpochs = 30;
     int hidden = 256;
@@ -27,7 +30,8 @@ struct MethodOutput
 {
     bool applicable = true;
     QString note;                            // why not applicable, or what was done
-    std::map<int, Eigen::VectorXf> scores;   // evaluated trajectory (dataset index) -> p_t
+    std::map<int, Eigen::VectorXf> scores;   // evaluated trajectory (dataset index) -> the method's score
+    std::map<int, Eigen::VectorXf> probabilities; // p_t where the method has one (empty for STAC, LogpZO)
     std::vector<int> annotated;              // trajectories whose timestamp labels were used
 };
 

@@ -120,14 +120,20 @@ void writeScores(const QString &path, const ExperimentData &data, const Experime
         throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
     QTextStream s(&f);
     s.setRealNumberPrecision(7);
-    s << "trajectory,split,task,success,t,p,y\n";
+    // score: what the metrics and the band use; p: the method's p_t where it has one (SAFE-MLP's
+    // score is the cumulative sum of it), empty otherwise.
+    s << "trajectory,split,task,success,t,score,p,y\n";
     for (const auto &[name, ids] : {std::pair{QStringLiteral("seen"), split.seenEval}, std::pair{QStringLiteral("unseen"), split.unseenEval}})
         for (int i : ids) {
-            const Eigen::VectorXf &p = out.scores.at(i);
-            for (Eigen::Index t = 0; t < p.size(); ++t) {
+            const Eigen::VectorXf &score = out.scores.at(i);
+            const auto probability = out.probabilities.find(i);
+            for (Eigen::Index t = 0; t < score.size(); ++t) {
                 const QString y = data.hasTimestampLabels ? QString::number(data.groundTruth[data.features.offsets[size_t(i)] + t]) : QString();
                 s << data.dataset->trajectory(i).key << ',' << name << ',' << data.task[size_t(i)] << ',' << int(!data.failed[size_t(i)])
-                  << ',' << t << ',' << p[t] << ',' << y << '\n';
+                  << ',' << t << ',' << score[t] << ',';
+                if (probability != out.probabilities.end())
+                    s << probability->second[t];
+                s << ',' << y << '\n';
             }
         }
     s.flush();
@@ -164,10 +170,17 @@ QStringList methodsForTable(const QString &table)
 
 QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &progress)
 {
-    const QStringList methods = methodsForTable(plan.table);
+    QStringList methods = methodsForTable(plan.table);
     if (methods.isEmpty())
         throw DataError(plan.outputDir, QString(), QStringLiteral("--table"),
                         QStringLiteral("'%1' is not one of overall, ablation, scaling, all").arg(plan.table));
+    if (!plan.methods.isEmpty()) {
+        for (const QString &m : plan.methods)
+            if (!methods.contains(m))
+                throw DataError(plan.outputDir, QString(), QStringLiteral("--methods"),
+                                QStringLiteral("'%1' is not a method of the %2 table (%3)").arg(m, plan.table, methods.join(QStringLiteral(", "))));
+        methods = plan.methods;
+    }
     QDir out(QFileInfo(plan.outputDir).absoluteFilePath());
     if (!out.mkpath(QStringLiteral(".")))
         throw DataError(plan.outputDir, QString(), QString(), QStringLiteral("cannot create the output folder"));

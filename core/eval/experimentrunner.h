@@ -13,6 +13,7 @@ struct ExperimentPlan
 {
     QStringList datasets;          // rollout files (or the pi0 JSON-lines folder)
     QString table = QStringLiteral("overall"); // overall, ablation, scaling or all
+    QStringList methods;           // when not empty: only these of the table's methods
     int seeds = 3;
     QString outputDir;
     ExperimentOptions options;     // seed is set per cell

@@ -53,7 +53,12 @@ int optionalIndex(const QString &text, const QString &path, const QString &row, 
 std::map<QString, Eigen::VectorXf> readScoreTable(const QString &path)
 {
     std::map<QString, int> column;
-    const auto rows = readCsv(path, {QStringLiteral("trajectory"), QStringLiteral("t"), QStringLiteral("p")}, column);
+    const auto rows = readCsv(path, {QStringLiteral("trajectory"), QStringLiteral("t")}, column);
+    // `score` when the file has it (what `score` and the experiment dumps write: the detector's
+    // score, SAFE-MLP's s_t), else `p` (older files, whose p was the score).
+    const QString field = column.count(QStringLiteral("score")) ? QStringLiteral("score") : QStringLiteral("p");
+    if (!column.count(field))
+        throw DataError(path, QString(), QStringLiteral("score"), QStringLiteral("missing column (the header needs trajectory,t,score or trajectory,t,p)"));
     std::map<QString, std::map<int, float>> collected;
     for (size_t r = 0; r < rows.size(); ++r) {
         const QStringList &cells = rows[r];
@@ -61,11 +66,11 @@ std::map<QString, Eigen::VectorXf> readScoreTable(const QString &path)
         const QString where = QStringLiteral("%1 (row %2)").arg(key).arg(r + 2);
         bool okT = false, okP = false;
         const int t = cells[column[QStringLiteral("t")]].toInt(&okT);
-        const double p = cells[column[QStringLiteral("p")]].toDouble(&okP);
+        const double p = cells[column[field]].toDouble(&okP);
         if (!okT || t < 0)
             throw DataError(path, where, QStringLiteral("t"), QStringLiteral("not a timestamp index"));
         if (!okP || !std::isfinite(p))
-            throw DataError(path, where, QStringLiteral("p"), QStringLiteral("'%1' is not a finite number").arg(cells[column[QStringLiteral("p")]]));
+            throw DataError(path, where, field, QStringLiteral("'%1' is not a finite number").arg(cells[column[field]]));
         if (!collected[key].emplace(t, float(p)).second)
             throw DataError(path, where, QStringLiteral("t"), QStringLiteral("timestamp %1 appears twice").arg(t));
     }

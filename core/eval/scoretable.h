@@ -8,8 +8,8 @@
 
 namespace failurespot {
 
-// Per-timestep scores as `failurespot-cli score` writes them: `trajectory,t,p`, t = 0..T-1 per
-// trajectory (any row order). Throws DataError naming the file, the row and the field.
+// Per-timestep scores as `failurespot-cli score` writes them: `trajectory,t,score,p` (the
+// `score` column, or `p` in files without one), t = 0..T-1 per trajectory (any row order). Throws DataError naming the file, the row and the field.
 std::map<QString, Eigen::VectorXf> readScoreTable(const QString &path);
 void writeScoreTable(const QString &path, const std::map<QString, Eigen::VectorXf> &scores);
 

@@ -50,6 +50,22 @@ void FeatureScaler::applyTo(Eigen::Ref<RowMatrixXf> rows) const
 
 Eigen::VectorXf Detector::score(const Eigen::Ref<const RowMatrixXf> &features) const
 {
+    Eigen::VectorXf p = probabilities(features);
+    if (scoresCumulatively()) {
+        double sum = 0.0; // in double, as OnlineMonitor sums, so both agree on long episodes
+        for (float &v : p)
+            v = float(sum += v);
+    }
+    return p;
+}
+
+QString Detector::scoreName() const
+{
+    return scoresCumulatively() ? QStringLiteral("s_t = Σ p_τ") : QStringLiteral("p_t");
+}
+
+Eigen::VectorXf Detector::probabilities(const Eigen::Ref<const RowMatrixXf> &features) const
+{
     auto network = Network::create(config);
     network->parameters() = parameters;
     Batch batch;

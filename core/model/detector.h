@@ -36,8 +36,17 @@ struct Detector
 
     bool isValid() const { return parameters.size() > 0; }
 
-    // p_t for every row of one trajectory's features (T x F, raw, in time order).
+    // p_t = sigmoid(logit_t) for every row of one trajectory's features (T x F, raw, in time
+    // order): what uncertainty-based selection reads.
+    Eigen::VectorXf probabilities(const Eigen::Ref<const RowMatrixXf> &features) const;
+
+    // The failure score the band calibrates and alarms compare, per row: p_t, except for a
+    // detector trained with the cumulative loss (SAFE-MLP), whose loss trains
+    // s_t = sum_{tau<=t} p_tau, so s_t is its score (as in SAFE's code).
     Eigen::VectorXf score(const Eigen::Ref<const RowMatrixXf> &features) const;
+    bool scoresCumulatively() const { return trainedOn == LabelSource::Cumulative; }
+    // What score() returns, for charts and reports: "p_t" or "s_t = Σ p_τ".
+    QString scoreName() const;
 
     // Versioned binary file with a checksum, written atomically. Throws DataError.
     void save(const QString &path) const;

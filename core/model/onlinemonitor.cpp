@@ -33,6 +33,8 @@ void OnlineMonitor::reset()
     m_cell = Eigen::RowVectorXf::Zero(H);
     m_gates.resize(4 * H);
     m_steps = 0;
+    m_lastProbability = 0.0f;
+    m_cumulative = 0.0;
 }
 
 float OnlineMonitor::step(const Eigen::Ref<const Eigen::RowVectorXf> &features)
@@ -47,7 +49,11 @@ float OnlineMonitor::step(const Eigen::Ref<const Eigen::RowVectorXf> &features)
         logit = m_network->forward(m_scratch->batch, false, nullptr)[0];
     }
     ++m_steps;
-    return 1.0f / (1.0f + std::exp(-logit));
+    m_lastProbability = 1.0f / (1.0f + std::exp(-logit));
+    if (!m_detector.scoresCumulatively())
+        return m_lastProbability;
+    m_cumulative += m_lastProbability;
+    return float(m_cumulative);
 }
 
 } // namespace failurespot

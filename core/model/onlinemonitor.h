@@ -21,7 +21,10 @@ public:
     explicit OnlineMonitor(const Detector &detector);
     ~OnlineMonitor();
 
+    // The detector's score at this step (Detector::score: p_t, or the running s_t of a
+    // cumulative detector), what the band and alarms compare.
     float step(const Eigen::Ref<const Eigen::RowVectorXf> &features);
+    float lastProbability() const { return m_lastProbability; } // p_t of the last step
     void reset();
     int stepsSinceReset() const { return m_steps; }
 
@@ -33,6 +36,8 @@ private:
     struct Scratch;
     std::unique_ptr<Scratch> m_scratch;
     int m_steps = 0;
+    float m_lastProbability = 0.0f;
+    double m_cumulative = 0.0; // s_t, summed in double so long episodes match score()
 };
 
 } // namespace failurespot

@@ -119,6 +119,20 @@ TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source,
     for (size_t k = 0; k < rows.size(); ++k)
         ownerOfRow[size_t(rows[k])] = rowOwner[k];
 
+    // SAFE's class weights: each trajectory's loss is weighted by the inverse frequency of its
+    // outcome in the training set, 1 / ((n_c + 1) / n), so a split with few failures does not
+    // learn to keep every score at zero.
+    double failureWeight = 1.0, successWeight = 1.0;
+    const bool balanced = source == LabelSource::Cumulative || (options.balanceOutcomes && !byRows);
+    if (balanced && !trajectories.empty()) {
+        double failures = 0.0;
+        for (int i : trajectories)
+            failures += train.failed[size_t(i)] ? 1.0 : 0.0;
+        const double n = double(trajectories.size());
+        failureWeight = n / (failures + 1.0);
+        successWeight = n / (n - failures + 1.0);
+    }
+
     AdamOptimizer adam;
     Batch batch;
     Eigen::VectorXf gradient, dLogits, targets, weights;
@@ -176,7 +190,9 @@ TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source,
                 for (int i : batchSegments[b]) {
                     for (int k = train.offsets[size_t(i)]; k < train.offsets[size_t(i) + 1]; ++k, ++r) {
                         targets[r] = train.targets[k];
-                        const float cw = source == LabelSource::Cumulative ? 1.0f : classWeight(targets[r], options);
+                        const float outcome = float(train.failed[size_t(i)] ? failureWeight : successWeight);
+                        const float cw = source == LabelSource::Cumulative ? outcome
+                                                                           : (balanced ? outcome : 1.0f) * classWeight(targets[r], options);
                         weights[r] = cw / length(i) / segments;
                     }
                     batch.offsets.push_back(int(r));

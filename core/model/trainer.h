@@ -33,6 +33,10 @@ struct TrainingOptions
     float positiveWeight = 1.0f; // class weights on the target y: w = y w+ + (1 - y) w-
     float negativeWeight = 1.0f;
     bool standardize = true;     // z-score features with the training rows' statistics
+    // Weights each trajectory's loss by the inverse frequency of its outcome in the training
+    // set, as SAFE does for both its detectors. Always on for the cumulative loss (SAFE-MLP);
+    // with this set, also for trajectory batches of the BCE losses (SAFE-LSTM).
+    bool balanceOutcomes = false;
     unsigned seed = 0;
     // Checked between batches (set from any thread): training stops within one batch.
     const std::atomic<bool> *cancel = nullptr;

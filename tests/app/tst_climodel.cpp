@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 // `signals`, `train` and `score` end to end on a small written file.
 class TestCliModel : public QObject
 {
@@ -85,10 +87,23 @@ private Q_SLOTS:
         const QString scores = m_dir.filePath(model + labels + QStringLiteral(".csv"));
         QCOMPARE(run({QStringLiteral("score"), m, m_sample, QStringLiteral("-o"), scores}), 0);
         const QList<QByteArray> rows = lines(scores);
-        QCOMPARE(rows.first(), QByteArray("trajectory,t,p"));
+        QCOMPARE(rows.first(), QByteArray("trajectory,t,score,p"));
         QCOMPARE(rows.size(), 1 + 18);
-        const double p = rows[3].split(',')[2].toDouble();
-        QVERIFY(p > 0.0 && p < 1.0);
+        // score is p_t, except for the cumulative loss (SAFE-MLP), whose score is s_t = sum p.
+        QByteArray trajectory;
+        double sum = 0.0;
+        for (int r = 1; r < rows.size(); ++r) {
+            const QList<QByteArray> cells = rows[r].split(',');
+            QCOMPARE(cells.size(), 4);
+            if (cells[0] != trajectory)
+                sum = 0.0;
+            trajectory = cells[0];
+            const double score = cells[2].toDouble(), p = cells[3].toDouble();
+            QVERIFY(p > 0.0 && p < 1.0);
+            sum += p;
+            QVERIFY2(std::abs(score - (labels == QLatin1String("cumulative") ? sum : p)) < 1e-5 * std::max(1.0, sum),
+                     rows[r].constData());
+        }
         const QString tuned = m_dir.filePath(model + labels + QStringLiteral("-tuned.fsmodel"));
         QCOMPARE(run({QStringLiteral("train"), m_sample, QStringLiteral("--labels"), QStringLiteral("timestamp"), QStringLiteral("--from"), m,
                       QStringLiteral("--epochs"), QStringLiteral("2"), QStringLiteral("--validation"), QStringLiteral("0"), QStringLiteral("-o"), tuned}),

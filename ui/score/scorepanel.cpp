@@ -12,6 +12,7 @@
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 namespace failurespot {
 
@@ -31,9 +32,21 @@ QList<QPointF> pointsOf(const Eigen::VectorXf &values, int length)
     return points;
 }
 
-QList<QPointF> verticalLine(double x)
+QList<QPointF> verticalLine(double x, double top)
 {
-    return {QPointF(x, 0.0), QPointF(x, 1.0)};
+    return {QPointF(x, 0.0), QPointF(x, top)};
+}
+
+// Probabilities keep the [0, 1] axis; a cumulative score (SAFE-MLP's s_t) grows past 1 and
+// gets an axis that holds it and its band.
+double axisTop(const Eigen::VectorXf &scores, const Eigen::VectorXf &band)
+{
+    double top = 1.0;
+    for (const Eigen::VectorXf *v : {&scores, &band})
+        for (float x : *v)
+            if (std::isfinite(x))
+                top = std::max(top, double(x));
+    return top > 1.0 ? top * 1.05 : 1.0;
 }
 
 } // namespace
@@ -127,6 +140,9 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
     m_axisX->setVisible(true);
     m_axisY->setVisible(true);
 
+    m_yTop = axisTop(curves.scores, curves.band);
+    m_axisY->setRange(0.0, m_yTop);
+    m_score->setName(curves.scoreName);
     const QList<QPointF> scores = pointsOf(curves.scores, m_length);
     m_chart->setTitle(scores.isEmpty() ? m_message : QString());
     const QList<QPointF> band = pointsOf(curves.band, m_length);
@@ -149,7 +165,7 @@ void ScorePanel::setCurves(const TrajectoryCurves &curves)
     m_alarms->setVisible(!alarms.isEmpty());
 
     const bool hasOnset = curves.detectedOnset >= 0 && curves.detectedOnset < m_length;
-    m_onset->replace(hasOnset ? verticalLine(curves.detectedOnset) : QList<QPointF>());
+    m_onset->replace(hasOnset ? verticalLine(curves.detectedOnset, m_yTop) : QList<QPointF>());
     m_onset->setName(tr("τ = %1").arg(curves.detectedOnset));
     m_onset->setVisible(hasOnset);
 
@@ -209,7 +225,7 @@ void ScorePanel::updateSegment()
     const int last = m_length - 1;
     const int from = m_segmentDev;
     const int to = m_segmentRec < 0 ? last : std::clamp(m_segmentRec, from, last);
-    m_segmentUpper->replace({QPointF(from, 1.0), QPointF(to, 1.0)});
+    m_segmentUpper->replace({QPointF(from, m_yTop), QPointF(to, m_yTop)});
     m_segmentLower->replace({QPointF(from, 0.0), QPointF(to, 0.0)});
     m_segment->setVisible(true);
 }
@@ -232,7 +248,7 @@ void ScorePanel::updatePlayhead()
 {
     // The playhead stays a visible series, only emptied, so its hidden legend marker is never
     // shown again by a visibility change.
-    m_playheadLine->replace(m_length > 0 ? verticalLine(m_playhead) : QList<QPointF>());
+    m_playheadLine->replace(m_length > 0 ? verticalLine(m_playhead, m_yTop) : QList<QPointF>());
 }
 
 void ScorePanel::setVisibleRange(double from, double to)

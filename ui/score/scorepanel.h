@@ -93,6 +93,7 @@ private:
     QString m_key;
     QString m_message;
     int m_length = 0;
+    double m_yTop = 1.0; // top of the y axis: 1 for probabilities
     int m_segmentDev = -1;
     int m_segmentRec = -1;
     double m_playhead = 0.0;

@@ -11,10 +11,11 @@ struct TrajectoryCurves
 {
     QString key;
     int length = 0;              // T
-    Eigen::VectorXf scores;      // p_t
+    Eigen::VectorXf scores;      // the detector's score: p_t, or s_t = sum p for SAFE-MLP
+    QString scoreName = QStringLiteral("p(t)"); // the legend says which score is drawn
     Eigen::VectorXf band;        // b_alpha(t)
     Eigen::VectorXf pseudoLabel; // weak pseudo-label in [0, 1]
-    int detectedOnset = -1;      // tau_alpha, first t with p_t >= b_alpha(t); -1 = none
+    int detectedOnset = -1;      // tau_alpha, first t with score >= b_alpha(t); -1 = none
     double alpha = 0.1;
 };
 

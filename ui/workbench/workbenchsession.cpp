@@ -475,6 +475,7 @@ TrajectoryCurves WorkbenchSession::curves(int index) const
     if (!m_model)
         return c;
     c.scores = m_model->scores[size_t(index)];
+    c.scoreName = m_model->detector.scoresCumulatively() ? tr("s(t) = Σ p") : tr("p(t)");
     c.pseudoLabel = m_model->pseudoLabels[size_t(index)];
     if (m_model->band) {
         c.alpha = m_model->band->alpha;

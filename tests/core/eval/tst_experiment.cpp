@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 using namespace failurespot;
 
 // The experiment runner end to end on small simulated datasets: every method of Table 1 gets a
@@ -41,6 +43,7 @@ private:
         p.seeds = 1;
         p.outputDir = m_dir.filePath(QStringLiteral("out"));
         p.options.mlpEpochs = 3;
+        p.options.safeMlpEpochs = 3;
         p.options.lstmEpochs = 2;
         p.options.fineTuneEpochs = 3;
         p.options.hidden = 16;
@@ -89,7 +92,31 @@ private Q_SLOTS:
         QVERIFY(md.contains("| FailureSpot-LSTM |"));
         QFile scores(out.filePath(QStringLiteral("scores/pi0/failurespot-mlp/seed0.csv")));
         QVERIFY(scores.open(QIODevice::ReadOnly));
-        QVERIFY(scores.readLine().startsWith("trajectory,split,task,success,t,p,y"));
+        QVERIFY(scores.readLine().startsWith("trajectory,split,task,success,t,score,p,y"));
+
+        // SAFE-MLP is scored by s_t = sum_{tau<=t} p_tau, and its dump keeps p_t beside it.
+        QFile safe(out.filePath(QStringLiteral("scores/pi0/safe-mlp/seed0.csv")));
+        QVERIFY(safe.open(QIODevice::ReadOnly | QIODevice::Text));
+        QCOMPARE(safe.readLine().trimmed(), QByteArray("trajectory,split,task,success,t,score,p,y"));
+        QByteArray trajectory;
+        double sum = 0.0;
+        int rows = 0;
+        bool grows = false;
+        while (!safe.atEnd()) {
+            const QList<QByteArray> c = safe.readLine().trimmed().split(',');
+            QCOMPARE(c.size(), 8);
+            if (c[0] != trajectory)
+                sum = 0.0;
+            trajectory = c[0];
+            const double p = c[6].toDouble();
+            sum += p;
+            QVERIFY(p >= 0.0 && p <= 1.0);
+            QVERIFY2(std::abs(c[5].toDouble() - sum) < 1e-4 * std::max(1.0, sum), c.join(',').constData());
+            grows = grows || c[5].toDouble() > 1.0;
+            ++rows;
+        }
+        QVERIFY(rows > 0);
+        QVERIFY(grows); // a sum of probabilities over tens of steps passes 1 somewhere
     }
 
     void rerunReadsFinishedCells()

@@ -11,6 +11,7 @@
 
 using namespace failurespot;
 Q_DECLARE_METATYPE(DetectorKind)
+Q_DECLARE_METATYPE(LabelSource)
 
 // Training, the model file and the online monitor on a small synthetic problem whose failure
 // signal is a shift of two features after an onset.
@@ -144,21 +145,51 @@ private Q_SLOTS:
         }
     }
 
-    void monitorMatchesBatchScoring_data() { learnsAndIsDeterministic_data(); }
+    void monitorMatchesBatchScoring_data()
+    {
+        QTest::addColumn<DetectorKind>("kind");
+        QTest::addColumn<LabelSource>("source");
+        QTest::newRow("mlp") << DetectorKind::Mlp << LabelSource::Timestamp;
+        QTest::newRow("lstm") << DetectorKind::Lstm << LabelSource::Timestamp;
+        QTest::newRow("mlp cumulative (SAFE-MLP)") << DetectorKind::Mlp << LabelSource::Cumulative;
+    }
     void monitorMatchesBatchScoring()
     {
         QFETCH(DetectorKind, kind);
+        QFETCH(LabelSource, source);
         TrainingOptions options;
         options.epochs = 3;
-        const TrainingResult r = trainDetector(config(kind), LabelSource::Timestamp, m_set, nullptr, options);
+        const TrainingResult r = trainDetector(config(kind), source, m_set, nullptr, options);
         OnlineMonitor monitor(r.detector);
         for (int i = 0; i < 3; ++i) {
             const auto rows = m_features.middleRows(m_set.offsets[size_t(i)], m_set.offsets[size_t(i) + 1] - m_set.offsets[size_t(i)]);
             const Eigen::VectorXf batch = r.detector.score(rows);
+            const Eigen::VectorXf p = r.detector.probabilities(rows);
             monitor.reset();
-            for (Eigen::Index t = 0; t < rows.rows(); ++t)
-                QVERIFY(std::abs(monitor.step(rows.row(t)) - batch[t]) < 1e-6f);
+            for (Eigen::Index t = 0; t < rows.rows(); ++t) {
+                QVERIFY(std::abs(monitor.step(rows.row(t)) - batch[t]) < 1e-6f * std::max(1.0f, batch[t]));
+                QVERIFY(std::abs(monitor.lastProbability() - p[t]) < 1e-6f);
+            }
         }
+    }
+
+    void cumulativeDetectorsScoreTheRunningSum()
+    {
+        // SAFE-MLP's score is s_t = sum_{tau<=t} p_tau: what its loss trains and its band calibrates.
+        TrainingOptions options;
+        options.epochs = 2;
+        const Detector d = trainDetector(config(DetectorKind::Mlp), LabelSource::Cumulative, m_set, nullptr, options).detector;
+        QVERIFY(d.scoresCumulatively());
+        const auto rows = m_features.middleRows(m_set.offsets[1], m_set.offsets[2] - m_set.offsets[1]);
+        const Eigen::VectorXf p = d.probabilities(rows), s = d.score(rows);
+        double sum = 0.0;
+        for (Eigen::Index t = 0; t < p.size(); ++t) {
+            sum += p[t];
+            QVERIFY(std::abs(s[t] - sum) < 1e-5);
+        }
+        const Detector bce = trainDetector(config(DetectorKind::Mlp), LabelSource::Trajectory, m_set, nullptr, options).detector;
+        QVERIFY(!bce.scoresCumulatively());
+        QCOMPARE(bce.score(rows), bce.probabilities(rows));
     }
 
     void cancellingKeepsTheBestWeights()
