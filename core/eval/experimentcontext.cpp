@@ -55,7 +55,7 @@ ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed
     return s;
 }
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress)
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals)
 {
     ExperimentData d;
     d.dataset = &dataset;
@@ -68,7 +68,17 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
     std::vector<std::pair<int, int>> lengths;
     for (const TrajectoryInfo &t : dataset.trajectories()) {
         const TrajectoryData data = dataset.loadTrajectory(t.index);
-        ActionSignals s = signalsForTrajectory(dataset.info(), t, data);
+        ActionSignals s;
+        try {
+            s = signalsForTrajectory(dataset.info(), t, data);
+        } catch (const DataError &) {
+            // The one DataError it throws: neither chunks nor the chunk_mse/action_norm signals.
+            if (requireActionSignals)
+                throw;
+            const Eigen::VectorXf zero = Eigen::VectorXf::Zero(t.numTimestamps);
+            s = {zero, zero, zero};
+            d.hasActionSignals = false;
+        }
         const int begin = d.features.offsets[size_t(t.index)];
         for (int k = 0; k < t.numTimestamps; ++k)
             d.actprobeInputs.row(begin + k) << s.execMagnitude[k], s.consistency[k], float(k) / 100.0f;

@@ -35,10 +35,15 @@ struct ExperimentData
     std::map<int, int> taskMinSteps;           // shortest rollout per task over the dataset
     bool hasTimestampLabels = false;
     bool hasOverlappingChunks = false;         // H > K: STAC applies
+    bool hasActionSignals = true;              // false: neither chunks nor chunk_mse/action_norm (signals are 0)
 
     int rows(int trajectory) const { return features.offsets[size_t(trajectory) + 1] - features.offsets[size_t(trajectory)]; }
 };
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {});
+// A file without any source of action signals is a DataError, unless `requireActionSignals`
+// is false: then its signals are zeros and hasActionSignals false (the realism report still
+// computes every statistic of the features, only its action side is n/a).
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {},
+                                  bool requireActionSignals = true);
 
 } // namespace failurespot
