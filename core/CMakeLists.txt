@@ -43,6 +43,11 @@ add_library(core STATIC
   eval/experimentmethods.cpp
   eval/experimenttables.cpp
   eval/experimentrunner.cpp
+  eval/realismstatistics.cpp
+  eval/realismdetection.cpp
+  eval/realism.cpp
+  eval/realismcomparison.cpp
+  eval/realismjson.cpp
   eval/detectionoutcome.cpp
   eval/modefeatures.cpp
   eval/clusteragreement.cpp
