@@ -51,7 +51,7 @@ const std::array<double, 4> &earlyFractions()
 
 int earlyWindow(double q, int taskMinStep)
 {
-    return std::max(1, int(std::ceil(q * double(taskMinStep) - 1e-9)));
+    return std::max(1, int(std::ceil(q * double(taskMinStep))));
 }
 
 double earlyTrajectoryAuroc(const std::map<int, Eigen::VectorXf> &scores, const std::vector<int> &evaluated,

@@ -30,7 +30,8 @@ struct SeededValue
 const std::array<double, 4> &earlyFractions();
 
 // The window of "the first q": t < max(1, ceil(q m)) for a task whose shortest rollout has m
-// timestamps. A slack of 1e-9 keeps ceil(0.1 * 30) at 3 although 0.1 * 30 rounds to 3.0000000000000004.
+// timestamps. (For the four fractions, q * m in double is exact wherever q m is a whole number,
+// checked for every m below 10^6, so ceil needs no slack.)
 int earlyWindow(double q, int taskMinStep);
 
 // Trajectory AUROC (failed = positive) over `evaluated` of each trajectory's score

@@ -82,8 +82,8 @@ int effectiveDimension(const Eigen::Ref<const RowMatrixXf> &rows, double target)
     const double total = lambda.sum();
     if (!(total > 0.0))
         return 0;
-    // A relative slack of 1e-9 keeps k equal-variance directions at k when (k-1)/k is exactly
-    // the target (k = 10 at 90 %), where rounding alone would decide.
+    // A relative slack of 1e-9: when k components hold exactly the target (nine of ten equal
+    // directions at 90 %) the answer is k, whichever way the eigenvalues happen to round.
     double cumulative = 0.0;
     for (Eigen::Index k = lambda.size() - 1; k >= 0; --k) {
         cumulative += lambda[k];

@@ -10,3 +10,4 @@ fs_add_test(NAME tst_failuremodediscovery SOURCES tst_failuremodediscovery.cpp L
 fs_add_test(NAME tst_modeanalysis SOURCES tst_modeanalysis.cpp LIBS core)
 fs_add_test(NAME tst_realismstatistics SOURCES tst_realismstatistics.cpp LIBS core)
 fs_add_test(NAME tst_realism SOURCES tst_realism.cpp LIBS core)
+fs_add_test(NAME tst_realismcomparison SOURCES tst_realismcomparison.cpp LIBS core)

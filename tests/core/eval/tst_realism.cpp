@@ -70,7 +70,8 @@ private:
 private Q_SLOTS:
     void earlyWindowIsRelativeToTheShortestRollout()
     {
-        QCOMPARE(earlyWindow(0.1, 30), 3); // 0.1 * 30 is 3.0000000000000004 in double
+        QCOMPARE(earlyWindow(0.1, 30), 3);
+        QCOMPARE(earlyWindow(0.1, 31), 4);
         QCOMPARE(earlyWindow(0.25, 10), 3);
         QCOMPARE(earlyWindow(0.5, 7), 4);
         QCOMPARE(earlyWindow(1.0, 7), 7);
