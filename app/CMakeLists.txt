@@ -18,6 +18,8 @@ add_executable(failurespot-cli
   cli/experimentcommand.cpp
   cli/experimentfigures.cpp
   cli/modescommand.cpp
+  cli/realismcommand.cpp
+  cli/realismtable.cpp
   cli/labelscommand.cpp
   cli/labelsmigrate.cpp
   cli/labelsoverlap.cpp

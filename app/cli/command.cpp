@@ -20,6 +20,7 @@ const std::vector<Command> &commands()
         {QStringLiteral("experiment"), QStringLiteral("the paper's experiments: every baseline, tables, figures (resumable)"), runExperiment},
         {QStringLiteral("labels"), QStringLiteral("export, import (files or simulated ground truth) and agreement of the label database"), runLabels},
         {QStringLiteral("modes"), QStringLiteral("failure modes per policy and every detector's detection rate and delay per mode"), runModes},
+        {QStringLiteral("realism"), QStringLiteral("statistics that tell whether trajectory labels suffice, side by side with real data"), runRealism},
     };
     return list;
 }

@@ -43,5 +43,6 @@ int runMetrics(const QStringList &arguments);
 int runExperiment(const QStringList &arguments);
 int runLabels(const QStringList &arguments);
 int runModes(const QStringList &arguments);
+int runRealism(const QStringList &arguments);
 
 } // namespace failurespot::cli

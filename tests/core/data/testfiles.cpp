@@ -136,6 +136,12 @@ void removeLink(const QString &file, const QString &path)
     h5.unlink(path.toStdString());
 }
 
+void removeAttribute(const QString &file, const QString &object, const QString &name)
+{
+    H5::H5File h5 = openForEdit(file);
+    h5.openGroup(object.toStdString()).removeAttr(name.toStdString());
+}
+
 void writeBytes(const QString &file, const QByteArray &bytes)
 {
     QFile f(file);

@@ -31,6 +31,7 @@ void replaceIntDataset(const QString &file, const QString &path, const std::vect
 void setIntAttribute(const QString &file, const QString &object, const QString &name, long long value);
 void setStringAttribute(const QString &file, const QString &object, const QString &name, const QString &value);
 void removeLink(const QString &file, const QString &path);
+void removeAttribute(const QString &file, const QString &object, const QString &name);
 void writeBytes(const QString &file, const QByteArray &bytes);
 
 } // namespace testfiles
