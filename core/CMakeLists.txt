@@ -22,6 +22,8 @@ add_library(core STATIC
   data/contactsheet.cpp
   data/datasetfingerprint.cpp
   data/timeaxis.cpp
+  data/principalcomponents.cpp
+  data/featureoverview.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
   data/videoframereader.cpp
