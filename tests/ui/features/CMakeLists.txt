@@ -1,0 +1,2 @@
+fs_add_test(NAME tst_featurespanel SOURCES tst_featurespanel.cpp LIBS ui_features)
+fs_add_test(NAME tst_featureoverviewloader SOURCES tst_featureoverviewloader.cpp LIBS ui_features)
