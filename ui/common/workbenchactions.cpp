@@ -101,6 +101,9 @@ void registerWorkbenchActions(ActionRegistry &registry)
     view(viewZoomReset, "Reset zoom", keys({Qt::CTRL | Qt::Key_0}));
     // C for camera: the next camera becomes the large view (remembered per dataset).
     view(viewNextCamera, "Show the next camera large", keys({Qt::Key_C}));
+    // Chords: toggled rarely, and the bare letters belong to labeling.
+    view(viewFeatures, "Features view", keys({Qt::CTRL | Qt::SHIFT | Qt::Key_F}))->setCheckable(true);
+    view(viewNextSignal, "Next signal in the features view", keys({Qt::CTRL | Qt::SHIFT | Qt::Key_S}));
 
     const Registrar file{registry, tr("File")};
     file(fileOpen, "Open rollout file…", standard(QKeySequence::Open, Qt::CTRL | Qt::Key_O));

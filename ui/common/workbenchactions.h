@@ -51,6 +51,8 @@ inline constexpr const char *viewZoomIn = "view.zoomIn";
 inline constexpr const char *viewZoomOut = "view.zoomOut";
 inline constexpr const char *viewZoomReset = "view.zoomReset";
 inline constexpr const char *viewNextCamera = "view.nextCamera";
+inline constexpr const char *viewFeatures = "view.features";
+inline constexpr const char *viewNextSignal = "view.nextSignal";
 
 inline constexpr const char *fileOpen = "file.open";
 inline constexpr const char *fileOpenFolder = "file.openFolder";

@@ -47,14 +47,14 @@ VideoPanel::VideoPanel(PlaybackController *playback, FramePrefetcher *frames, QW
         connect(small, &FrameView::clicked, this, [this, slot] { m_frames->setPrimaryCamera(cameraOfSlot(slot)); });
     }
     views->addWidget(m_column, 1);
-    auto *bar = new QWidget(this);
-    buildTransport(bar);
+    m_bar = new QWidget(this);
+    buildTransport(m_bar);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(4);
     layout->addLayout(views, 1);
-    layout->addWidget(bar);
+    layout->addWidget(m_bar);
 
     connect(m_view, &FrameView::framePainted, this, &VideoPanel::framePainted);
     connect(m_playback, &PlaybackController::frameChanged, this, [this](int frame) {
@@ -212,6 +212,30 @@ void VideoPanel::updateCameraViews()
     }
 }
 
+void VideoPanel::setStripWhenNoFrames(bool on)
+{
+    m_stripWhenNoFrames = on;
+    updateFrameArea();
+}
+
+void VideoPanel::updateFrameArea()
+{
+    const bool strip = m_stripWhenNoFrames && m_frames->trajectory() >= 0 && m_frames->frameCount() == 0;
+    if (strip == m_strip)
+        return;
+    m_strip = strip;
+    if (strip) {
+        // Two lines: the frame view keeps a margin around its placeholder text.
+        const int height = 2 * fontMetrics().height() + 10;
+        m_view->setFixedHeight(height);
+        setMaximumHeight(height + layout()->spacing() + m_bar->sizeHint().height());
+    } else {
+        m_view->setMinimumHeight(0);
+        m_view->setMaximumHeight(QWIDGETSIZE_MAX);
+        setMaximumHeight(QWIDGETSIZE_MAX);
+    }
+}
+
 void VideoPanel::showPlaceholder(const QString &text)
 {
     for (FrameView *v : m_views)
@@ -271,6 +295,7 @@ void VideoPanel::onTrajectoryChanged()
 {
     // A frame of the previous trajectory must not stand in for one of the new trajectory.
     updateCameraViews();
+    updateFrameArea();
     m_frames->setPlayhead(m_playback->frame());
     showCurrentFrame();
     updateTransport();

@@ -43,6 +43,12 @@ public:
     FrameView *view(int slot) const;
     int cameraOfSlot(int slot) const;
 
+    // With `on`, a trajectory without frames shrinks the frame area to a strip that holds the
+    // placeholder text, leaving the room to what the integrator shows instead (the features
+    // view); off, the placeholder fills the panel.
+    void setStripWhenNoFrames(bool on);
+    bool isStrip() const { return m_strip; }
+
 Q_SIGNALS:
     void framePainted(int frame);
 
@@ -54,6 +60,7 @@ private:
     void onFrameReady(int trajectory, int camera, int frame);
     void onTrajectoryChanged();
     void updateCameraViews();
+    void updateFrameArea();
     void updateTransport();
     void updatePlayButton(bool playing);
     void updateSpeed(double speed);
@@ -71,6 +78,9 @@ private:
     QSpinBox *m_frameSpin = nullptr;
     QSpinBox *m_timestampSpin = nullptr;
     QLabel *m_status = nullptr;
+    QWidget *m_bar = nullptr;
+    bool m_stripWhenNoFrames = false;
+    bool m_strip = false;
     std::function<int(int)> m_timestampOfFrame;
     std::function<int(int)> m_frameOfTimestamp;
     int m_timestampCount = -1; // -1: identity mapping, as many timestamps as frames

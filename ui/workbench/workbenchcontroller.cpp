@@ -5,6 +5,7 @@
 #include "retrainingcontroller.h"
 #include "workbenchsession.h"
 
+#include "featureoverviewloader.h"
 #include "frameprefetcher.h"
 #include "playbackcontroller.h"
 #include "queuemodel.h"
@@ -28,6 +29,7 @@ WorkbenchController::WorkbenchController(QObject *parent)
     : QObject(parent)
     , m_playback(new PlaybackController(this))
     , m_frames(new FramePrefetcher(this))
+    , m_featureOverviews(new FeatureOverviewLoader(this))
     , m_queue(new QueueModel(this))
     , m_retraining(new RetrainingController(this))
 {

@@ -17,6 +17,7 @@
 namespace failurespot {
 
 class AnnotationController;
+class FeatureOverviewLoader;
 class FramePrefetcher;
 class LabelChangeNotifier;
 class PendingEdits;
@@ -51,6 +52,9 @@ public:
 
     PlaybackController *playback() const { return m_playback; }
     FramePrefetcher *frames() const { return m_frames; }
+    // Principal components for the features view, fitted in the background once the view asks
+    // for the open dataset's (a file with video may never need them).
+    FeatureOverviewLoader *featureOverviews() const { return m_featureOverviews; }
     QueueModel *queueModel() const { return m_queue; }
     AnnotationController *annotation() const { return m_annotation.get(); }
     // Changes refused during an outage, waiting to be re-saved (null before a project opens).
@@ -130,6 +134,7 @@ private:
     std::unique_ptr<LabelChangeNotifier> m_notifier; // other annotators' saves
     PlaybackController *m_playback;
     FramePrefetcher *m_frames;
+    FeatureOverviewLoader *m_featureOverviews;
     QueueModel *m_queue;
     RetrainingController *m_retraining;
     int m_current = -1;

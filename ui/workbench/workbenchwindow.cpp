@@ -4,6 +4,7 @@
 #include "annotationpanel.h"
 #include "editconflictdialog.h"
 #include "exampledatasets.h"
+#include "featuresbinding.h"
 #include "modelsummary.h"
 #include "pendingedits.h"
 #include "modesdialog.h"
@@ -13,6 +14,8 @@
 #include "workbenchsession.h"
 
 #include "actionregistry.h"
+#include "featureoverviewloader.h"
+#include "featurespanel.h"
 #include "modelpanel.h"
 #include "modetable.h"
 #include "palette.h"
@@ -64,6 +67,7 @@ WorkbenchWindow::WorkbenchWindow(QWidget *parent)
     buildMenus();
     connectController();
     bindWorkbenchActions(*this);
+    bindFeaturesView(*this);
     restoreLayout();
 }
 
@@ -94,9 +98,17 @@ void WorkbenchWindow::buildPanels()
     m_side->addTab(m_queueColumn, tr("Queue"));
     m_side->addTab(m_model, tr("Model"));
     m_centre = new QSplitter(Qt::Vertical, m_columns);
-    m_video = new VideoPanel(m_controller->playback(), m_controller->frames(), m_centre);
+    // Video and features share the upper part, so the score chart's splitter state stays
+    // what it was; the features view sits right above the chart whose time axis it shares.
+    m_media = new QSplitter(Qt::Vertical, m_centre);
+    m_media->setChildrenCollapsible(false);
+    m_video = new VideoPanel(m_controller->playback(), m_controller->frames(), m_media);
+    m_features = new FeaturesPanel(m_media);
+    m_features->hide();
+    m_media->addWidget(m_video);
+    m_media->addWidget(m_features);
     m_score = new ScorePanel(m_centre);
-    m_centre->addWidget(m_video);
+    m_centre->addWidget(m_media);
     m_centre->addWidget(m_score);
     m_centre->setStretchFactor(0, 1);
     m_centre->setStretchFactor(1, 1);
@@ -143,7 +155,8 @@ void WorkbenchWindow::buildMenus()
                     [this](const QString &path) { openDataset(path, userLabelDatabasePath(path)); });
     add(file, {nullptr, fileQuit});
     add(menuBar()->addMenu(tr("&Edit")), {editUndo, editRedo, nullptr, appPreferences});
-    add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset, nullptr, viewNextCamera});
+    add(menuBar()->addMenu(tr("&View")), {viewInspection, nullptr, viewZoomIn, viewZoomOut, viewZoomReset, nullptr, viewNextCamera,
+                                          nullptr, viewFeatures, viewNextSignal});
     add(menuBar()->addMenu(tr("&Playback")), {playbackToggle, nullptr, playbackStepBack, playbackStepForward, playbackStepBack10,
                                               playbackStepForward10, playbackHome, playbackEnd, nullptr, playbackSlower,
                                               playbackFaster, playbackJump});
@@ -293,6 +306,9 @@ void WorkbenchWindow::connectController()
         }
         checkReady();
     });
+    // Queued: the features panel takes the overview first (bindFeaturesView), then readiness.
+    connect(c->featureOverviews(), &FeatureOverviewLoader::ready, this, &WorkbenchWindow::checkReady, Qt::QueuedConnection);
+    connect(c->featureOverviews(), &FeatureOverviewLoader::failed, this, &WorkbenchWindow::checkReady, Qt::QueuedConnection);
     connect(m_model, &ModelPanel::retrainRequested, c, &WorkbenchController::retrainNow);
     connect(m_model, &ModelPanel::cancelRequested, c, &WorkbenchController::cancelTraining);
 }
@@ -316,7 +332,8 @@ bool WorkbenchWindow::isReady() const
     // Ready: a model ranks the queue, or the window says why there is none (a file no
     // detector can be trained on is not a window still waiting).
     const bool modelOrReason = m_controller->session() && (m_controller->session()->model() || m_controller->trainingUnavailable());
-    return modelOrReason && m_controller->currentTrajectory() >= 0 && m_score->length() > 0 && m_framePainted;
+    const bool featuresSettled = m_features->isHidden() || m_features->isSettled();
+    return modelOrReason && m_controller->currentTrajectory() >= 0 && m_score->length() > 0 && m_framePainted && featuresSettled;
 }
 
 QString WorkbenchWindow::readinessSummary() const
@@ -462,6 +479,20 @@ bool WorkbenchWindow::showTrajectory(const QString &key)
 void WorkbenchWindow::showModelTab()
 {
     m_side->setCurrentWidget(m_model);
+}
+
+void WorkbenchWindow::setFeaturesViewShown(bool on)
+{
+    m_features->setVisible(on);
+    m_video->setStripWhenNoFrames(on);
+    if (on && !m_video->isStrip()) {
+        // Beside video: a third of the upper part, the frames keep the rest.
+        const int height = m_media->height();
+        m_media->setSizes({height - height / 3, height / 3});
+    }
+    if (on && m_controller->session())
+        m_controller->featureOverviews()->setDataset(m_controller->session()->dataset(), m_controller->session()->fingerprint());
+    checkReady();
 }
 
 void WorkbenchWindow::setInspectionMode(bool on)

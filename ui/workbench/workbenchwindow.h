@@ -14,6 +14,7 @@ namespace failurespot {
 struct Annotation;
 class ActionRegistry;
 class AnnotationPanel;
+class FeaturesPanel;
 class ModelPanel;
 class ModeTable;
 class QueuePanel;
@@ -43,6 +44,7 @@ public:
     QueuePanel *queuePanel() const { return m_queue; }
     VideoPanel *videoPanel() const { return m_video; }
     ScorePanel *scorePanel() const { return m_score; }
+    FeaturesPanel *featuresPanel() const { return m_features; }
     AnnotationPanel *annotationPanel() const { return m_annotation; }
     ModelPanel *modelPanel() const { return m_model; }
     ModeTable *modeTable() const { return m_modeTable; }
@@ -65,6 +67,9 @@ public:
     // Shows a trajectory by key (false when the open dataset has none of that name).
     bool showTrajectory(const QString &key);
     void showModelTab();
+    // View > Features view: the panel beside (or, without frames, instead of) the video, and
+    // the fit of the open dataset's components, started the first time it is shown.
+    void setFeaturesViewShown(bool on);
 
 Q_SIGNALS:
     void ready();
@@ -92,6 +97,7 @@ private:
     WelcomePage *m_welcome = nullptr;
     QSplitter *m_columns = nullptr;
     QSplitter *m_centre = nullptr;
+    QSplitter *m_media = nullptr; // the video and the features view, above the score chart
     QTabWidget *m_side = nullptr;
     QueuePanel *m_queue = nullptr;
     ModelPanel *m_model = nullptr;
@@ -99,6 +105,7 @@ private:
     QSplitter *m_queueColumn = nullptr;
     VideoPanel *m_video = nullptr;
     ScorePanel *m_score = nullptr;
+    FeaturesPanel *m_features = nullptr;
     AnnotationPanel *m_annotation = nullptr;
     QMenu *m_recentMenu = nullptr;
     QLabel *m_trainingLabel = nullptr;

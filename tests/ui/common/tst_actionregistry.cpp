@@ -63,7 +63,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
 {
     ActionRegistry registry;
     registerWorkbenchActions(registry);
-    QCOMPARE(registry.ids().size(), 44); // 10 playback, 15 labeling, 3 queue, 2 edit, 2 model, 6 view, 6 file
+    QCOMPARE(registry.ids().size(), 46); // 10 playback, 15 labeling, 3 queue, 2 edit, 2 model, 8 view, 6 file
     QCOMPARE(registry.ids().first(), QStringLiteral("playback.toggle"));
     for (const QString &id : registry.ids()) {
         QAction *action = registry.action(id);
@@ -80,6 +80,7 @@ void TestActionRegistry::everyWorkbenchCommandIsRegistered()
     const QList<QKeySequence> redo = registry.shortcuts(QLatin1String(actions::editRedo));
     QCOMPARE(redo.count(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)), 1);
     QVERIFY(registry.action(actions::viewInspection)->isCheckable());
+    QVERIFY(registry.action(actions::viewFeatures)->isCheckable());
     QCOMPARE(registry.category(QLatin1String(actions::modelRetrain)), QStringLiteral("Model"));
 }
 

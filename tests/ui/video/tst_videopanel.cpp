@@ -221,6 +221,28 @@ private Q_SLOTS:
         QCOMPARE(rig.panel.overlayText(), QStringLiteral("No video in this file"));
     }
 
+    void placeholderShrinksToAStripWhenAsked()
+    {
+        Rig rig(m_withoutFrames);
+        const int full = rig.panel.view(0)->height();
+        rig.panel.setStripWhenNoFrames(true);
+        QVERIFY(rig.panel.isStrip());
+        // Still says why there is no picture, in two lines' height, transport included.
+        QCOMPARE(rig.panel.overlayText(), QStringLiteral("No video in this file"));
+        QTRY_VERIFY(rig.panel.view(0)->height() < full / 3);
+        QVERIFY(rig.panel.view(0)->height() >= 2 * rig.panel.fontMetrics().height());
+        QVERIFY(rig.panel.maximumHeight() < 200);
+        QVERIFY(rig.child<QToolButton>("playButton")->isVisible());
+        rig.panel.setStripWhenNoFrames(false);
+        QVERIFY(!rig.panel.isStrip());
+        QCOMPARE(rig.panel.maximumHeight(), QWIDGETSIZE_MAX);
+        // With frames the option changes nothing.
+        Rig withFrames(m_withFrames);
+        withFrames.panel.setStripWhenNoFrames(true);
+        QVERIFY(!withFrames.panel.isStrip());
+        QCOMPARE(withFrames.panel.maximumHeight(), QWIDGETSIZE_MAX);
+    }
+
     void keepsThePreviousImageUntilTheNewOneIsDecoded()
     {
         auto fake = std::make_shared<FakeDataset>(1, 100);

@@ -10,3 +10,4 @@ target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
 # It asserts the GUI thread never stalls for 100 ms while a retrain runs: a measurement that
 # needs the machine to itself, not shared with the 20-process team load test.
 set_tests_properties(tst_workbenchretraining PROPERTIES RUN_SERIAL TRUE)
+fs_add_test(NAME tst_workbenchfeatures SOURCES tst_workbenchfeatures.cpp workbenchtestdata.h LIBS ui)
