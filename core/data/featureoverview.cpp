@@ -62,6 +62,32 @@ double lineLimitOf(const std::vector<FeatureTrack> &tracks, int components)
     return std::clamp(std::ceil(double(*at) * 2.0) / 2.0, 1.0, 20.0);
 }
 
+// Every column of every trajectory minus the column's mean over all rows, over its standard
+// deviation (columns without variance are only centred).
+std::vector<RowMatrixXf> standardizedColumns(const std::vector<RowMatrixXf> &features, Eigen::Index width)
+{
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(width), squares = Eigen::VectorXd::Zero(width);
+    long long n = 0;
+    for (const RowMatrixXf &f : features)
+        if (f.cols() == width && f.rows() > 0) {
+            sum += f.cast<double>().colwise().sum().transpose();
+            n += f.rows();
+        }
+    const Eigen::VectorXd mean = n > 0 ? Eigen::VectorXd(sum / double(n)) : sum;
+    for (const RowMatrixXf &f : features)
+        if (f.cols() == width && f.rows() > 0)
+            squares += (f.cast<double>().rowwise() - mean.transpose()).colwise().squaredNorm().transpose();
+    Eigen::VectorXd sd = n > 1 ? Eigen::VectorXd((squares / double(n - 1)).cwiseSqrt()) : Eigen::VectorXd::Ones(width);
+    sd = sd.unaryExpr([](double v) { return v > 0.0 ? v : 1.0; });
+    std::vector<RowMatrixXf> out;
+    out.reserve(features.size());
+    for (const RowMatrixXf &f : features)
+        out.push_back(f.cols() == width ? RowMatrixXf(((f.cast<double>().rowwise() - mean.transpose()).array().rowwise()
+                                                       / sd.transpose().array()).cast<float>())
+                                        : f);
+    return out;
+}
+
 } // namespace
 
 FeatureInputs loadFeatureInputs(const RolloutDataset &dataset, const ProgressCallback &progress)
@@ -129,7 +155,13 @@ FeatureOverview summarizeFeatures(const FeatureInputs &inputs, const FeatureOver
 {
     FeatureOverview overview;
     overview.signalNames = inputs.signalNames;
-    overview.components = fitPrincipalComponents(sampleFeatureRows(inputs.features, options.maxSampleRows, &overview.sampledTrajectories),
+    overview.standardizedColumns = options.standardizeColumns;
+    Eigen::Index width = 0;
+    for (const RowMatrixXf &f : inputs.features)
+        width = std::max(width, f.cols());
+    const std::vector<RowMatrixXf> scaled = options.standardizeColumns ? standardizedColumns(inputs.features, width) : std::vector<RowMatrixXf>();
+    const std::vector<RowMatrixXf> &features = options.standardizeColumns ? scaled : inputs.features;
+    overview.components = fitPrincipalComponents(sampleFeatureRows(features, options.maxSampleRows, &overview.sampledTrajectories),
                                                  options.components);
     for (const QString &name : inputs.signalNames) {
         std::vector<Eigen::VectorXf> series;
@@ -138,17 +170,17 @@ FeatureOverview summarizeFeatures(const FeatureInputs &inputs, const FeatureOver
                 series.push_back(it->second);
         overview.signalScales.push_back(scaleOf(series));
     }
-    overview.tracks.resize(inputs.features.size());
-    for (size_t i = 0; i < inputs.features.size(); ++i) {
+    overview.tracks.resize(features.size());
+    for (size_t i = 0; i < features.size(); ++i) {
         FeatureTrack &track = overview.tracks[i];
         track.problem = inputs.problems[i];
-        const RowMatrixXf &features = inputs.features[i];
-        if (track.problem.isEmpty() && features.cols() != overview.components.dimension())
-            track.problem = QStringLiteral("%1 features where the dataset has %2").arg(features.cols()).arg(overview.components.dimension());
+        const RowMatrixXf &rows = features[i];
+        if (track.problem.isEmpty() && rows.cols() != overview.components.dimension())
+            track.problem = QStringLiteral("%1 features where the dataset has %2").arg(rows.cols()).arg(overview.components.dimension());
         if (track.problem.isEmpty() && overview.components.count() == 0)
             track.problem = QStringLiteral("the features do not vary over the dataset");
         if (track.problem.isEmpty())
-            track.components = standardizedScores(overview.components, features);
+            track.components = standardizedScores(overview.components, rows);
         for (int s = 0; s < int(inputs.signalNames.size()); ++s) {
             const auto it = inputs.signals[i].find(inputs.signalNames[s]);
             const bool present = it != inputs.signals[i].end();
@@ -162,7 +194,9 @@ FeatureOverview summarizeFeatures(const FeatureInputs &inputs, const FeatureOver
 
 FeatureOverview buildFeatureOverview(const RolloutDataset &dataset, const FeatureOverviewOptions &options, const ProgressCallback &progress)
 {
-    return summarizeFeatures(loadFeatureInputs(dataset, progress), options);
+    FeatureOverviewOptions chosen = options;
+    chosen.standardizeColumns = options.standardizeColumns || !dataset.info().featureFields.isEmpty();
+    return summarizeFeatures(loadFeatureInputs(dataset, progress), chosen);
 }
 
 } // namespace failurespot

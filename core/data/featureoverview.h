@@ -24,6 +24,11 @@ struct FeatureOverviewOptions
 {
     int components = 8;       // principal components kept (the heatmap's rows)
     int maxSampleRows = 2000; // rows the components are fitted on, spread over every trajectory
+    // Each feature scaled to unit variance over the dataset before the fit: for features in
+    // mixed units (a plain file's positions, torques and actions), where the field with the
+    // largest units would otherwise be every component. A policy's hidden state is one space
+    // and keeps its own scale.
+    bool standardizeColumns = false;
 };
 
 // The features and named signals of every trajectory, loaded once (rows are timestamps).
@@ -60,6 +65,7 @@ struct FeatureOverview
     std::vector<SignalScale> signalScales;     // per signalNames
     std::vector<FeatureTrack> tracks;          // by dataset index
     int sampledTrajectories = 0;               // trajectories the fitted rows came from
+    bool standardizedColumns = false;          // FeatureOverviewOptions::standardizeColumns
     // A symmetric bound, in standard deviations, that holds 99 % of the leading three
     // components' scores over the whole dataset: one y-range for every trajectory's line plot.
     double lineLimit = 3.0;
@@ -78,6 +84,7 @@ RowMatrixXf sampleFeatureRows(const std::vector<RowMatrixXf> &features, int maxR
 FeatureOverview summarizeFeatures(const FeatureInputs &inputs, const FeatureOverviewOptions &options = {});
 
 // loadFeatureInputs, then summarizeFeatures: the job the workbench runs off the GUI thread.
+// Features that are not the policy's (DatasetInfo::featureFields) are always standardized.
 FeatureOverview buildFeatureOverview(const RolloutDataset &dataset, const FeatureOverviewOptions &options = {},
                                      const ProgressCallback &progress = {});
 

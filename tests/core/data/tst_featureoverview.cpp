@@ -146,6 +146,36 @@ private Q_SLOTS:
         QCOMPARE(o.signalScales[1].sd, 0.0);
     }
 
+    void mixedUnitsAreStandardizedWhenAsked()
+    {
+        // A position in millimetres beside an angle in radians, unrelated: unscaled, the
+        // millimetres are the first component and the angle is lost in rounding; standardized,
+        // each is a component of about half the variance.
+        FeatureInputs in;
+        for (int i = 0; i < 3; ++i) {
+            RowMatrixXf f(40, 2);
+            for (int t = 0; t < 40; ++t) {
+                f(t, 0) = 1000.0f * std::sin(0.7f * float(t) + float(i));
+                f(t, 1) = std::cos(1.3f * float(t) + 2.0f * float(i));
+            }
+            in.features.push_back(f);
+            in.signals.emplace_back();
+            in.problems.emplace_back();
+        }
+        const FeatureOverview raw = summarizeFeatures(in, {2, 2000, false});
+        QVERIFY(!raw.standardizedColumns);
+        QVERIFY(raw.components.explained(0) > 0.999);
+        QVERIFY(std::abs(raw.components.components(0, 0)) > 0.999f);
+        const FeatureOverview scaled = summarizeFeatures(in, {2, 2000, true});
+        QVERIFY(scaled.standardizedColumns);
+        QCOMPARE(scaled.components.count(), 2);
+        QVERIFY2(scaled.components.explained(0) < 0.7, qPrintable(QString::number(scaled.components.explained(0))));
+        QVERIFY(std::abs(scaled.components.explainedByFirst(2) - 1.0) < 1e-6);
+        // The tracks are on the scaled axes too: the angle's swing shows on a component.
+        const Eigen::VectorXf angle = scaled.tracks[0].components.col(0).cwiseAbs().cwiseMax(scaled.tracks[0].components.col(1).cwiseAbs());
+        QVERIFY(angle.maxCoeff() > 1.0f);
+    }
+
     void readsAWrittenFile()
     {
         QTemporaryDir dir;
