@@ -14,7 +14,7 @@ constexpr int kStops = 10;
 
 QString endLabel(double v)
 {
-    return QString::asprintf("%+gσ", v);
+    return QString::asprintf("%+gσ", v).replace(u'-', QChar(0x2212));
 }
 
 } // namespace

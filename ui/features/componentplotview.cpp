@@ -85,7 +85,7 @@ void ComponentPlotView::paintContent(QPainter &painter)
         painter.setPen(QPen(line, 1.0, v == 0.0 ? Qt::SolidLine : Qt::DotLine));
         painter.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
         painter.setPen(palette().color(QPalette::Text));
-        const QString label = v == 0.0 ? QStringLiteral("0") : QString::asprintf("%+gσ", v);
+        const QString label = v == 0.0 ? QStringLiteral("0") : QString::asprintf("%+gσ", v).replace(u'-', QChar(0x2212));
         painter.drawText(QRectF(0.0, y - 10.0, plot.left() - 4.0, 20.0), Qt::AlignRight | Qt::AlignVCenter | Qt::TextDontClip, label);
     }
 

@@ -58,31 +58,42 @@ FeaturesPanel::FeaturesPanel(QWidget *parent)
     m_readout = new QLabel(card);
     m_readout->setObjectName(QStringLiteral("featuresReadout"));
     m_readout->setTextFormat(Qt::RichText);
-    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    auto *signalLabel = new QLabel(tr("Signal"), card);
-    signalLabel->setObjectName(QStringLiteral("signalLabel"));
+    // The signal's legend entry is its chooser: a dashed swatch, the combo with its name, and
+    // its value at the cursor, right after the components' values.
+    m_signalSwatch = new QLabel(card);
+    m_signalSwatch->setTextFormat(Qt::RichText);
     m_signalCombo = new QComboBox(card);
     m_signalCombo->setObjectName(QStringLiteral("signalCombo"));
     m_signalCombo->setToolTip(tr("A named signal of the rollout, drawn dashed with the components"));
     // No focus, like the transport's controls: the keys stay with the window's shortcuts.
     m_signalCombo->setFocusPolicy(Qt::NoFocus);
     m_signalCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
-    signalLabel->setBuddy(m_signalCombo);
     connect(m_signalCombo, &QComboBox::activated, this, [this](int index) {
         setSignalName(m_signalCombo->itemData(index).toString());
     });
-    // The header says what is drawn and picks the signal; the row between the two strips
-    // reads the values at the cursor and keys the heatmap's colours.
+    m_signalValue = new QLabel(card);
+    m_signalValue->setObjectName(QStringLiteral("signalValue"));
+    m_signalValue->setTextFormat(Qt::PlainText);
+    QFont bold = m_signalValue->font();
+    bold.setBold(true);
+    m_signalValue->setFont(bold);
+    // The header says what is drawn and keys the heatmap's colours; the row between the two
+    // strips is the line plot's legend, with the values at the cursor.
     auto *header = new QHBoxLayout;
     header->setContentsMargins(8, 4, 8, 0);
     header->addWidget(title);
     header->addWidget(m_description, 1);
-    header->addWidget(signalLabel);
-    header->addWidget(m_signalCombo);
+    header->addSpacing(8);
+    header->addWidget(m_scale);
     auto *legend = new QHBoxLayout;
     legend->setContentsMargins(8, 0, 8, 0);
-    legend->addWidget(m_readout, 1);
-    legend->addWidget(m_scale);
+    legend->setSpacing(4);
+    legend->addWidget(m_readout);
+    legend->addSpacing(8);
+    legend->addWidget(m_signalSwatch);
+    legend->addWidget(m_signalCombo);
+    legend->addWidget(m_signalValue);
+    legend->addStretch(1);
 
     auto *layout = new QVBoxLayout(card);
     // No side margins: the strips span the card, and their plot columns are the score chart's.
@@ -165,6 +176,7 @@ void FeaturesPanel::showMessage(const QString &message)
     m_heatmap->clearValues();
     m_plot->clearLines();
     m_readout->clear();
+    m_signalValue->clear();
 }
 
 QString FeaturesPanel::description() const
@@ -218,6 +230,7 @@ void FeaturesPanel::updateLines()
     if (s >= 0 && track.signalScores[size_t(s)].size() > 0)
         lines.push_back({m_overview->signalNames[s], track.signalScores[size_t(s)], featurecolours::signalPen(dark)});
     m_plot->setLines(std::move(lines), m_overview->lineLimit);
+    m_signalSwatch->setText(featuretext::swatch(featurecolours::signalPen(dark)));
     updateReadout();
 }
 
@@ -225,11 +238,13 @@ void FeaturesPanel::updateReadout()
 {
     if (!hasTrack()) {
         m_readout->clear();
+        m_signalValue->clear();
         return;
     }
     const FeatureTrack &track = m_overview->tracks[size_t(m_index)];
     const int t = std::clamp(int(std::lround(m_playhead)), 0, track.length() - 1);
     m_readout->setText(featuretext::readout(*m_overview, track, m_plot->lines(), t));
+    m_signalValue->setText(featuretext::signalValue(track, int(m_overview->signalNames.indexOf(signalName())), t));
 }
 
 bool FeaturesPanel::eventFilter(QObject *watched, QEvent *event)
@@ -250,6 +265,11 @@ void FeaturesPanel::changeEvent(QEvent *event)
 QString FeaturesPanel::readout() const
 {
     return m_readout->text();
+}
+
+QString FeaturesPanel::signalValue() const
+{
+    return m_signalValue->text();
 }
 
 void FeaturesPanel::setPlayhead(double t)
@@ -313,8 +333,8 @@ void FeaturesPanel::fillSignalCombo()
                                                                                                              : names.value(0);
     m_signalCombo->setCurrentIndex(std::max(0, m_signalCombo->findData(wanted)));
     const bool any = !names.isEmpty();
-    m_signalCombo->setVisible(any);
-    findChild<QLabel *>(QStringLiteral("signalLabel"))->setVisible(any);
+    for (QWidget *w : std::initializer_list<QWidget *>{m_signalSwatch, m_signalCombo, m_signalValue})
+        w->setVisible(any);
 }
 
 } // namespace failurespot

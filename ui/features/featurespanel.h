@@ -62,9 +62,11 @@ public:
     double playhead() const { return m_playhead; }
     FeatureHeatmapView *heatmap() const { return m_heatmap; }
     ComponentPlotView *plot() const { return m_plot; }
-    // The header line (featuretext::description) and the readout at the cursor.
+    // The header line (featuretext::description), the components' values at the cursor and
+    // the signal's.
     QString description() const;
     QString readout() const;
+    QString signalValue() const;
 
 Q_SIGNALS:
     void seekRequested(int t);
@@ -97,7 +99,9 @@ private:
     FeatureHeatmapView *m_heatmap = nullptr;
     ComponentPlotView *m_plot = nullptr;
     QLabel *m_readout = nullptr;
+    QLabel *m_signalSwatch = nullptr;
     QComboBox *m_signalCombo = nullptr;
+    QLabel *m_signalValue = nullptr;
 };
 
 } // namespace failurespot

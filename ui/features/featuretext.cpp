@@ -15,10 +15,9 @@ QString tr(const char *text)
     return QCoreApplication::translate("FeaturesPanel", text);
 }
 
-QString swatch(const QPen &pen)
+QString trajectories(int n)
 {
-    const QString glyph = pen.style() == Qt::SolidLine ? QStringLiteral("\u2501\u2501") : QStringLiteral("\u254d\u254d");
-    return QStringLiteral("<span style=\"color:%1\">%2</span>").arg(pen.color().name(), glyph);
+    return n == 1 ? tr("1 trajectory") : tr("%1 trajectories").arg(n);
 }
 
 QString signedValue(double v)
@@ -31,40 +30,48 @@ QString signedValue(double v)
 QString description(const FeatureOverview &overview, const QStringList &fields)
 {
     const PrincipalComponents &pc = overview.components;
-    const QString source = fields.isEmpty() ? tr("vla/features") : fields.join(QStringLiteral(" + "));
-    return tr("PC1\u2013%1 of %2 (%3-d): %4 % of the variance \u00b7 fitted on %5 steps of %6 trajectories")
+    const QString source = fields.isEmpty() ? tr("the policy's features") : fields.join(QStringLiteral(" + "));
+    const QString dimension = overview.standardizedColumns ? tr("%1-d, each standardized").arg(pc.dimension()) : tr("%1-d").arg(pc.dimension());
+    return tr("PC1\u2013%1 of %2 (%3): %4 % of the variance \u00b7 fitted on %5 steps of %6")
         .arg(pc.count())
-        .arg(source)
-        .arg(pc.dimension())
+        .arg(source, dimension)
         .arg(100.0 * pc.explainedByFirst(pc.count()), 0, 'f', 0)
         .arg(pc.sampleCount)
-        .arg(overview.sampledTrajectories);
+        .arg(trajectories(overview.sampledTrajectories));
 }
 
 QString explanation(const FeatureOverview &overview, const QStringList &fields)
 {
     const QString source = fields.isEmpty() ? tr("the policy's hidden states (vla/features)")
                                             : tr("the file's per-step fields (%1), as the detector reads them").arg(fields.join(QStringLiteral(", ")));
-    return tr("Principal components of %1, fitted once for this dataset on %2 steps sampled from %3 trajectories, so every "
-              "trajectory is drawn on the same axes. Heatmap and lines: standard deviations from the dataset's mean.")
+    return tr("Principal components of %1, fitted once for this dataset on %2 steps sampled from %3, so every trajectory "
+              "is drawn on the same axes. Heatmap and lines: standard deviations from the dataset's mean.")
         .arg(source)
         .arg(overview.components.sampleCount)
-        .arg(overview.sampledTrajectories);
+        .arg(trajectories(overview.sampledTrajectories));
 }
 
-QString readout(const FeatureOverview &overview, const FeatureTrack &track, const std::vector<ComponentPlotView::Line> &lines, int t)
+QString swatch(const QPen &pen)
+{
+    const QString glyph = pen.style() == Qt::SolidLine ? QStringLiteral("\u2501\u2501") : QStringLiteral("\u254d\u254d");
+    return QStringLiteral("<span style=\"color:%1\">%2</span>").arg(pen.color().name(), glyph);
+}
+
+QString readout(const FeatureOverview &overview, const FeatureTrack &, const std::vector<ComponentPlotView::Line> &lines, int t)
 {
     QStringList parts{tr("t %1").arg(t)};
-    for (const ComponentPlotView::Line &line : lines) {
-        if (t >= line.values.size())
-            continue;
-        const int s = int(overview.signalNames.indexOf(line.name));
-        // A signal in its own units (a count, a norm): its height on the plot already shows the
-        // standardized value, and the line is short of room.
-        const QString value = s >= 0 ? QString::number(double(track.signals[size_t(s)][t]), 'g', 3) : signedValue(line.values[t]);
-        parts << QStringLiteral("%1 %2 <b>%3</b>").arg(swatch(line.pen), line.name.toHtmlEscaped(), value);
-    }
+    for (const ComponentPlotView::Line &line : lines)
+        if (t < line.values.size() && !overview.signalNames.contains(line.name))
+            parts << QStringLiteral("%1 %2 <b>%3</b>").arg(swatch(line.pen), line.name.toHtmlEscaped(), signedValue(line.values[t]));
     return parts.join(QStringLiteral("&nbsp;&nbsp; "));
+}
+
+QString signalValue(const FeatureTrack &track, int signal, int t)
+{
+    if (signal < 0 || signal >= int(track.signals.size()) || t < 0 || t >= track.signals[size_t(signal)].size())
+        return {};
+    const float v = track.signals[size_t(signal)][t];
+    return std::isfinite(v) ? QString::number(double(v), 'g', 3) : QStringLiteral("\u2013");
 }
 
 } // namespace failurespot::featuretext

@@ -87,7 +87,7 @@ private Q_SLOTS:
         QVERIFY2(high.red() > high.blue() + 60, qPrintable(high.name()));
         QVERIFY2(low.blue() > low.red() + 60, qPrintable(low.name()));
         QVERIFY2(zero.lightness() > 230, qPrintable(zero.name()));
-        QCOMPARE(rig.panel.description(), QStringLiteral("PC1\u20134 of vla/features (6-d): 75 % of the variance \u00b7 fitted on 51 steps of 3 trajectories"));
+        QCOMPARE(rig.panel.description(), QStringLiteral("PC1\u20134 of the policy's features (6-d): 75 % of the variance \u00b7 fitted on 51 steps of 3 trajectories"));
     }
 
     void linePlotShowsThreeComponentsAndTheSignal()
@@ -137,7 +137,11 @@ private Q_SLOTS:
         const QString readout = rig.panel.readout();
         QVERIFY2(readout.startsWith(QStringLiteral("t 12")), qPrintable(readout));
         QVERIFY2(readout.contains(QStringLiteral("PC1 <b>+1.20</b>")), qPrintable(readout));
-        QVERIFY2(readout.contains(QStringLiteral("chunk_mse <b>112</b>")), qPrintable(readout));
+        QVERIFY2(!readout.contains(QStringLiteral("chunk_mse")), qPrintable(readout));
+        // The signal in its own units, beside its chooser.
+        QCOMPARE(rig.panel.signalValue(), QStringLiteral("112"));
+        rig.panel.setSignalName(QString());
+        QCOMPARE(rig.panel.signalValue(), QString());
         rig.panel.showTrajectory(0);
         QCOMPARE(rig.panel.playhead(), 0.0);
         QVERIFY(rig.panel.readout().startsWith(QStringLiteral("t 0")));
