@@ -21,7 +21,8 @@ namespace {
 
 // --screenshot: wait until the window is ready (queue ranked, video and curves shown), apply
 // the requested view, optionally retrain once, then save the real window and exit.
-void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QString &trajectory, bool retrain, bool modelTab)
+void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QString &trajectory, int timestamp, bool retrain,
+                        bool modelTab)
 {
     auto grab = [&window, out] {
         // A moment for the last frame to decode and every panel to repaint before the grab.
@@ -35,9 +36,11 @@ void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QStri
             QApplication::exit(saved ? 0 : 1);
         });
     };
-    auto arrange = [&window, trajectory, modelTab, grab] {
+    auto arrange = [&window, trajectory, timestamp, modelTab, grab] {
         if (!trajectory.isEmpty() && !window.showTrajectory(trajectory))
             std::fprintf(stderr, "failurespot: no trajectory %s\n", qPrintable(trajectory));
+        if (timestamp >= 0)
+            window.controller()->seekTimestamp(timestamp);
         if (modelTab)
             window.showModelTab();
         grab();
@@ -61,10 +64,13 @@ void scheduleScreenshot(WorkbenchWindow &window, const QString &out, const QStri
             afterTraining(arrange);
         });
     };
+    // Queued: ready() can come from inside the model's adoption, which then still moves the
+    // queue's selection to its top; the view is arranged after that.
     if (window.isReady())
         QTimer::singleShot(0, &window, onReady);
     else
-        QObject::connect(&window, &WorkbenchWindow::ready, &window, onReady, Qt::SingleShotConnection);
+        QObject::connect(&window, &WorkbenchWindow::ready, &window, onReady,
+                         Qt::ConnectionType(Qt::SingleShotConnection | Qt::QueuedConnection));
 }
 
 } // namespace
@@ -99,7 +105,12 @@ int main(int argc, char *argv[])
                                    QStringLiteral("THEME"));
     const QCommandLineOption modelTab(QStringLiteral("model-tab"), QStringLiteral("with --screenshot: show the model panel"));
     const QCommandLineOption retrain(QStringLiteral("retrain"), QStringLiteral("with --screenshot: retrain once before saving"));
-    for (const QCommandLineOption *o : {&screenshot, &timeout, &trajectory, &annotator, &database, &inspection, &theme, &modelTab, &retrain})
+    const QCommandLineOption timestamp(QStringLiteral("timestamp"), QStringLiteral("with --screenshot: put the playhead at timestamp T"),
+                                       QStringLiteral("T"));
+    const QCommandLineOption featuresView(QStringLiteral("features-view"),
+                                          QStringLiteral("show the features view also for a file with video (View > Features view)"));
+    for (const QCommandLineOption *o : {&screenshot, &timeout, &trajectory, &annotator, &database, &inspection, &theme, &modelTab, &retrain,
+                                        &timestamp, &featuresView})
         parser.addOption(*o);
     parser.process(app);
 
@@ -118,6 +129,8 @@ int main(int argc, char *argv[])
         opened = window.openDatabase(db);
     if (parser.isSet(inspection))
         window.actions()->action(actions::viewInspection)->setChecked(true);
+    if (opened && parser.isSet(featuresView))
+        window.actions()->action(actions::viewFeatures)->setChecked(true);
     if (opened && !files.isEmpty() && parser.isSet(trajectory) && !parser.isSet(screenshot)) {
         const QString key = parser.value(trajectory);
         QTimer::singleShot(0, &window, [&window, key] { window.showTrajectory(key); });
@@ -127,7 +140,8 @@ int main(int argc, char *argv[])
             std::fprintf(stderr, "failurespot: --screenshot needs a FILE that opens\n");
             return 1;
         }
-        scheduleScreenshot(window, parser.value(screenshot), parser.value(trajectory), parser.isSet(retrain), parser.isSet(modelTab));
+        const int at = parser.isSet(timestamp) ? parser.value(timestamp).toInt() : -1;
+        scheduleScreenshot(window, parser.value(screenshot), parser.value(trajectory), at, parser.isSet(retrain), parser.isSet(modelTab));
         // Not ready in time (a dataset that cannot be trained on, say): save what the window
         // shows anyway, so the state can be seen, and report it with exit status 2.
         QTimer::singleShot(parser.value(timeout).toInt() * 1000, &window, [&window, out = parser.value(screenshot)] {
