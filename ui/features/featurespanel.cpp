@@ -171,8 +171,10 @@ bool FeaturesPanel::hasTrack() const
 
 void FeaturesPanel::showMessage(const QString &message)
 {
-    for (TimeStripView *view : strips())
-        view->setMessage(message);
+    // Said once, where the heatmap would be; the plot below stays empty.
+    m_heatmap->setMessage(message);
+    m_plot->setMessage(QString());
+    m_plot->setLength(0);
     m_heatmap->clearValues();
     m_plot->clearLines();
     m_readout->clear();

@@ -190,7 +190,9 @@ private Q_SLOTS:
         rig.panel.setFailed(QStringLiteral("cannot read the file"));
         QVERIFY(rig.panel.isSettled());
         QVERIFY(!rig.panel.hasTrack());
-        QVERIFY(rig.panel.plot()->message().contains(QStringLiteral("cannot read the file")));
+        QVERIFY(rig.panel.heatmap()->message().contains(QStringLiteral("cannot read the file")));
+        QCOMPARE(rig.panel.plot()->lines().size(), size_t(0));
+        QCOMPARE(rig.panel.plot()->length(), 0);
     }
 };
 
