@@ -24,6 +24,7 @@ add_library(core STATIC
   data/timeaxis.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
+  data/rolloutcollection.cpp
   data/videoframereader.cpp
   sim/tasklibrary.cpp
   sim/policyprofile.cpp

@@ -45,6 +45,9 @@ ConversionReport convertDataset(const RolloutDataset &source, const QString &pat
         if (!reportProgress(progress, i, total, QStringLiteral("converting")))
             throw Cancelled{};
         TrajectoryInfo t = source.trajectory(i);
+        // A collection's keys are "<file>/<key>"; '/' would nest HDF5 groups, so one file keeps
+        // them as "<file>_<key>".
+        t.key.replace(u'/', u'_');
         try {
             TrajectoryData data = source.loadTrajectory(i);
             // Every camera is stored in the file, videos included, so the copy stands alone.

@@ -4,6 +4,7 @@
 #include "framecache.h"
 #include "hdf5dataset.h"
 #include "pi0jsonldataset.h"
+#include "rolloutcollection.h"
 
 #include <QFileInfo>
 
@@ -110,14 +111,23 @@ void RolloutDataset::setFrameCacheCapacity(int frames)
 std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path)
 {
     const QFileInfo file(path);
-    if (!file.exists())
+    if (!file.exists()) {
+        // A comma names several files; a file whose own name holds a comma still opens above.
+        if (path.contains(u','))
+            return std::make_unique<RolloutCollection>(path, RolloutCollection::splitList(path));
         throw DataError(path, QString(), QString(), QStringLiteral("no such file or folder"));
+    }
     if (Pi0JsonlDataset::canOpen(path))
         return std::make_unique<Pi0JsonlDataset>(path);
-    if (file.isDir())
+    if (file.isDir()) {
+        const QStringList files = RolloutCollection::rolloutFilesIn(path);
+        if (!files.isEmpty())
+            return std::make_unique<RolloutCollection>(path, files);
         throw DataError(path, QString(), QString(),
-                        QStringLiteral("a folder that holds no task_*.jsonl files; open a rollout "
-                                       "HDF5 file or the pi0 LIBERO-10 folder"));
+                        QStringLiteral("a folder that holds no task_*.jsonl files and no .h5/.hdf5 "
+                                       "files; open a rollout HDF5 file, a folder of them, or the "
+                                       "pi0 LIBERO-10 folder"));
+    }
     return std::make_unique<Hdf5Dataset>(path);
 }
 

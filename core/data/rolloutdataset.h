@@ -58,8 +58,10 @@ private:
     std::unique_ptr<FrameCache> m_frameCache;
 };
 
-// Opens a native or robomimic/LIBERO/robosuite HDF5 file, or the pi0 LIBERO-10 JSON-lines
-// folder (or one of its task_N.jsonl files). Throws DataError naming the file.
+// Opens a native or robomimic/LIBERO/robosuite HDF5 file, the pi0 LIBERO-10 JSON-lines
+// folder (or one of its task_N.jsonl files), or several rollout files as one dataset: a folder
+// of .h5/.hdf5 files or a comma-separated list of files (RolloutCollection). Throws DataError
+// naming the file.
 std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path);
 
 } // namespace failurespot

@@ -7,4 +7,5 @@ fs_add_test(NAME tst_robosuitedemos SOURCES tst_robosuitedemos.cpp LIBS core)
 # more data tests below this line
 fs_add_test(NAME tst_videoframereader SOURCES tst_videoframereader.cpp LIBS core)
 fs_add_test(NAME tst_pi0jsonldataset SOURCES tst_pi0jsonldataset.cpp LIBS core)
+fs_add_test(NAME tst_rolloutcollection SOURCES tst_rolloutcollection.cpp testfiles.cpp LIBS core)
 fs_add_test(NAME tst_timeaxis SOURCES tst_timeaxis.cpp LIBS core)
