@@ -19,6 +19,24 @@ namespace failurespot {
 
 using namespace hdf5;
 
+namespace {
+
+// Zero-width actions are how a whole file was written (statistics without executed actions),
+// so they are said once for the file rather than on each of its hundreds of trajectories.
+void noteZeroWidthActionsOnce(std::vector<TrajectoryInfo> &trajectories, DatasetInfo &info)
+{
+    int count = 0;
+    for (TrajectoryInfo &t : trajectories)
+        count += t.notes.removeAll(QLatin1String(kZeroWidthActionsNote)) > 0;
+    if (count == int(trajectories.size()))
+        info.notes << QStringLiteral("actions have zero width (N, 0) in every trajectory: no executed actions");
+    else if (count > 0)
+        info.notes << QStringLiteral("actions have zero width (N, 0) in %1 of %2 trajectories: those have no executed actions")
+                          .arg(count).arg(trajectories.size());
+}
+
+} // namespace
+
 Hdf5Dataset::Hdf5Dataset(const QString &path)
 {
     std::lock_guard lock(libraryMutex());
@@ -54,6 +72,8 @@ Hdf5Dataset::Hdf5Dataset(const QString &path)
     }
     if (m_trajectories.empty())
         m_info.notes << QStringLiteral("the file holds no trajectories under /data");
+    else
+        noteZeroWidthActionsOnce(m_trajectories, m_info);
     if (!m_info.featureFields.isEmpty())
         m_info.notes << QStringLiteral("no vla/features: the detector reads the %1").arg(describeLowDimFeatures(m_info));
 }

@@ -100,7 +100,7 @@ void scanActions(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, Dat
         t.numSamples = int((*shape)[0]);
         const int width = int((*shape)[1]);
         if (width == 0) {
-            t.notes << QStringLiteral("actions have zero width (N, 0): no actions");
+            t.notes << QLatin1String(kZeroWidthActionsNote);
             return;
         }
         t.hasActions = true;

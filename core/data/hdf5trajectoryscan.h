@@ -13,4 +13,7 @@ namespace failurespot {
 TrajectoryInfo scanTrajectoryGroup(const H5::Group &data, const QString &key, int index,
                                    bool native, DatasetInfo &dataset);
 
+// The note a trajectory whose actions are (N, 0) gets; Hdf5Dataset says it once per file.
+inline constexpr char kZeroWidthActionsNote[] = "actions have zero width (N, 0): no actions";
+
 } // namespace failurespot

@@ -54,7 +54,9 @@ private Q_SLOTS:
                 QCOMPARE(d.chunks, d.actions); // each executed action is its own chunk
                 QVERIFY(d.actions.allFinite());
             } else {
-                QVERIFY2(!t.notes.isEmpty(), "a demo without actions must say so");
+                // Zero-width actions are said once in the dataset's notes.
+                QVERIFY2(!t.notes.isEmpty() || dataset->info().notes.join(u' ').contains(QStringLiteral("zero width")),
+                         "a demo without actions must say so");
             }
         }
     }
@@ -91,8 +93,9 @@ private Q_SLOTS:
             for (const TrajectoryInfo &t : dataset->trajectories()) {
                 withActions += t.hasActions;
                 statesOnly += t.notes.join(u' ').contains(QStringLiteral("states only"));
-                zeroWidth += t.notes.join(u' ').contains(QStringLiteral("zero width"));
+                QVERIFY2(!t.notes.join(u' ').contains(QStringLiteral("zero width")), "said once per file, not per trajectory");
             }
+            zeroWidth += dataset->info().notes.join(u' ').contains(QStringLiteral("zero width"));
         }
         QVERIFY(withActions > 0);
         QVERIFY2(statesOnly + zeroWidth > 0, "the shared demos include states-only and (N, 0) cases");
