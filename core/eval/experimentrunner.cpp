@@ -208,7 +208,7 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
                     if (parseScaling(method, pretrain, budget)) {
                         base = QStringLiteral("FailureSpot-MLP");
                         options.budgetFraction = budget;
-                        cellSplit = makeExperimentSplit(*dataset, unsigned(seed), 3, pretrain);
+                        cellSplit = makeExperimentSplit(*dataset, unsigned(seed), kSeenTaskFraction, pretrain);
                     }
                     QElapsedTimer clock;
                     clock.start();
