@@ -31,15 +31,19 @@ QJsonObject summary(const std::vector<double> &values)
             ++n;
         }
     }
+    // "count": the seeds whose value is defined; an undefined AUROC (null) is left out of the
+    // mean and std rather than counted as 0 or 0.5.
     if (n == 0)
-        return QJsonObject{{QStringLiteral("mean"), QJsonValue()}, {QStringLiteral("std"), QJsonValue()}, {QStringLiteral("values"), all}};
+        return QJsonObject{{QStringLiteral("mean"), QJsonValue()}, {QStringLiteral("std"), QJsonValue()},
+                           {QStringLiteral("count"), 0}, {QStringLiteral("values"), all}};
     const double mean = sum / n;
     double var = 0;
     for (double v : values)
         if (!std::isnan(v))
             var += (v - mean) * (v - mean);
     // Population standard deviation over the seeds (numpy's default).
-    return QJsonObject{{QStringLiteral("mean"), mean}, {QStringLiteral("std"), std::sqrt(var / n)}, {QStringLiteral("values"), all}};
+    return QJsonObject{{QStringLiteral("mean"), mean}, {QStringLiteral("std"), std::sqrt(var / n)},
+                       {QStringLiteral("count"), n}, {QStringLiteral("values"), all}};
 }
 
 double value(const QJsonValue &v)
@@ -68,8 +72,10 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
                 note = cell.value(QStringLiteral("note")).toString();
                 for (const QString &split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
                     const QJsonObject part = cell.value(split).toObject();
+                    // Cells of older runs hold {"error"} where an AUROC was undefined.
+                    const bool undefined = part.contains(QStringLiteral("error"));
                     for (const QString &key : kMetricKeys)
-                        if (part.contains(key))
+                        if (part.contains(key) || undefined)
                             metrics[split + u'.' + key].push_back(value(part.value(key)));
                     const QJsonArray a = part.value(QStringLiteral("alphas")).toArray();
                     for (int k = 0; k < a.size(); ++k) {
@@ -109,12 +115,28 @@ struct Cell
 {
     double mean = std::nan("");
     double std = std::nan("");
+    int count = 0; // seeds with a defined value
+    int seeds = 0; // seeds run
+
+    // " (4/5)" when some seeds had no defined value, so a mean over fewer seeds says so.
+    QString seedsSuffix() const
+    {
+        return count < seeds ? QStringLiteral(" (%1/%2)").arg(count).arg(seeds) : QString();
+    }
 };
 
 Cell cellOf(const QJsonObject &method, const QString &key)
 {
     const QJsonObject m = method.value(QStringLiteral("metrics")).toObject().value(key).toObject();
-    return {value(m.value(QStringLiteral("mean"))), value(m.value(QStringLiteral("std")))};
+    const int seeds = int(m.value(QStringLiteral("values")).toArray().size());
+    return {value(m.value(QStringLiteral("mean"))), value(m.value(QStringLiteral("std"))),
+            m.value(QStringLiteral("count")).toInt(seeds), seeds};
+}
+
+// The mean of two columns (the ablation's averages), over the seeds both define.
+Cell average(const Cell &a, const Cell &b)
+{
+    return {(a.mean + b.mean) / 2, std::nan(""), std::min(a.count, b.count), std::max(a.seeds, b.seeds)};
 }
 
 // Formats one column: best bold, second underlined (ties share the rank).
@@ -135,6 +157,7 @@ QStringList column(const std::vector<Cell> &cells, bool withStd)
         QString text = QString::number(100.0 * c.mean, 'f', 1);
         if (withStd && !std::isnan(c.std))
             text += QStringLiteral(" ± ") + QString::number(100.0 * c.std, 'f', 1);
+        text += c.seedsSuffix();
         if (!sorted.empty() && c.mean == sorted[0])
             text = QStringLiteral("**") + text + QStringLiteral("**");
         else if (sorted.size() > 1 && c.mean == sorted[1])
@@ -187,7 +210,8 @@ QString renderTables(const QJsonObject &results, const QString &which)
     const int seeds = results.value(QStringLiteral("seeds")).toInt();
     s << "# Results\n\nAUROC in %, mean ± standard deviation over " << seeds
       << " seeds (task split, data split, initialisation); best of each column bold, second underlined; "
-         "-- = not applicable or undefined. Trajectory-level: max score over t < task_min_step.\n\n";
+         "-- = not applicable or undefined; (k/n) = defined for only k of the n seeds (an evaluation split without a failure "
+         "or without a success has no AUROC), the mean and std are over those k. Trajectory-level: max score over t < task_min_step.\n\n";
     if (which == QLatin1String("overall") || which == QLatin1String("all")) {
         s << "## Table 1: overall performance\n\n";
         QStringList header{QStringLiteral("Method")};
@@ -216,10 +240,10 @@ QString renderTables(const QJsonObject &results, const QString &which)
                 const Cell ss = cellOf(o, QStringLiteral("seen.timestamp_auroc")), su = cellOf(o, QStringLiteral("unseen.timestamp_auroc"));
                 columns[0].push_back(ts);
                 columns[1].push_back(tu);
-                columns[2].push_back({(ts.mean + tu.mean) / 2, std::nan("")});
+                columns[2].push_back(average(ts, tu));
                 columns[3].push_back(ss);
                 columns[4].push_back(su);
-                columns[5].push_back({(ss.mean + su.mean) / 2, std::nan("")});
+                columns[5].push_back(average(ss, su));
             }
             table(s, {QStringLiteral("Method"), QStringLiteral("Traj seen"), QStringLiteral("Traj unseen"), QStringLiteral("Traj avg"),
                       QStringLiteral("TS seen"), QStringLiteral("TS unseen"), QStringLiteral("TS avg")},
@@ -237,7 +261,7 @@ QString renderTables(const QJsonObject &results, const QString &which)
                 for (double b : {0.0, 0.05, 0.1, 0.15, 0.2}) {
                     const Cell c = cellOf(d.methods.value(QStringLiteral("FailureSpot-MLP p=%1 b=%2").arg(p).arg(b)).toObject(),
                                           QStringLiteral("unseen.timestamp_auroc"));
-                    s << " | " << (std::isnan(c.mean) ? QStringLiteral("--") : QString::number(100 * c.mean, 'f', 1));
+                    s << " | " << (std::isnan(c.mean) ? QStringLiteral("--") : QString::number(100 * c.mean, 'f', 1) + c.seedsSuffix());
                 }
                 s << " |\n";
             }

@@ -21,18 +21,6 @@ std::map<int, int> taskMinimumSteps(const std::vector<std::pair<int, int>> &task
     return out;
 }
 
-namespace {
-
-double checkedAuroc(const std::vector<double> &scores, const std::vector<int> &labels, const char *what)
-{
-    const double value = auroc(scores, labels);
-    if (std::isnan(value))
-        throw std::invalid_argument(std::string(what) + ": every evaluated item has the same label, so AUROC is undefined");
-    return value;
-}
-
-} // namespace
-
 AlphaMetrics alarmMetrics(const std::vector<EvaluatedTrajectory> &trajectories, const ConformalBand &band)
 {
     AlphaMetrics m;
@@ -102,12 +90,13 @@ DetectionMetrics evaluateDetection(const std::vector<EvaluatedTrajectory> &traje
         trajectoryMaxFull.push_back(full);
         trajectoryLabel.push_back(t.failed);
     }
+    // One class only (a split without a failure, or without a success) leaves an AUROC
+    // undefined: NaN, never a number such as 0.5 that would pass for chance in a mean.
     DetectionMetrics m;
-    m.timestampAuroc = checkedAuroc(s, y, "timestamp AUROC");
-    const double early = auroc(sEarly, yEarly);
-    m.timestampAurocEarly = early; // NaN is allowed here: early steps may hold one class only
-    m.trajectoryAuroc = checkedAuroc(trajectoryMax, trajectoryLabel, "trajectory AUROC");
-    m.trajectoryAurocFull = checkedAuroc(trajectoryMaxFull, trajectoryLabel, "trajectory AUROC");
+    m.timestampAuroc = auroc(s, y);
+    m.timestampAurocEarly = auroc(sEarly, yEarly);
+    m.trajectoryAuroc = auroc(trajectoryMax, trajectoryLabel);
+    m.trajectoryAurocFull = auroc(trajectoryMaxFull, trajectoryLabel);
     for (const ConformalBand &b : bands)
         m.perAlpha.push_back(alarmMetrics(trajectories, b));
     return m;

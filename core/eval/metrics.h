@@ -33,6 +33,7 @@ struct AlphaMetrics
 
 struct DetectionMetrics
 {
+    // NaN when undefined (one class only)
     double timestampAuroc = 0.0;
     double timestampAurocEarly = 0.0;   // restricted to t < the task's shortest rollout length
     double trajectoryAuroc = 0.0;       // max p_t over t < task_min_step (SAFE's rule)
@@ -44,8 +45,10 @@ struct DetectionMetrics
 // rollouts in the whole dataset, not only the evaluated ones).
 std::map<int, int> taskMinimumSteps(const std::vector<std::pair<int, int>> &taskAndLength);
 
-// AUROCs over the evaluated trajectories; throws std::invalid_argument when a class is missing
-// (all timestamps, or all trajectories, of one label). `bands` are one per alpha (may be empty).
+// AUROCs over the evaluated trajectories. An AUROC whose items all have one label (every
+// timestamp, or every trajectory, failed or all succeeded) is undefined and NaN (null in
+// metricsToJson). Throws std::invalid_argument when scores and labels differ in length.
+// `bands` are one per alpha (may be empty).
 DetectionMetrics evaluateDetection(const std::vector<EvaluatedTrajectory> &trajectories,
                                    const std::map<int, int> &taskMinSteps,
                                    const std::vector<ConformalBand> &bands);

@@ -78,10 +78,18 @@ private Q_SLOTS:
         QCOMPARE(a.tnrTrajectory, 1.0);
     }
 
-    void oneClassIsAnError()
+    void oneClassIsUndefined()
     {
-        const std::vector<EvaluatedTrajectory> t = {make("a", 0, false, -1, {0.1f, 0.2f}, {0, 0})};
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluateDetection(t, {}, {}));
+        // A split without a failure: every AUROC is undefined, NaN (null in JSON), not 0 or 0.5.
+        const std::vector<EvaluatedTrajectory> t = {make("a", 0, false, -1, {0.1f, 0.2f}, {0, 0}),
+                                                    make("b", 1, false, -1, {0.4f}, {0})};
+        const DetectionMetrics m = evaluateDetection(t, {}, {});
+        QVERIFY(std::isnan(m.timestampAuroc));
+        QVERIFY(std::isnan(m.trajectoryAuroc));
+        QVERIFY(std::isnan(m.trajectoryAurocFull));
+        const QJsonObject o = metricsToJson(m);
+        QVERIFY(o.value(QStringLiteral("trajectory_auroc")).isNull());
+        QVERIFY(o.value(QStringLiteral("timestamp_auroc")).isNull());
     }
 
     void singleFailedTrajectoryTimestampsOnly()
@@ -89,6 +97,14 @@ private Q_SLOTS:
         // One trajectory has both timestamp classes but a single trajectory class: the
         // timestamp AUROC is defined, the trajectory AUROC is not.
         const std::vector<EvaluatedTrajectory> t = {make("bad", 0, true, 1, {0.2f, 0.7f, 0.6f}, {0, 1, 1})};
+        const DetectionMetrics m = evaluateDetection(t, {}, {});
+        QCOMPARE(m.timestampAuroc, 1.0);
+        QVERIFY(std::isnan(m.trajectoryAuroc));
+    }
+
+    void lengthMismatchIsAnError()
+    {
+        const std::vector<EvaluatedTrajectory> t = {make("a", 0, false, -1, {0.1f, 0.2f}, {0})};
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluateDetection(t, {}, {}));
     }
 };
