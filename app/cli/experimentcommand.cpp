@@ -16,12 +16,22 @@ int runExperiment(const QStringList &arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Runs the evaluation protocol (3 seen tasks, 60/40 split of their rollouts, 7 unseen; a 15 % "
-        "timestamp-annotation budget) for every method of the chosen table on every dataset and "
-        "seed. Finished cells are kept in DIR/cells and not recomputed. Writes DIR/results.json, "
-        "DIR/tables.md, DIR/scores/ and DIR/figures/."));
+        "Runs the evaluation protocol (30 % of the tasks seen, 3 of 10, with a 60/40 split of their "
+        "rollouts, the rest unseen; a 15 % timestamp-annotation budget) for every method of the "
+        "chosen table on every dataset and seed. Each --data is one policy's dataset: a rollout "
+        "file, a folder of rollout files (.h5/.hdf5, one per task for example) or a comma-separated "
+        "list of files, which open as one dataset. Finished cells are kept in DIR/cells and not "
+        "recomputed. Writes DIR/results.json, DIR/tables.md, DIR/scores/ and DIR/figures/."));
     parser.addHelpOption();
-    const QCommandLineOption data(QStringLiteral("data"), QStringLiteral("rollout file (repeat for several policies)"), QStringLiteral("FILE"));
+    const QCommandLineOption data(QStringLiteral("data"),
+                                  QStringLiteral("one policy's dataset: a rollout file, a folder of them or FILE,FILE,... "
+                                                 "(repeat for several policies)"),
+                                  QStringLiteral("V"));
+    const QCommandLineOption features(QStringLiteral("features"),
+                                      QStringLiteral("what the feature-based methods read: vla (vla/features, default), "
+                                                     "signals (the named per-step signals as columns) or both (each "
+                                                     "dataset twice, the second named \"<name> (signals)\")"),
+                                      QStringLiteral("F"), QStringLiteral("vla"));
     const QCommandLineOption table(QStringLiteral("table"), QStringLiteral("overall, ablation, scaling or all (default overall)"),
                                    QStringLiteral("T"), QStringLiteral("overall"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
@@ -30,7 +40,7 @@ int runExperiment(const QStringList &arguments)
                                     QStringLiteral("1"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
-    parser.addOptions({data, table, seeds, threads, epochs, output, noFigures});
+    parser.addOptions({data, features, table, seeds, threads, epochs, output, noFigures});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
@@ -39,7 +49,14 @@ int runExperiment(const QStringList &arguments)
     bool okSeeds = false, okEpochs = false;
     plan.seeds = parser.value(seeds).toInt(&okSeeds);
     const double scale = parser.value(epochs).toDouble(&okEpochs);
-    if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0) {
+    const QString featureChoice = parser.value(features);
+    if (featureChoice == QLatin1String("signals"))
+        plan.features = {ExperimentFeatures::Signals};
+    else if (featureChoice == QLatin1String("both"))
+        plan.features = {ExperimentFeatures::Policy, ExperimentFeatures::Signals};
+    const bool okFeatures = featureChoice == QLatin1String("vla") || featureChoice == QLatin1String("signals") ||
+                            featureChoice == QLatin1String("both");
+    if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0 || !okFeatures) {
         err() << parser.helpText();
         return Usage;
     }

@@ -69,13 +69,52 @@ ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed
     return s;
 }
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress)
+namespace {
+
+// The named per-step signals as the feature matrix: one column per name, in signalNames order.
+StackedFeatures stackSignals(const RolloutDataset &dataset, const ProgressCallback &progress)
+{
+    const QStringList &names = dataset.info().signalNames;
+    if (names.isEmpty())
+        throw DataError(dataset.info().path, QString(), QStringLiteral("vla/signals"),
+                        QStringLiteral("features from the signals need named per-step signals (vla/signals/<name>), "
+                                       "and this dataset has none"));
+    StackedFeatures s;
+    s.offsets.push_back(0);
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        s.trajectories.push_back(t.index);
+        s.offsets.push_back(s.offsets.back() + t.numTimestamps);
+    }
+    s.rows.resize(s.offsets.back(), names.size());
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        if (!reportProgress(progress, t.index, dataset.size(), QStringLiteral("loading signals")))
+            throw Cancelled{};
+        const TrajectoryData d = dataset.loadTrajectory(t.index);
+        for (int c = 0; c < names.size(); ++c) {
+            const auto it = d.signals.find(names[c]);
+            if (it == d.signals.end() || it->second.size() != t.numTimestamps)
+                throw DataError(dataset.info().path, t.key, QStringLiteral("vla/signals/") + names[c],
+                                QStringLiteral("needs T = %1 values, one per timestamp").arg(t.numTimestamps));
+            s.rows.block(s.offsets[size_t(t.index)], c, t.numTimestamps, 1) = it->second;
+        }
+    }
+    reportProgress(progress, dataset.size(), dataset.size(), QStringLiteral("loading signals"));
+    return s;
+}
+
+} // namespace
+
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, ExperimentFeatures features)
 {
     ExperimentData d;
     d.dataset = &dataset;
-    std::vector<int> all(size_t(dataset.size()));
-    std::iota(all.begin(), all.end(), 0);
-    d.features = stackFeatures(dataset, all, progress);
+    if (features == ExperimentFeatures::Signals) {
+        d.features = stackSignals(dataset, progress);
+    } else {
+        std::vector<int> all(size_t(dataset.size()));
+        std::iota(all.begin(), all.end(), 0);
+        d.features = stackFeatures(dataset, all, progress);
+    }
     d.hasTimestampLabels = true;
     d.hasOverlappingChunks = dataset.info().chunkSize > dataset.info().execSteps;
     d.actprobeInputs.resize(d.features.rows.rows(), 3);

@@ -28,9 +28,16 @@ int seenTaskCount(int tasks, double seenFraction = kSeenTaskFraction);
 ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed,
                                     double seenFraction = kSeenTaskFraction, double trainFraction = 0.6);
 
+// What the feature-based methods (LogpZO, SAFE, MLP/LSTM, FailureSpot) read per timestamp:
+// the policy's features (vla/features), or the dataset's named per-step signals stacked as
+// columns in the order of DatasetInfo::signalNames. The action-derived inputs (weak
+// supervision, STAC, ActProbe) are the same either way.
+enum class ExperimentFeatures { Policy, Signals };
+
 // Everything the methods of one dataset share, loaded once: the features of every trajectory
-// stacked in one matrix, the action signals, the ground-truth per-timestep labels (empty when
-// the data has none, as the real pi0 statistics), outcomes and tasks.
+// (policy features or signals, as loadExperimentData was asked) stacked in one matrix, the
+// action signals, the ground-truth per-timestep labels (empty when the data has none, as the
+// real pi0 statistics), outcomes and tasks.
 struct ExperimentData
 {
     const RolloutDataset *dataset = nullptr;
@@ -46,6 +53,9 @@ struct ExperimentData
     int rows(int trajectory) const { return features.offsets[size_t(trajectory) + 1] - features.offsets[size_t(trajectory)]; }
 };
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {});
+// Throws DataError when the chosen features are missing (no signals, a trajectory without
+// features or with a signal of the wrong length).
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {},
+                                  ExperimentFeatures features = ExperimentFeatures::Policy);
 
 } // namespace failurespot

@@ -5,6 +5,7 @@
 
 #include "conformal/functionalband.h"
 #include "data/dataerror.h"
+#include "data/rolloutcollection.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -135,15 +136,96 @@ void writeScores(const QString &path, const ExperimentData &data, const Experime
         throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
 }
 
+struct Progress
+{
+    const ProgressCallback &callback;
+    long long &done;
+    long long total;
+};
+
+// Every seed and method of one dataset read with one choice of features: finished cells are
+// read back, missing ones computed and stored. Returns method -> seed -> cell.
+QJsonObject runDatasetCells(const RolloutDataset &dataset, ExperimentFeatures features, const QString &name,
+                            const QStringList &methods, const ExperimentPlan &plan, const QDir &out, Progress p)
+{
+    std::unique_ptr<ExperimentData> data; // loaded only when a cell must be computed
+    QJsonObject cells;
+    for (int seed = 0; seed < plan.seeds; ++seed) {
+        const ExperimentSplit split = makeExperimentSplit(dataset, unsigned(seed));
+        for (const QString &method : methods) {
+            if (!reportProgress(p.callback, p.done, p.total, QStringLiteral("%1 %2 seed %3").arg(name, method).arg(seed)))
+                throw Cancelled{};
+            ++p.done;
+            const QString cellPath = out.filePath(QStringLiteral("cells/%1/%2/seed%3.json").arg(name, slug(method)).arg(seed));
+            QJsonObject cell;
+            if (QFile::exists(cellPath)) {
+                QFile f(cellPath);
+                if (f.open(QIODevice::ReadOnly))
+                    cell = QJsonDocument::fromJson(f.readAll()).object();
+            }
+            if (cell.isEmpty()) {
+                if (!data)
+                    data = std::make_unique<ExperimentData>(loadExperimentData(dataset, {}, features));
+                ExperimentOptions options = plan.options;
+                options.seed = unsigned(seed);
+                QString base = method;
+                double pretrain = 1.0, budget = options.budgetFraction;
+                // Data scaling, as the paper: the fraction of each seen task's rollouts in
+                // the (pretraining) training split varies, the rest is held out; the main
+                // configuration is 60 %.
+                ExperimentSplit cellSplit = split;
+                if (parseScaling(method, pretrain, budget)) {
+                    base = QStringLiteral("FailureSpot-MLP");
+                    options.budgetFraction = budget;
+                    cellSplit = makeExperimentSplit(dataset, unsigned(seed), kSeenTaskFraction, pretrain);
+                }
+                QElapsedTimer clock;
+                clock.start();
+                const MethodOutput output = runMethod(base, *data, cellSplit, options);
+                if (options.cancel && options.cancel->load())
+                    throw Cancelled{};
+                cell = evaluateCell(*data, cellSplit, output, clock.elapsed() / 1000.0);
+                if (output.applicable) {
+                    out.mkpath(QStringLiteral("scores/%1/%2").arg(name, slug(method)));
+                    writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, cellSplit, output);
+                }
+                QDir().mkpath(QFileInfo(cellPath).absolutePath());
+                writeJson(cellPath, cell);
+            }
+            QJsonObject byMethod = cells.value(method).toObject();
+            byMethod.insert(QString::number(seed), cell);
+            cells.insert(method, byMethod);
+        }
+    }
+    return cells;
+}
+
 } // namespace
 
 QString datasetShortName(const RolloutDataset &dataset)
 {
     const QString policy = dataset.info().policy;
-    QString name = QFileInfo(dataset.info().path).completeBaseName();
-    if (dataset.info().format == QLatin1String("pi0-libero-jsonl"))
+    const QString path = QDir::cleanPath(dataset.info().path);
+    QString name = QFileInfo(path).completeBaseName();
+    if (dataset.info().format == QLatin1String("pi0-libero-jsonl")) {
         name = QStringLiteral("pi0-real");
+    } else if (const auto *collection = dynamic_cast<const RolloutCollection *>(&dataset)) {
+        // A folder by its name (which may hold dots); a list by its files' base names, in the
+        // collection's order, short enough for a folder name under cells/.
+        QStringList names;
+        for (int m = 0; m < collection->memberCount(); ++m)
+            names << QFileInfo(collection->member(m).info().path).completeBaseName();
+        name = QFileInfo(path).isDir() ? QFileInfo(path).fileName() : names.join(u'+');
+        if (name.size() > 60)
+            name = QStringLiteral("%1+%2 more").arg(names.first()).arg(names.size() - 1);
+    }
     return name.isEmpty() ? policy : name;
+}
+
+QString experimentDatasetName(const RolloutDataset &dataset, ExperimentFeatures features)
+{
+    const QString name = datasetShortName(dataset);
+    return features == ExperimentFeatures::Signals ? name + QStringLiteral(" (signals)") : name;
 }
 
 QStringList methodsForTable(const QString &table)
@@ -171,64 +253,18 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
     QDir out(QFileInfo(plan.outputDir).absoluteFilePath());
     if (!out.mkpath(QStringLiteral(".")))
         throw DataError(plan.outputDir, QString(), QString(), QStringLiteral("cannot create the output folder"));
-    const long long total = (long long)(plan.datasets.size()) * plan.seeds * methods.size();
+    const long long total = (long long)(plan.datasets.size()) * (long long)(plan.features.size()) * plan.seeds * methods.size();
     long long done = 0;
     QJsonObject cellsByDataset;
     QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
     for (const QString &path : plan.datasets) {
         auto dataset = openRolloutDataset(path);
-        const QString name = datasetShortName(*dataset);
-        order.append(name);
-        std::unique_ptr<ExperimentData> data; // loaded only when a cell must be computed
-        QJsonObject cells;
-        for (int seed = 0; seed < plan.seeds; ++seed) {
-            const ExperimentSplit split = makeExperimentSplit(*dataset, unsigned(seed));
-            for (const QString &method : methods) {
-                if (!reportProgress(progress, done, total, QStringLiteral("%1 %2 seed %3").arg(name, method).arg(seed)))
-                    throw Cancelled{};
-                ++done;
-                const QString cellPath = out.filePath(QStringLiteral("cells/%1/%2/seed%3.json").arg(name, slug(method)).arg(seed));
-                QJsonObject cell;
-                if (QFile::exists(cellPath)) {
-                    QFile f(cellPath);
-                    if (f.open(QIODevice::ReadOnly))
-                        cell = QJsonDocument::fromJson(f.readAll()).object();
-                }
-                if (cell.isEmpty()) {
-                    if (!data)
-                        data = std::make_unique<ExperimentData>(loadExperimentData(*dataset));
-                    ExperimentOptions options = plan.options;
-                    options.seed = unsigned(seed);
-                    QString base = method;
-                    double pretrain = 1.0, budget = options.budgetFraction;
-                    // Data scaling, as the paper: the fraction of each seen task's rollouts in
-                    // the (pretraining) training split varies, the rest is held out; the main
-                    // configuration is 60 %.
-                    ExperimentSplit cellSplit = split;
-                    if (parseScaling(method, pretrain, budget)) {
-                        base = QStringLiteral("FailureSpot-MLP");
-                        options.budgetFraction = budget;
-                        cellSplit = makeExperimentSplit(*dataset, unsigned(seed), kSeenTaskFraction, pretrain);
-                    }
-                    QElapsedTimer clock;
-                    clock.start();
-                    const MethodOutput output = runMethod(base, *data, cellSplit, options);
-                    if (options.cancel && options.cancel->load())
-                        throw Cancelled{};
-                    cell = evaluateCell(*data, cellSplit, output, clock.elapsed() / 1000.0);
-                    if (output.applicable) {
-                        out.mkpath(QStringLiteral("scores/%1/%2").arg(name, slug(method)));
-                        writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, cellSplit, output);
-                    }
-                    QDir().mkpath(QFileInfo(cellPath).absolutePath());
-                    writeJson(cellPath, cell);
-                }
-                QJsonObject byMethod = cells.value(method).toObject();
-                byMethod.insert(QString::number(seed), cell);
-                cells.insert(method, byMethod);
-            }
+        for (const ExperimentFeatures features : plan.features) {
+            const QString name = experimentDatasetName(*dataset, features);
+            order.append(name);
+            cellsByDataset.insert(name, runDatasetCells(*dataset, features, name, methods, plan, out,
+                                                        Progress{progress, done, total}));
         }
-        cellsByDataset.insert(name, cells);
     }
     reportProgress(progress, total, total, QStringLiteral("done"));
     QJsonObject results = aggregateResults(cellsByDataset, plan.seeds);

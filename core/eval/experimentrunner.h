@@ -11,7 +11,12 @@ namespace failurespot {
 
 struct ExperimentPlan
 {
-    QStringList datasets;          // rollout files (or the pi0 JSON-lines folder)
+    // One policy dataset each: a rollout file, a folder of rollout files or a comma-separated
+    // list of them (one dataset, RolloutCollection), or the pi0 JSON-lines folder.
+    QStringList datasets;
+    // What the feature-based methods read; each choice runs every dataset once, the signals
+    // under the name "<dataset> (signals)", so both sit side by side in the tables.
+    std::vector<ExperimentFeatures> features{ExperimentFeatures::Policy};
     QString table = QStringLiteral("overall"); // overall, ablation, scaling or all
     int seeds = 3;
     QString outputDir;
@@ -21,7 +26,7 @@ struct ExperimentPlan
 // One (dataset, method, seed) cell: what the runner stores in DIR/cells/ and DIR/scores/.
 struct CellKey
 {
-    QString dataset;               // a short name: the policy, or the file's base name
+    QString dataset;               // experimentDatasetName
     QString method;
     int seed = 0;
 };
@@ -34,6 +39,11 @@ QStringList methodsForTable(const QString &table);
 // paper's Table 1 and Table 2 layouts) and DIR/scores/*.csv. Throws DataError, Cancelled.
 QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &progress = {});
 
+// The file's base name (a folder's name for a folder, the files' base names joined by '+' for a
+// list, "pi0-real" for the pi0 JSON-lines data), or the policy when there is none.
 QString datasetShortName(const RolloutDataset &dataset);
+// The name of a dataset's cells and table columns: the short name, with " (signals)" appended
+// when the methods read the signals (so cells of the two never mix in one output folder).
+QString experimentDatasetName(const RolloutDataset &dataset, ExperimentFeatures features);
 
 } // namespace failurespot

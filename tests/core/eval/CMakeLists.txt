@@ -10,3 +10,4 @@ fs_add_test(NAME tst_failuremodediscovery SOURCES tst_failuremodediscovery.cpp L
 fs_add_test(NAME tst_modeanalysis SOURCES tst_modeanalysis.cpp LIBS core)
 fs_add_test(NAME tst_experimentsplit SOURCES tst_experimentsplit.cpp LIBS core)
 fs_add_test(NAME tst_undefinedauroc SOURCES tst_undefinedauroc.cpp statisticsrollouts.cpp LIBS core)
+fs_add_test(NAME tst_experimentfeatures SOURCES tst_experimentfeatures.cpp statisticsrollouts.cpp LIBS core)
