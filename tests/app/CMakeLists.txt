@@ -11,6 +11,8 @@ fs_add_cli_test(tst_climodel)
 fs_add_cli_test(tst_clilabels)
 fs_add_cli_test(tst_clievaluation)
 fs_add_cli_test(tst_climodes)
+# Real statistics-only data (the shared pi0.5 RoboCasa files), one file and their folder.
+fs_add_cli_test(tst_climultifile)
 find_package(Qt6 REQUIRED COMPONENTS Gui) # QImage checks the PNGs decode
 target_link_libraries(tst_climodes PRIVATE Qt6::Gui)
 # labels migrate against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).

@@ -12,9 +12,11 @@ struct CliResult
     QByteArray out, err;
 };
 
-inline CliResult runCli(const QStringList &arguments, int timeoutMs = 120000)
+inline CliResult runCli(const QStringList &arguments, int timeoutMs = 120000,
+                        const QProcessEnvironment &environment = QProcessEnvironment::systemEnvironment())
 {
     QProcess process;
+    process.setProcessEnvironment(environment);
     process.start(QStringLiteral(FS_CLI), arguments);
     if (!process.waitForFinished(timeoutMs))
         return {};
