@@ -104,7 +104,8 @@ StackedFeatures stackSignals(const RolloutDataset &dataset, const ProgressCallba
 
 } // namespace
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, ExperimentFeatures features)
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals,
+                                  ExperimentFeatures features)
 {
     ExperimentData d;
     d.dataset = &dataset;
@@ -121,7 +122,17 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
     std::vector<std::pair<int, int>> lengths;
     for (const TrajectoryInfo &t : dataset.trajectories()) {
         const TrajectoryData data = dataset.loadTrajectory(t.index);
-        ActionSignals s = signalsForTrajectory(dataset.info(), t, data);
+        ActionSignals s;
+        try {
+            s = signalsForTrajectory(dataset.info(), t, data);
+        } catch (const DataError &) {
+            // The one DataError it throws: neither chunks nor the chunk_mse/action_norm signals.
+            if (requireActionSignals)
+                throw;
+            const Eigen::VectorXf zero = Eigen::VectorXf::Zero(t.numTimestamps);
+            s = {zero, zero, zero};
+            d.hasActionSignals = false;
+        }
         const int begin = d.features.offsets[size_t(t.index)];
         for (int k = 0; k < t.numTimestamps; ++k)
             d.actprobeInputs.row(begin + k) << s.execMagnitude[k], s.consistency[k], float(k) / 100.0f;

@@ -49,13 +49,18 @@ struct ExperimentData
     std::map<int, int> taskMinSteps;           // shortest rollout per task over the dataset
     bool hasTimestampLabels = false;
     bool hasOverlappingChunks = false;         // H > K: STAC applies
+    bool hasActionSignals = true;              // false: neither chunks nor chunk_mse/action_norm (signals are 0)
 
     int rows(int trajectory) const { return features.offsets[size_t(trajectory) + 1] - features.offsets[size_t(trajectory)]; }
 };
 
-// Throws DataError when the chosen features are missing (no signals, a trajectory without
-// features or with a signal of the wrong length).
+// A file without any source of action signals is a DataError, unless `requireActionSignals`
+// is false: then its signals are zeros and hasActionSignals false (the realism report still
+// computes every statistic of the features, only its action side is n/a). Throws DataError
+// when the chosen `features` are missing (no signals, a trajectory without features or with a
+// signal of the wrong length).
 ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {},
+                                  bool requireActionSignals = true,
                                   ExperimentFeatures features = ExperimentFeatures::Policy);
 
 } // namespace failurespot

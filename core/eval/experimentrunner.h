@@ -18,6 +18,7 @@ struct ExperimentPlan
     // under the name "<dataset> (signals)", so both sit side by side in the tables.
     std::vector<ExperimentFeatures> features{ExperimentFeatures::Policy};
     QString table = QStringLiteral("overall"); // overall, ablation, scaling or all
+    QStringList methods;           // when not empty: only these of the table's methods
     int seeds = 3;
     QString outputDir;
     ExperimentOptions options;     // seed is set per cell

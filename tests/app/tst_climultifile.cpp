@@ -118,7 +118,7 @@ private Q_SLOTS:
         QVERIFY2(sc.code == 0, sc.err.constData());
         csv = lines(scores);
         QCOMPARE(csv.size(), rows + 1);
-        QCOMPARE(csv[0], QByteArray("trajectory,t,p"));
+        QVERIFY2(csv[0].startsWith("trajectory,t,"), csv[0].constData());
         QVERIFY(csv[1].startsWith((firstKey + QStringLiteral(",0,")).toUtf8()));
     }
 

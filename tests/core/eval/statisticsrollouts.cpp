@@ -53,6 +53,7 @@ ExperimentPlan quickPlan(const QStringList &datasets, const QString &outputDir, 
     plan.seeds = seeds;
     plan.outputDir = outputDir;
     plan.options.mlpEpochs = 2;
+    plan.options.safeMlpEpochs = 2;
     plan.options.lstmEpochs = 1;
     plan.options.fineTuneEpochs = 1;
     plan.options.hidden = 8;

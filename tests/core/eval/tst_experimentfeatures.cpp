@@ -32,7 +32,7 @@ private Q_SLOTS:
         const auto dataset = openRolloutDataset(m_path);
         QCOMPARE(dataset->info().signalNames.size(), int(std::size(statisticsrollouts::kSignals)));
         const ExperimentData policy = loadExperimentData(*dataset);
-        const ExperimentData signals = loadExperimentData(*dataset, {}, ExperimentFeatures::Signals);
+        const ExperimentData signals = loadExperimentData(*dataset, {}, true, ExperimentFeatures::Signals);
         QCOMPARE(policy.features.rows.cols(), Eigen::Index(6));
         QCOMPARE(signals.features.rows.cols(), Eigen::Index(dataset->info().signalNames.size()));
         QCOMPARE(signals.features.offsets, policy.features.offsets);
@@ -54,7 +54,7 @@ private Q_SLOTS:
         const auto dataset = openRolloutDataset(path);
         QVERIFY(dataset->info().signalNames.isEmpty());
         try {
-            loadExperimentData(*dataset, {}, ExperimentFeatures::Signals);
+            loadExperimentData(*dataset, {}, true, ExperimentFeatures::Signals);
             QFAIL("features from signals of a file without signals");
         } catch (const DataError &e) {
             QVERIFY2(e.text().contains(QStringLiteral("field 'vla/signals'")), qPrintable(e.text()));
