@@ -22,7 +22,7 @@ const char kDescription[] =
     "Statistics that decide whether trajectory labels are enough for failure detection, computed the same way on "
     "every file and printed side by side (one column per FILE and per REAL). Every file needs outcomes and "
     "features. Raw features, rows pooled over all trajectories.\n"
-    "1 early predictability: SAFE-MLP (runMethod, the experiments' protocol: 3 seen tasks, 60 % of their rollouts "
+    "1 early predictability: SAFE-MLP (runMethod, the experiments' protocol: 30 % of the tasks seen, 60 % of their rollouts "
     "train, the other tasks unseen) trained once per seed; each evaluated trajectory is scored by its max score over "
     "t < max(1, ceil(q m)), m the task's shortest rollout, q in {0.1, 0.25, 0.5, 1} (q = 1 is the protocol's "
     "trajectory AUROC); trajectory AUROC on the seen and the unseen evaluation sets, mean over the seeds where it "

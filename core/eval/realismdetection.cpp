@@ -79,7 +79,7 @@ EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, c
         try {
             split = makeExperimentSplit(dataset, unsigned(seed));
         } catch (const DataError &error) {
-            // Too few tasks for 3 seen and the rest unseen: the statistic does not exist for this
+            // Too few tasks for some seen and the rest unseen: the statistic does not exist for this
             // file, which is a result of the report, not a failure of it.
             e.applicable = false;
             e.reason = error.message();
