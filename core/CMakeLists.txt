@@ -26,6 +26,7 @@ add_library(core STATIC
   data/featureoverview.cpp
   # data: more readers are added below this line
   data/pi0jsonldataset.cpp
+  data/rolloutcollection.cpp
   data/videoframereader.cpp
   sim/tasklibrary.cpp
   sim/policyprofile.cpp

@@ -6,6 +6,7 @@
 #include "signals/weaksupervision.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -23,22 +24,35 @@ void seededShuffle(std::vector<T> &v, std::mt19937 &rng)
 
 } // namespace
 
-ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed, int seenTaskCount, double trainFraction)
+int seenTaskCount(int tasks, double seenFraction)
 {
+    // Rounded half up, as the protocol's other fractions: 0.3 x 10 = 3 seen (the paper's split).
+    const int count = int(std::floor(seenFraction * double(tasks) + 0.5));
+    return std::clamp(count, 1, std::max(1, tasks - 1));
+}
+
+ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed, double seenFraction, double trainFraction)
+{
+    if (!(seenFraction > 0.0 && seenFraction < 1.0))
+        throw DataError(dataset.info().path, QString(), QStringLiteral("task_id"),
+                        QStringLiteral("the seen share of the tasks must lie in (0, 1), got %1").arg(seenFraction));
     std::map<int, std::vector<int>> byTask;
     for (const TrajectoryInfo &t : dataset.trajectories())
         byTask[t.taskId].push_back(t.index);
     std::vector<int> tasks;
     for (const auto &[task, members] : byTask)
         tasks.push_back(task);
-    if (int(tasks.size()) <= seenTaskCount)
+    if (tasks.size() < 2)
         throw DataError(dataset.info().path, QString(), QStringLiteral("task_id"),
-                        QStringLiteral("the protocol needs more than %1 tasks, the file has %2").arg(seenTaskCount).arg(tasks.size()));
+                        QStringLiteral("the protocol needs at least 2 tasks (some seen, some unseen), the dataset has %1; "
+                                       "open several tasks' files together (a folder or a comma-separated list)")
+                            .arg(tasks.size()));
+    const int seenCount = seenTaskCount(int(tasks.size()), seenFraction);
     std::mt19937 rng(seed * 7919u + 17u);
     seededShuffle(tasks, rng);
     ExperimentSplit s;
-    s.seenTasks.assign(tasks.begin(), tasks.begin() + seenTaskCount);
-    s.unseenTasks.assign(tasks.begin() + seenTaskCount, tasks.end());
+    s.seenTasks.assign(tasks.begin(), tasks.begin() + seenCount);
+    s.unseenTasks.assign(tasks.begin() + seenCount, tasks.end());
     std::sort(s.seenTasks.begin(), s.seenTasks.end());
     std::sort(s.unseenTasks.begin(), s.unseenTasks.end());
     for (int task : s.seenTasks) {
@@ -55,13 +69,53 @@ ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed
     return s;
 }
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals)
+namespace {
+
+// The named per-step signals as the feature matrix: one column per name, in signalNames order.
+StackedFeatures stackSignals(const RolloutDataset &dataset, const ProgressCallback &progress)
+{
+    const QStringList &names = dataset.info().signalNames;
+    if (names.isEmpty())
+        throw DataError(dataset.info().path, QString(), QStringLiteral("vla/signals"),
+                        QStringLiteral("features from the signals need named per-step signals (vla/signals/<name>), "
+                                       "and this dataset has none"));
+    StackedFeatures s;
+    s.offsets.push_back(0);
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        s.trajectories.push_back(t.index);
+        s.offsets.push_back(s.offsets.back() + t.numTimestamps);
+    }
+    s.rows.resize(s.offsets.back(), names.size());
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        if (!reportProgress(progress, t.index, dataset.size(), QStringLiteral("loading signals")))
+            throw Cancelled{};
+        const TrajectoryData d = dataset.loadTrajectory(t.index);
+        for (int c = 0; c < names.size(); ++c) {
+            const auto it = d.signals.find(names[c]);
+            if (it == d.signals.end() || it->second.size() != t.numTimestamps)
+                throw DataError(dataset.info().path, t.key, QStringLiteral("vla/signals/") + names[c],
+                                QStringLiteral("needs T = %1 values, one per timestamp").arg(t.numTimestamps));
+            s.rows.block(s.offsets[size_t(t.index)], c, t.numTimestamps, 1) = it->second;
+        }
+    }
+    reportProgress(progress, dataset.size(), dataset.size(), QStringLiteral("loading signals"));
+    return s;
+}
+
+} // namespace
+
+ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals,
+                                  ExperimentFeatures features)
 {
     ExperimentData d;
     d.dataset = &dataset;
-    std::vector<int> all(size_t(dataset.size()));
-    std::iota(all.begin(), all.end(), 0);
-    d.features = stackFeatures(dataset, all, progress);
+    if (features == ExperimentFeatures::Signals) {
+        d.features = stackSignals(dataset, progress);
+    } else {
+        std::vector<int> all(size_t(dataset.size()));
+        std::iota(all.begin(), all.end(), 0);
+        d.features = stackFeatures(dataset, all, progress);
+    }
     d.hasTimestampLabels = true;
     d.hasOverlappingChunks = dataset.info().chunkSize > dataset.info().execSteps;
     d.actprobeInputs.resize(d.features.rows.rows(), 3);

@@ -9,21 +9,35 @@
 
 namespace failurespot {
 
-// The evaluation protocol's split of one policy dataset for one seed: 3 seen tasks, 7 unseen;
-// 60 % of each seen task's rollouts train, 40 % are the seen evaluation set (whose successes
-// calibrate the conformal band); every unseen-task rollout is evaluated only.
+// The evaluation protocol's split of one policy dataset for one seed: 30 % of the tasks seen
+// (kSeenTaskFraction: 3 of 10, as the paper; 4 of 12), the rest unseen; 60 % of each seen
+// task's rollouts train, 40 % are the seen evaluation set (whose successes calibrate the
+// conformal band); every unseen-task rollout is evaluated only.
 struct ExperimentSplit
 {
     std::vector<int> seenTasks, unseenTasks;
     std::vector<int> train, seenEval, unseenEval; // dataset trajectory indices, ascending
 };
 
-ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed, int seenTaskCount = 3,
-                                    double trainFraction = 0.6);
+inline constexpr double kSeenTaskFraction = 0.3;
+
+// round(seenFraction * tasks), at least 1 and at most tasks - 1 (tasks >= 2).
+int seenTaskCount(int tasks, double seenFraction = kSeenTaskFraction);
+
+// Throws DataError when the dataset has fewer than 2 tasks.
+ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed,
+                                    double seenFraction = kSeenTaskFraction, double trainFraction = 0.6);
+
+// What the feature-based methods (LogpZO, SAFE, MLP/LSTM, FailureSpot) read per timestamp:
+// the policy's features (vla/features), or the dataset's named per-step signals stacked as
+// columns in the order of DatasetInfo::signalNames. The action-derived inputs (weak
+// supervision, STAC, ActProbe) are the same either way.
+enum class ExperimentFeatures { Policy, Signals };
 
 // Everything the methods of one dataset share, loaded once: the features of every trajectory
-// stacked in one matrix, the action signals, the ground-truth per-timestep labels (empty when
-// the data has none, as the real pi0 statistics), outcomes and tasks.
+// (policy features or signals, as loadExperimentData was asked) stacked in one matrix, the
+// action signals, the ground-truth per-timestep labels (empty when the data has none, as the
+// real pi0 statistics), outcomes and tasks.
 struct ExperimentData
 {
     const RolloutDataset *dataset = nullptr;
@@ -42,8 +56,11 @@ struct ExperimentData
 
 // A file without any source of action signals is a DataError, unless `requireActionSignals`
 // is false: then its signals are zeros and hasActionSignals false (the realism report still
-// computes every statistic of the features, only its action side is n/a).
+// computes every statistic of the features, only its action side is n/a). Throws DataError
+// when the chosen `features` are missing (no signals, a trajectory without features or with a
+// signal of the wrong length).
 ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {},
-                                  bool requireActionSignals = true);
+                                  bool requireActionSignals = true,
+                                  ExperimentFeatures features = ExperimentFeatures::Policy);
 
 } // namespace failurespot

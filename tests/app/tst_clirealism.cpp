@@ -85,10 +85,14 @@ private Q_SLOTS:
 
     void tooFewTasksIsNotAnError()
     {
-        // Three tasks: the protocol (3 seen, the rest unseen) cannot run; the rest is computed.
-        const CliResult r = runCli({QStringLiteral("realism"), sample("three-tasks.h5"), QStringLiteral("--seeds"), QStringLiteral("1")});
+        // One task: the protocol (some tasks seen, the rest unseen) cannot run; the rest is computed.
+        testfiles::Sample oneTask = testfiles::makeSample();
+        for (auto &t : oneTask.trajectories)
+            t.taskId = 0;
+        const QString path = testfiles::writeSample(m_dir.filePath(QStringLiteral("one-task.h5")), oneTask);
+        const CliResult r = runCli({QStringLiteral("realism"), path, QStringLiteral("--seeds"), QStringLiteral("1")});
         QVERIFY2(r.code == 0, r.err.constData());
-        QVERIFY2(r.out.contains("1 and 5 n/a: the protocol needs more than 3 tasks"), r.out.constData());
+        QVERIFY2(r.out.contains("1 and 5 n/a: the protocol needs at least 2 tasks"), r.out.constData());
         QVERIFY2(r.out.contains("2 task share of variance"), r.out.constData());
     }
 

@@ -220,16 +220,17 @@ private Q_SLOTS:
 
     void tooFewTasksLeavesTheRest()
     {
+        // One task: the protocol needs some tasks seen and some unseen.
         MemoryDataset dataset;
-        fill(dataset, 2.0f, 3, false);
+        fill(dataset, 2.0f, 1, false);
         const RealismReport r = computeRealism(dataset, seeds());
         QVERIFY(!r.early.applicable);
         QVERIFY2(r.early.reason.contains(QLatin1String("tasks")), qPrintable(r.early.reason));
         QVERIFY(!r.action.applicable); // no chunks, no chunk_mse
-        // Task variance 2/3 of about 1.84 (the separation 1.01, t / 10 0.17).
-        QVERIFY2(std::abs(r.taskShare - 0.362) < 0.01, qPrintable(QString::number(r.taskShare)));
+        // One task has no variance between tasks; what varies is the separation and t / 10.
+        QCOMPARE(r.taskShare, 0.0);
         QCOMPARE(r.effectiveDimension, 2);
-        QCOMPARE(r.smoothness.trajectories, 36);
+        QCOMPARE(r.smoothness.trajectories, 12);
     }
 
     void cancelStops()
