@@ -33,6 +33,7 @@ add_library(core STATIC
   sim/tabletopenv.cpp
   sim/scriptedpolicy.cpp
   sim/featuremap.cpp
+  sim/calibratedlatent.cpp
   sim/framerenderer.cpp
   sim/episodesimulator.cpp
   sim/rolloutsimulator.cpp

@@ -37,6 +37,10 @@ int runSimulate(const QStringList &arguments)
     const QCommandLineOption rollouts(QStringLiteral("rollouts"), QStringLiteral("rollouts per task (default 50)"), QStringLiteral("N"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("random seed (default 0)"), QStringLiteral("N"));
     const QCommandLineOption featureDim(QStringLiteral("feature-dim"), QStringLiteral("hidden-state width F (default 256)"), QStringLiteral("F"));
+    const QCommandLineOption featureModel(QStringLiteral("feature-model"),
+                                          QStringLiteral("v2 (default, calibrated against real hidden states) or v1 "
+                                                         "(the model of earlier results)"),
+                                          QStringLiteral("MODEL"));
     const QCommandLineOption frameSize(QStringLiteral("frame-size"), QStringLiteral("frame width and height, 16 to 256 (default 128)"), QStringLiteral("PX"));
     const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("worker threads (default: one per core)"), QStringLiteral("N"));
     const QCommandLineOption noFrames(QStringLiteral("no-frames"), QStringLiteral("leave frames out"));
@@ -45,7 +49,7 @@ int runSimulate(const QStringList &arguments)
                                                     "(default agentview)"),
                                      QStringLiteral("LIST"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("the file to write"), QStringLiteral("FILE.h5"));
-    parser.addOptions({policy, tasks, rollouts, seed, featureDim, frameSize, threads, noFrames, cameras, output});
+    parser.addOptions({policy, tasks, rollouts, seed, featureDim, featureModel, frameSize, threads, noFrames, cameras, output});
     parser.process(arguments);
     if (!parser.positionalArguments().isEmpty() || !parser.isSet(output) || !parser.isSet(policy)) {
         err() << parser.helpText();
@@ -62,6 +66,12 @@ int runSimulate(const QStringList &arguments)
     options.seed = std::uint64_t(seedValue);
     if (parser.isSet(noFrames))
         options.frameSize = 0;
+    if (parser.isSet(featureModel)) {
+        const auto model = featureModelByName(parser.value(featureModel));
+        if (!model)
+            return fail(name, QStringLiteral("unknown --feature-model '%1' (expected v1 or v2)").arg(parser.value(featureModel)));
+        options.featureModel = *model;
+    }
     if (parser.isSet(cameras)) {
         options.cameras.clear();
         for (const QString &cameraName : parser.value(cameras).split(u',', Qt::SkipEmptyParts)) {

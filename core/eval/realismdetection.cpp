@@ -70,6 +70,10 @@ EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, c
                                         const ProgressCallback &progress)
 {
     EarlyPredictability e;
+    if (seeds < 1) {
+        e.reason = QStringLiteral("not computed (no SAFE-MLP seeds asked for)");
+        return e;
+    }
     const RolloutDataset &dataset = *data.dataset;
     const size_t atOne = earlyFractions().size() - 1;
     for (int seed = 0; seed < seeds; ++seed) {

@@ -51,7 +51,8 @@ struct EarlyPredictability
 // Statistics 1 and 5: for each seed 0..seeds-1 the protocol's split (makeExperimentSplit),
 // SAFE-MLP trained once through runMethod (options as given, seed set per seed), and every q
 // evaluated from the same scores. Not applicable (with the reason) when the file has too few
-// tasks for the protocol. Throws Cancelled when progress returns false or options.cancel is set.
+// tasks for the protocol, or when seeds < 1 (statistics 1 and 5 are then left out, as when only
+// the cheap statistics are wanted). Throws Cancelled when progress returns false or options.cancel is set.
 EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, const ExperimentOptions &options,
                                         const ProgressCallback &progress = {});
 

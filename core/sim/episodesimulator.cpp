@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "calibratedlatent.h"
 #include "featuremap.h"
 #include "framerenderer.h"
 #include "scriptedpolicy.h"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace failurespot {
 
@@ -66,16 +68,23 @@ struct Episode
     const EpisodeRequest &req;
     SimRandom rng;
     SimRandom latentNoise; // separate, so leaving features out does not change the rollout
+    SimRandom chunkNoise;  // the calibrated model's extra chunk noise, separate for the same reason
     TabletopEnv env;
     PlanState plan;
     Injection inj;
+    std::optional<CalibratedLatent> calibrated; // the V2 feature model's own state
     std::vector<Action7> executed;
     double lastGripper = -1.0;
 
     Episode(const EpisodeRequest &r, std::uint64_t seed)
-        : req(r), rng(seed), latentNoise(seed ^ 0x6c6174656e74ull), env(TabletopEnv::start(*r.task)) {}
+        : req(r), rng(seed), latentNoise(seed ^ 0x6c6174656e74ull), chunkNoise(seed ^ 0x63686e6bull), env(TabletopEnv::start(*r.task)) {}
 
-    std::vector<Action7> healthyChunk(int horizon)
+    DeviationState deviation() const
+    {
+        return {inj.tDev, inj.tRec, inj.sensitivity, inj.dipAt, inj.dipDepth};
+    }
+
+    std::vector<Action7> healthyChunk(int t, int horizon)
     {
         std::vector<Action7> chunk = ScriptedPolicy::predict(env, plan, horizon);
         // Small noise: a bias shared by the chunk plus independent jitter per action.
@@ -86,7 +95,24 @@ struct Episode
             for (int i = 3; i < 6; ++i)
                 a[i] += 0.002 * rng.normal();
         }
+        if (calibrated)
+            addDoubtNoise(chunk, calibrated->actionNoiseScale(t, deviation()) - 1.0);
         return chunk;
+    }
+
+    // Under the calibrated model a doubting policy samples noisier chunks: more of the same
+    // noise on the actions it predicts but does not execute (h >= K), from a stream of its own,
+    // so the executed actions, and with them the whole rollout, stay V1's.
+    void addDoubtNoise(std::vector<Action7> &chunk, double extra)
+    {
+        const Eigen::Vector3d bias(chunkNoise.normal(), chunkNoise.normal(), chunkNoise.normal());
+        for (size_t h = size_t(req.policy.execSteps); h < chunk.size(); ++h) {
+            Action7 &a = chunk[h];
+            for (int i = 0; i < 3; ++i)
+                a[i] += extra * (0.0005 * bias[i] + 0.0003 * chunkNoise.normal());
+            for (int i = 3; i < 6; ++i)
+                a[i] += extra * 0.002 * chunkNoise.normal();
+        }
     }
 
     std::vector<Action7> overrideChunk(int horizon)
@@ -156,8 +182,20 @@ struct Episode
         }
     }
 
+    // Stage, phase, done, end-effector position, gripper opening, held: what the policy sees.
+    Eigen::VectorXf situation() const
+    {
+        const double stages = double(req.task->stages.size());
+        Eigen::VectorXf s(8);
+        s << float(plan.stage / stages), float(plan.phase / 8.0), float(plan.done ? 1.0 : 0.0), float(3.0 * env.ee[0]),
+            float(3.0 * env.ee[1]), float(3.0 * env.ee[2]), float(env.opening), env.held >= 0 ? 1.0f : 0.0f;
+        return s;
+    }
+
     Eigen::VectorXf latent(int t, const Eigen::VectorXf &taskEmbedding)
     {
+        if (calibrated)
+            return calibrated->latent(t, deviation(), situation(), *req.features, req.task->id);
         // The policy's confidence falls gradually once it has deviated, and comes back after
         // a recovery; before t_dev it is the same as in a successful rollout.
         // How strongly the representation reflects a deviation varies by rollout (some failures
@@ -174,17 +212,12 @@ struct Episode
         if (inj.dipAt >= 0 && t >= inj.dipAt)
             confidence -= inj.dipDepth * std::exp(-double(t - inj.dipAt) * k / 25.0);
         confidence += 0.08 * latentNoise.normal();
-        const double stages = double(req.task->stages.size());
         Eigen::VectorXf z(FeatureMap::kLatentDim);
         z.head(FeatureMap::kTaskEmbeddingDim) = taskEmbedding;
         int i = FeatureMap::kTaskEmbeddingDim;
-        z[i++] = float(plan.stage / stages);
-        z[i++] = float(plan.phase / 8.0);
-        z[i++] = float(plan.done ? 1.0 : 0.0);
-        for (int d = 0; d < 3; ++d)
-            z[i++] = float(3.0 * env.ee[d]);
-        z[i++] = float(env.opening);
-        z[i++] = env.held >= 0 ? 1.0f : 0.0f;
+        const Eigen::VectorXf s = situation();
+        z.segment(i, s.size()) = s;
+        i += int(s.size());
         z[i++] = float(1.2 * (2.0 * confidence - 1.0));
         z[i++] = float(-0.9 * (2.0 * confidence - 1.0));
         z[i++] = float(0.6 * confidence * confidence);
@@ -237,6 +270,8 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
     }
     out.mode = inj.mode;
     out.plannedSuccess = inj.mode == FailureMode::None || inj.recovers;
+    if (req.featureModel == FeatureModel::V2) // drawn after V1's, so V1 files never change
+        ep.calibrated.emplace(ep.latentNoise, !out.plannedSuccess, req.policy.execSteps);
 
     const int H = req.policy.chunkSize, K = req.policy.execSteps, D = 7;
     const Eigen::VectorXf taskEmbedding = req.features ? req.features->taskEmbedding(req.task->id) : Eigen::VectorXf();
@@ -269,7 +304,7 @@ SimulatedRollout EpisodeSimulator::simulate(const EpisodeRequest &req)
                 inj.tRec = inj.mode == FailureMode::Swinging ? t + (10 + K - 1) / K : t;
             }
         }
-        chunks.push_back(overriding ? ep.overrideChunk(H) : ep.healthyChunk(H));
+        chunks.push_back(overriding ? ep.overrideChunk(H) : ep.healthyChunk(t, H));
         for (int k = 0; k < K && n < req.stepLimit && !success; ++k, ++n) {
             for (size_t c = 0; req.frameSize > 0 && c < renderers.size(); ++c) {
                 std::vector<std::uint8_t> &frames = c == 0 ? out.frames : out.moreFrames[c - 1];

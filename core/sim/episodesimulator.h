@@ -2,6 +2,7 @@
 
 #include "data/trajectory.h"
 #include "failuremode.h"
+#include "featuremap.h"
 #include "framerenderer.h"
 #include "policyprofile.h"
 #include "tasklibrary.h"
@@ -11,8 +12,6 @@
 
 namespace failurespot {
 
-class FeatureMap;
-
 struct EpisodeRequest
 {
     PolicyProfile policy;
@@ -21,6 +20,9 @@ struct EpisodeRequest
     std::uint64_t seed = 0;
     int stepLimit = 520;            // LIBERO-10's limit
     const FeatureMap *features = nullptr; // null: no vla/features
+    // The representation model; V2 also makes a doubting policy's chunks noisier, so it
+    // applies with or without features. `features`, when set, must be built for the same model.
+    FeatureModel featureModel = FeatureModel::V2;
     int frameSize = 0;              // 0: no frames
     // Rendered at every env step when frameSize > 0, the default camera first.
     std::vector<SimCamera> cameras{SimCamera::AgentView};

@@ -35,7 +35,7 @@ RolloutSimulator::RolloutSimulator(const SimulationOptions &options)
     // default camera), so the rollouts keep that order too: frames is always the default camera.
     std::sort(m_options.cameras.begin(), m_options.cameras.end());
     if (options.featureDim > 0)
-        m_features = std::make_unique<FeatureMap>(options.featureDim);
+        m_features = std::make_unique<FeatureMap>(options.featureDim, options.featureModel);
     if (m_options.threads <= 0)
         m_options.threads = int(std::max(1u, std::thread::hardware_concurrency()));
 }
@@ -51,9 +51,10 @@ DatasetInfo RolloutSimulator::datasetInfo() const
     info.actionDim = 7;
     info.featureDim = m_options.featureDim;
     info.envArgs = QStringLiteral("{\"env_name\": \"failurespot-sim-libero10\", \"seed\": %1, \"step_limit\": %2, "
-                                  "\"action_space\": \"ee_delta_7d\"}")
+                                  "\"action_space\": \"ee_delta_7d\", \"feature_model\": \"%3\"}")
                        .arg(m_options.seed)
-                       .arg(m_options.stepLimit);
+                       .arg(m_options.stepLimit)
+                       .arg(featureModelName(m_options.featureModel));
     return info;
 }
 
@@ -66,6 +67,7 @@ SimulatedRollout RolloutSimulator::simulate(int index) const
     request.seed = m_options.seed;
     request.stepLimit = m_options.stepLimit;
     request.features = m_features.get();
+    request.featureModel = m_options.featureModel;
     request.frameSize = m_options.frameSize;
     request.cameras = m_options.cameras;
     SimulatedRollout rollout = EpisodeSimulator::simulate(request);

@@ -20,6 +20,7 @@ struct SimulationOptions
     int rolloutsPerTask = 50;
     std::uint64_t seed = 0;
     int featureDim = 256;                   // 0: no vla/features
+    FeatureModel featureModel = FeatureModel::V2; // V1: the model of files before calibration
     int frameSize = 128;                    // 0: no frames
     // The cameras rendered when there are frames, in any order: the agent view, when rendered,
     // is the default camera (first in SimulatedRollout and in the file). Only the agent view by

@@ -197,10 +197,13 @@ private Q_SLOTS:
         QVERIFY(retryToggles / retries > 1.5 * cleanToggles / cleans); // repeated grasps
     }
 
-    void featuresDriftOnlyAfterTheDeviation()
+    // The V1 model's defining property (the calibrated V2 shows an unlucky start earlier:
+    // tst_calibratedsimulator).
+    void v1FeaturesDriftOnlyAfterTheDeviation()
     {
         SimulationOptions o;
         o.policy = QStringLiteral("pi0");
+        o.featureModel = FeatureModel::V1;
         o.tasks = 2;
         o.rolloutsPerTask = 30;
         o.featureDim = 64;
