@@ -43,7 +43,7 @@ int runScore(const QStringList &arguments)
                 throw Cancelled{};
             const RowMatrixXf features = dataset->loadTrajectory(t.index).features;
             const Eigen::VectorXf p = detector.probabilities(features);
-            const Eigen::VectorXf score = detector.score(features);
+            const Eigen::VectorXf score = detector.scoreFromProbabilities(p);
             for (Eigen::Index k = 0; k < p.size(); ++k)
                 csv << t.key << ',' << k << ',' << score[k] << ',' << p[k] << '\n';
         }

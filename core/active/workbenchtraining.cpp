@@ -248,11 +248,10 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
     int longest = 0;
     for (int i = 0; i < n; ++i) {
         const auto rows = d.features.trajectory(i);
-        m.scores.push_back(m.detector.score(rows));
+        const Eigen::VectorXf p = m.detector.probabilities(rows);
+        m.scores.push_back(m.detector.scoreFromProbabilities(p));
         m.pseudoLabels.push_back(pseudoLabels(d.signals[size_t(i)], m.pretrained.weak));
-        // Entropy is of p_t, which is the score itself unless the detector sums it.
-        m.uncertainty.push_back(trajectoryUncertainty(m.detector.scoresCumulatively() ? m.detector.probabilities(rows) : m.scores.back(),
-                                                      SelectionStrategy::Entropy));
+        m.uncertainty.push_back(trajectoryUncertainty(p, SelectionStrategy::Entropy)); // entropy is of p_t
         longest = std::max(longest, d.rows(i));
     }
 

@@ -207,7 +207,7 @@ private:
         for (int i : evaluated()) {
             const auto rows = m_d.features.trajectory(i);
             out.probabilities[i] = d.probabilities(rows);
-            out.scores[i] = d.scoresCumulatively() ? d.score(rows) : out.probabilities[i];
+            out.scores[i] = d.scoreFromProbabilities(out.probabilities[i]);
         }
         return out;
     }

@@ -50,7 +50,11 @@ void FeatureScaler::applyTo(Eigen::Ref<RowMatrixXf> rows) const
 
 Eigen::VectorXf Detector::score(const Eigen::Ref<const RowMatrixXf> &features) const
 {
-    Eigen::VectorXf p = probabilities(features);
+    return scoreFromProbabilities(probabilities(features));
+}
+
+Eigen::VectorXf Detector::scoreFromProbabilities(Eigen::VectorXf p) const
+{
     if (scoresCumulatively()) {
         double sum = 0.0; // in double, as OnlineMonitor sums, so both agree on long episodes
         for (float &v : p)

@@ -44,6 +44,9 @@ struct Detector
     // detector trained with the cumulative loss (SAFE-MLP), whose loss trains
     // s_t = sum_{tau<=t} p_tau, so s_t is its score (as in SAFE's code).
     Eigen::VectorXf score(const Eigen::Ref<const RowMatrixXf> &features) const;
+    // The same score from probabilities() already computed, for callers that want both
+    // without running the network twice.
+    Eigen::VectorXf scoreFromProbabilities(Eigen::VectorXf p) const;
     bool scoresCumulatively() const { return trainedOn == LabelSource::Cumulative; }
     // What score() returns, for charts and reports: "p_t" or "s_t = Σ p_τ".
     QString scoreName() const;

@@ -187,6 +187,7 @@ private Q_SLOTS:
             sum += p[t];
             QVERIFY(std::abs(s[t] - sum) < 1e-5);
         }
+        QCOMPARE(d.scoreFromProbabilities(p), s); // the one-pass form callers use for both
         const Detector bce = trainDetector(config(DetectorKind::Mlp), LabelSource::Trajectory, m_set, nullptr, options).detector;
         QVERIFY(!bce.scoresCumulatively());
         QCOMPARE(bce.score(rows), bce.probabilities(rows));
