@@ -1,5 +1,6 @@
 #include "data/rolloutdataset.h"
 #include "eval/realism.h"
+#include "eval/realismcomparison.h"
 #include "sim/rolloutsimulator.h"
 
 #include <QDir>
@@ -177,18 +178,21 @@ private Q_SLOTS:
         const RealismReport sim = realismOf(v2, 0), old = realismOf(v1, 0);
         const RealismReport real = realismOf(robocasa(), 0), actions = realismOf(libero(), 0);
 
+        // 2, 3 and 4 by the report's own comparison (the tolerances `realism --against` uses).
+        const auto verdict = [](const RealismReport &file, const RealismReport &against, const QString &key) {
+            for (const auto &[k, v] : compareRealism(file, against).verdicts)
+                if (k == key)
+                    return v;
+            return RealismVerdict::NotAvailable;
+        };
         qInfo("task share %.3f (real %.3f, V1 %.3f)", sim.taskShare, real.taskShare, old.taskShare);
-        QVERIFY(std::abs(sim.taskShare - real.taskShare) <= 0.1);
-        QVERIFY(std::abs(old.taskShare - real.taskShare) > 0.1);
-
         qInfo("effective dimension %d (real %d, V1 %d)", sim.effectiveDimension, real.effectiveDimension,
               old.effectiveDimension);
-        const auto factor = [](double a, double b) { return std::max(a, b) / std::min(a, b); };
-        QVERIFY(factor(sim.effectiveDimension, real.effectiveDimension) <= 2.0);
-        QVERIFY(factor(old.effectiveDimension, real.effectiveDimension) > 2.0);
-
         qInfo("lag-1 %.3f (real %.3f)", sim.smoothness.median, real.smoothness.median);
-        QVERIFY(std::abs(sim.smoothness.median - real.smoothness.median) <= 0.1);
+        for (const QString &key : {QStringLiteral("task_share"), QStringLiteral("effective_dimension"), QStringLiteral("smoothness")})
+            QVERIFY2(verdict(sim, real, key) == RealismVerdict::Ok, qPrintable(key));
+        QVERIFY(verdict(old, real, QStringLiteral("task_share")) == RealismVerdict::Off);
+        QVERIFY(verdict(old, real, QStringLiteral("effective_dimension")) == RealismVerdict::Off);
 
         QVERIFY(sim.action.applicable && actions.action.applicable);
         qInfo("STAC AUROC %.3f (real pi0 %.3f)", sim.action.stacAuroc, actions.action.stacAuroc);
