@@ -41,28 +41,29 @@ add_library(core STATIC
   signals/weaksupervision.cpp
   eval/auroc.cpp
   eval/metrics.cpp
-  eval/scoretable.cpp
-  eval/logpzo.cpp
-  eval/experimentcontext.cpp
-  eval/experimentmethods.cpp
-  eval/experimenttables.cpp
-  eval/experimentrunner.cpp
-  eval/realismstatistics.cpp
-  eval/realismdetection.cpp
-  eval/realism.cpp
-  eval/realismcomparison.cpp
-  eval/realismjson.cpp
   eval/detectionoutcome.cpp
-  eval/modefeatures.cpp
   eval/clusteragreement.cpp
-  eval/modeclustering.cpp
-  eval/permodemetrics.cpp
-  eval/modediscovery.cpp
-  eval/modeanalysis.cpp
-  eval/modeanalysisreport.cpp
+  modes/modefeatures.cpp
+  modes/modeclustering.cpp
+  modes/permodemetrics.cpp
+  modes/modediscovery.cpp
+  model/experimentdata.cpp
   active/selection.cpp
   active/activelearning.cpp
   active/workbenchtraining.cpp
+  experiment/logpzo.cpp
+  experiment/experimentsplit.cpp
+  experiment/scoretable.cpp
+  experiment/experimentmethods.cpp
+  experiment/experimenttables.cpp
+  experiment/experimentrunner.cpp
+  experiment/realismstatistics.cpp
+  experiment/realismdetection.cpp
+  experiment/realism.cpp
+  experiment/realismcomparison.cpp
+  experiment/realismjson.cpp
+  experiment/modeanalysis.cpp
+  experiment/modeanalysisreport.cpp
   conformal/functionalband.cpp
   model/detectorconfig.cpp
   model/network.cpp

@@ -3,7 +3,7 @@
 #include "cliprogress.h"
 #include "experimentfigures.h"
 #include "data/dataerror.h"
-#include "eval/experimentrunner.h"
+#include "experiment/experimentrunner.h"
 
 #include <Eigen/Core>
 #include <QCommandLineParser>

@@ -1,6 +1,6 @@
 #include "experimentfigures.h"
 
-#include "eval/experimentmethods.h"
+#include "experiment/experimentmethods.h"
 #include "figures.h"
 
 #include <QApplication>

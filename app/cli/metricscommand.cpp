@@ -2,7 +2,7 @@
 
 #include "conformal/functionalband.h"
 #include "data/dataerror.h"
-#include "eval/scoretable.h"
+#include "experiment/scoretable.h"
 
 #include <QCommandLineParser>
 #include <QJsonDocument>

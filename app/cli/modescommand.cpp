@@ -5,7 +5,7 @@
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "data/rolloutdataset.h"
-#include "eval/modeanalysis.h"
+#include "experiment/modeanalysis.h"
 #include "model/detector.h"
 #include "store/labelstore.h"
 #include "store/storebackend.h"

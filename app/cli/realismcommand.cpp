@@ -3,7 +3,7 @@
 #include "cliprogress.h"
 #include "realismtable.h"
 #include "data/dataerror.h"
-#include "eval/realismjson.h"
+#include "experiment/realismjson.h"
 
 #include <QCommandLineParser>
 #include <QFileInfo>

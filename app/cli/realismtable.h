@@ -1,6 +1,6 @@
 #pragma once
 
-#include "eval/realismcomparison.h"
+#include "experiment/realismcomparison.h"
 
 #include <QTextStream>
 

@@ -4,7 +4,7 @@
 #include "data/progress.h"
 #include "data/rolloutdataset.h"
 #include "eval/auroc.h"
-#include "eval/experimentcontext.h"
+#include "model/experimentdata.h"
 #include "model/trainingdata.h"
 #include "signals/weaksupervision.h"
 

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "conformal/functionalband.h"
-#include "eval/modediscovery.h"
-#include "eval/permodemetrics.h"
+#include "modes/modediscovery.h"
+#include "modes/permodemetrics.h"
 #include "model/detector.h"
 #include "model/trainer.h"
 

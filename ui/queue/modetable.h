@@ -1,6 +1,6 @@
 #pragma once
 
-#include "eval/permodemetrics.h"
+#include "modes/permodemetrics.h"
 #include "store/failuretaxonomy.h"
 
 #include <QWidget>

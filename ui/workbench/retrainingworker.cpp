@@ -3,7 +3,7 @@
 #include "data/dataerror.h"
 #include "data/progress.h"
 #include "data/rolloutdataset.h"
-#include "eval/experimentcontext.h"
+#include "model/experimentdata.h"
 
 #include <QDateTime>
 #include <QDir>

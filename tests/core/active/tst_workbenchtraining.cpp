@@ -2,7 +2,7 @@
 #include "active/workbenchtraining.h"
 #include "store/annotation.h"
 #include "data/rolloutdataset.h"
-#include "eval/experimentcontext.h"
+#include "model/experimentdata.h"
 #include "sim/rolloutsimulator.h"
 
 #include <QTemporaryDir>

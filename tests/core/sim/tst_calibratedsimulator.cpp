@@ -1,6 +1,6 @@
 #include "data/rolloutdataset.h"
-#include "eval/realism.h"
-#include "eval/realismcomparison.h"
+#include "experiment/realism.h"
+#include "experiment/realismcomparison.h"
 #include "sim/rolloutsimulator.h"
 
 #include <QDir>

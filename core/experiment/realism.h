@@ -1,0 +1,45 @@
+#pragma once
+
+#include "experiment/realismdetection.h"
+#include "experiment/realismstatistics.h"
+
+namespace failurespot {
+
+// Statistics that decide whether trajectory labels are enough for failure detection on a
+// rollout file, computed the same way on simulated and real data so the two can be compared
+// (`failurespot-cli realism`; definitions in docs/method.md, "Realism statistics").
+struct RealismReport
+{
+    QString path;
+    int trajectories = 0, failures = 0, tasks = 0, featureDim = 0;
+    long long rows = 0;
+    int seeds = 0;
+
+    EarlyPredictability early;        // 1 and 5
+    double taskShare = 0.0;           // 2
+    int effectiveDimension = 0;       // 3, at 90 % of the variance
+    TemporalSmoothness smoothness;    // 4
+    ActionSide action;                // 6
+};
+
+struct RealismOptions
+{
+    int seeds = 3;
+    ExperimentOptions training;       // SAFE-MLP as the experiments train it; seed set per seed
+};
+
+// Throws DataError naming the file, the first offending trajectory and the field when a
+// trajectory has no outcome (success) or no features (vla/features): without them none of the
+// statistics means anything. Cheap: metadata only, so every input is checked before any work.
+void checkRealismInput(const RolloutDataset &dataset);
+
+// The whole report for one file: loads it once, then every statistic. Throws DataError,
+// Cancelled (progress returned false, or options.training.cancel was set).
+RealismReport computeRealism(const RolloutDataset &dataset, const RealismOptions &options,
+                             const ProgressCallback &progress = {});
+
+// The same from data already loaded (tests build ExperimentData in memory).
+RealismReport computeRealism(const ExperimentData &data, const RealismOptions &options,
+                             const ProgressCallback &progress = {});
+
+} // namespace failurespot

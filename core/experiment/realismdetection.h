@@ -1,0 +1,74 @@
+#pragma once
+
+#include "experiment/experimentmethods.h"
+
+#include "data/progress.h"
+
+#include <QString>
+
+#include <array>
+#include <vector>
+
+namespace failurespot {
+
+// The realism report's detection statistics (docs/method.md, "Realism statistics"): how early
+// trajectory labels let SAFE-MLP tell failures apart (1), how much of that survives unseen
+// tasks (5), and what the actions alone give (6).
+
+// One value per seed (NaN where it is undefined, e.g. an AUROC whose evaluated set lacks a
+// class) and their mean over the seeds where it is defined.
+struct SeededValue
+{
+    std::vector<double> perSeed;
+
+    int defined() const;
+    double mean() const; // NaN when no seed is defined
+};
+
+// The fractions q of the task's shortest rollout that statistic 1 scores from; the last is 1,
+// the protocol's own window.
+const std::array<double, 4> &earlyFractions();
+
+// The window of "the first q": t < max(1, ceil(q m)) for a task whose shortest rollout has m
+// timestamps. (For the four fractions, q * m in double is exact wherever q m is a whole number,
+// checked for every m below 10^6, so ceil needs no slack.)
+int earlyWindow(double q, int taskMinStep);
+
+// Trajectory AUROC (failed = positive) over `evaluated` of each trajectory's score
+// max_{t < min(T, earlyWindow(q, m))} scores_t, m the task's shortest rollout in the whole
+// dataset. NaN when the evaluated trajectories lack a class.
+double earlyTrajectoryAuroc(const std::map<int, Eigen::VectorXf> &scores, const std::vector<int> &evaluated,
+                            const ExperimentData &data, double q);
+
+struct EarlyPredictability
+{
+    bool applicable = false;
+    QString reason;                           // why not, when not applicable
+    std::array<SeededValue, 4> seen, unseen;  // per earlyFractions()
+    SeededValue gap;                          // statistic 5: seen - unseen at q = 1, per seed
+};
+
+// Statistics 1 and 5: for each seed 0..seeds-1 the protocol's split (makeExperimentSplit),
+// SAFE-MLP trained once through runMethod (options as given, seed set per seed), and every q
+// evaluated from the same scores. Not applicable (with the reason) when the file has too few
+// tasks for the protocol, or when seeds < 1 (statistics 1 and 5 are then left out, as when only
+// the cheap statistics are wanted). Throws Cancelled when progress returns false or options.cancel is set.
+EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, const ExperimentOptions &options,
+                                        const ProgressCallback &progress = {});
+
+// Statistic 6, the action side.
+struct ActionSide
+{
+    bool applicable = false;
+    QString reason;
+    double stacAuroc = 0.0;        // STAC-Single: max c_t over t < task_min_step, every trajectory
+    std::array<double, 10> ratio{}; // mean c_t of failures / of successes per decile of t/T (NaN: undefined)
+    double meanRatio = 0.0;        // over the deciles where the ratio is defined
+};
+
+// Uses data.signals[i].consistency (c_t from overlapping chunks, or the file's chunk_mse).
+// Not applicable without action signals, or with chunks that do not overlap (H = K), as STAC
+// in the experiments.
+ActionSide actionSide(const ExperimentData &data);
+
+} // namespace failurespot
