@@ -17,6 +17,7 @@ add_executable(failurespot-cli
   cli/metricscommand.cpp
   cli/experimentcommand.cpp
   cli/experimentfigures.cpp
+  cli/learningcurvetable.cpp
   cli/modescommand.cpp
   cli/realismcommand.cpp
   cli/realismtable.cpp

@@ -49,11 +49,22 @@ add_library(core STATIC
   modes/modediscovery.cpp
   model/experimentdata.cpp
   active/selection.cpp
+  active/embeddingclusters.cpp
+  active/rankingexplanation.cpp
   active/activelearning.cpp
+  active/workbenchlabels.cpp
+  active/workbenchjobs.cpp
+  active/queueranking.cpp
+  active/workbenchmodes.cpp
+  active/randomreference.cpp
   active/workbenchtraining.cpp
   experiment/logpzo.cpp
   experiment/experimentsplit.cpp
   experiment/scoretable.cpp
+  experiment/experimentevaluation.cpp
+  experiment/learningcurve.cpp
+  experiment/learningcurvesummary.cpp
+  experiment/learningcurvereport.cpp
   experiment/experimentmethods.cpp
   experiment/experimenttables.cpp
   experiment/experimentrunner.cpp

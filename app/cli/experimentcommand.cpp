@@ -3,7 +3,9 @@
 #include "cliprogress.h"
 #include "experimentfigures.h"
 #include "data/dataerror.h"
+#include "learningcurvetable.h"
 #include "experiment/experimentrunner.h"
+#include "experiment/learningcurve.h"
 
 #include <Eigen/Core>
 #include <QCommandLineParser>
@@ -32,8 +34,27 @@ int runExperiment(const QStringList &arguments)
                                                      "signals (the named per-step signals as columns) or both (each "
                                                      "dataset twice, the second named \"<name> (signals)\")"),
                                       QStringLiteral("F"), QStringLiteral("vla"));
-    const QCommandLineOption table(QStringLiteral("table"), QStringLiteral("overall, ablation, scaling or all (default overall)"),
+    const QCommandLineOption table(QStringLiteral("table"),
+                                   QStringLiteral("overall, ablation, scaling, all or learning-curve (default overall; learning-curve "
+                                                  "is not part of all)"),
                                    QStringLiteral("T"), QStringLiteral("overall"));
+    const QCommandLineOption strategies(QStringLiteral("strategies"),
+                                        QStringLiteral("learning-curve: the strategies, comma-separated (default: %1)")
+                                            .arg(defaultCurveStrategies().join(u',')),
+                                        QStringLiteral("LIST"));
+    const QCommandLineOption starts(QStringLiteral("starts"),
+                                    QStringLiteral("learning-curve: weak, trajectory-labels or both (default weak)"), QStringLiteral("S"),
+                                    QStringLiteral("weak"));
+    const QCommandLineOption roundBudget(QStringLiteral("round-budget"),
+                                         QStringLiteral("learning-curve: labels per round, share of the seen-task training "
+                                                        "trajectories (default 0.025)"),
+                                         QStringLiteral("X"), QStringLiteral("0.025"));
+    const QCommandLineOption maxBudget(QStringLiteral("max-budget"),
+                                       QStringLiteral("learning-curve: the last budget, share of them (default 0.4)"), QStringLiteral("X"),
+                                       QStringLiteral("0.4"));
+    const QCommandLineOption warmStart(QStringLiteral("warm-start"),
+                                       QStringLiteral("learning-curve: continue each round from the previous round's model instead of "
+                                                      "fine-tuning the start model on all labels so far (the workbench's way)"));
     const QCommandLineOption methods(QStringLiteral("methods"), QStringLiteral("only these methods of the table, comma-separated (e.g. SAFE-MLP,STAC)"),
                                      QStringLiteral("LIST"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
@@ -42,7 +63,8 @@ int runExperiment(const QStringList &arguments)
                                     QStringLiteral("1"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
-    parser.addOptions({data, features, table, methods, seeds, threads, epochs, output, noFigures});
+    parser.addOptions({data, features, table, methods, seeds, threads, epochs, output, noFigures, strategies, starts, roundBudget,
+                       maxBudget, warmStart});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
@@ -73,6 +95,30 @@ int runExperiment(const QStringList &arguments)
     plan.options.fineTuneEpochs = scaled(plan.options.fineTuneEpochs);
     static std::atomic<bool> cancel{false};
     plan.options.cancel = &cancel;
+    if (plan.table == QLatin1String("learning-curve")) {
+        LearningCurvePlan curves;
+        curves.datasets = plan.datasets;
+        curves.outputDir = plan.outputDir;
+        curves.options = plan.options;
+        curves.seeds = parser.isSet(seeds) ? plan.seeds : 5;
+        curves.strategies = parser.isSet(strategies) ? parser.value(strategies).split(u',', Qt::SkipEmptyParts) : defaultCurveStrategies();
+        curves.warmStart = parser.isSet(warmStart);
+        bool okRound = false, okMax = false;
+        curves.roundFraction = parser.value(roundBudget).toDouble(&okRound);
+        curves.maxFraction = parser.value(maxBudget).toDouble(&okMax);
+        const QString startChoice = parser.value(starts);
+        if (startChoice == QLatin1String("trajectory-labels"))
+            curves.starts = {FineTuneStart::TrajectoryLabels};
+        else if (startChoice == QLatin1String("both"))
+            curves.starts = {FineTuneStart::Weak, FineTuneStart::TrajectoryLabels};
+        else if (startChoice != QLatin1String("weak"))
+            okRound = false;
+        if (!okRound || !okMax || featureChoice != QLatin1String("vla")) {
+            err() << parser.helpText();
+            return Usage;
+        }
+        return runLearningCurveTable(curves, !parser.isSet(noFigures), cancel);
+    }
     try {
         CliProgress progress(QStringLiteral("experiment"));
         auto report = progress.callback();

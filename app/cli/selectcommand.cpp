@@ -1,7 +1,7 @@
 #include "command.h"
 
 #include "cliprogress.h"
-#include "active/selection.h"
+#include "active/rankingexplanation.h"
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "model/detector.h"
@@ -27,8 +27,10 @@ int runSelect(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("M"), QStringLiteral("model file"));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file"));
     const QCommandLineOption budget(QStringLiteral("budget"), QStringLiteral("fraction to select (default 0.15)"), QStringLiteral("X"), QStringLiteral("0.15"));
-    const QCommandLineOption strategy(QStringLiteral("strategy"), QStringLiteral("entropy (default), least-confidence, margin, random or diverse"),
-                                      QStringLiteral("S"), QStringLiteral("entropy"));
+    const QCommandLineOption strategy(QStringLiteral("strategy"),
+                                      QStringLiteral("%1 (default %2; docs/method.md describes each)")
+                                          .arg(strategyNames().join(QStringLiteral(", ")), strategyName(defaultStrategy())),
+                                      QStringLiteral("S"), strategyName(defaultStrategy()));
     const QCommandLineOption labels(QStringLiteral("labels"), QStringLiteral("label database: trajectories labeled there are not proposed"), QStringLiteral("DB"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("seed for random (default 0)"), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
@@ -54,23 +56,33 @@ int runSelect(const QStringList &arguments)
         CliProgress progress(QStringLiteral("select"));
         auto report = progress.callback();
         std::vector<Candidate> candidates;
+        SelectionContext context;
+        context.seed = parser.value(seed).toUInt();
         for (const TrajectoryInfo &t : dataset->trajectories()) {
             if (!report(t.index, dataset->size(), QStringLiteral("scoring")))
                 throw Cancelled{};
-            if (labeled.count(t.key))
+            const bool done = labeled.count(t.key) > 0;
+            if (done && *chosen != SelectionStrategy::Stratified)
                 continue;
             const TrajectoryData d = dataset->loadTrajectory(t.index);
-            candidates.push_back({t.index, detector.probabilities(d.features), d.features.colwise().mean().transpose()});
+            Eigen::VectorXf embedding = d.features.colwise().mean().transpose();
+            if (done)
+                context.labeledEmbeddings.push_back(std::move(embedding));
+            else
+                candidates.push_back({t.index, detector.probabilities(d.features), std::move(embedding)});
         }
         progress.finish();
         const int count = selectionBudget(fraction, dataset->size());
-        const auto ranked = selectTrajectories(candidates, count, *chosen, parser.value(seed).toUInt());
+        // Mixed: the campaign is taken as 40 % of the file, as the learning curves' default.
+        context.progress = std::min(1.0, double(labeled.size()) / std::max(1, selectionBudget(0.4, dataset->size())));
+        const auto ranked = selectTrajectories(candidates, count, *chosen, context);
         if (parser.isSet(json)) {
             QJsonArray list;
             for (size_t k = 0; k < ranked.size(); ++k)
                 list.append(QJsonObject{{QStringLiteral("rank"), int(k) + 1},
                                         {QStringLiteral("trajectory"), dataset->trajectory(ranked[k].index).key},
-                                        {QStringLiteral("uncertainty"), ranked[k].uncertainty}});
+                                        {QStringLiteral("uncertainty"), ranked[k].uncertainty},
+                                        {QStringLiteral("why"), rankingExplanation(ranked[k], *chosen)}});
             out() << QJsonDocument(QJsonObject{{QStringLiteral("strategy"), strategyName(*chosen)},
                                                {QStringLiteral("budget"), count},
                                                {QStringLiteral("already_labeled"), int(labeled.size())},
@@ -80,7 +92,7 @@ int runSelect(const QStringList &arguments)
             out() << QStringLiteral("%1 of %2 trajectories by %3 (%4 already labeled)\n")
                          .arg(ranked.size()).arg(dataset->size()).arg(strategyName(*chosen)).arg(labeled.size());
             for (size_t k = 0; k < ranked.size(); ++k)
-                out() << QStringLiteral("%1  %2  U = %3\n").arg(k + 1, 4).arg(dataset->trajectory(ranked[k].index).key, -12).arg(ranked[k].uncertainty, 0, 'f', 4);
+                out() << QStringLiteral("%1  %2  %3\n").arg(k + 1, 4).arg(dataset->trajectory(ranked[k].index).key, -12).arg(rankingExplanation(ranked[k], *chosen));
         }
         return Ok;
     } catch (const DataError &e) {

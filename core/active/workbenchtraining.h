@@ -1,5 +1,9 @@
 #pragma once
 
+#include "active/queueranking.h"
+#include "active/randomreference.h"
+#include "active/workbenchsplit.h"
+#include "active/selection.h"
 #include "conformal/functionalband.h"
 #include "modes/modediscovery.h"
 #include "modes/permodemetrics.h"
@@ -17,29 +21,6 @@
 namespace failurespot {
 
 struct ExperimentData;
-class RolloutDataset;
-
-// Who does what in the workbench's loop. The queue offers only `pool` trajectories; a quarter
-// of the dataset is held out and never trained on: its `validation` half picks the best epoch
-// (and is the live metric while training), its `evaluation` half gives the reported AUROCs
-// and, through its successes, calibrates the conformal band. Assignment is by a hash of each
-// trajectory's key within its recorded outcome, so it is stable across sessions and machines.
-struct WorkbenchSplit
-{
-    std::vector<int> pool, validation, evaluation; // dataset indices, ascending
-};
-WorkbenchSplit makeWorkbenchSplit(const RolloutDataset &dataset, double heldOutFraction = 0.25);
-
-// One human label in the form the method trains on (dataset index; a recovered success has
-// failed = false with both times; a clean success has tDev = -1).
-struct HumanLabel
-{
-    int trajectory = -1;
-    bool failed = false;
-    int tDev = -1;
-    int tRec = -1;
-    QString mode;   // failure mode tag, "" = none
-};
 
 struct WorkbenchTrainingRequest
 {
@@ -56,6 +37,11 @@ struct WorkbenchTrainingRequest
     float learningRate = 1e-3f;
     unsigned seed = 0;
     double alpha = 0.1;
+    SelectionStrategy strategy = defaultStrategy(); // the queue's order
+    double budgetFraction = 0.15;                   // the round's share of the pool (mixed reads it)
+    // Also compute random's expected curve for the Model tab (a few extra fine-tunings) when
+    // there are labels and something to evaluate on.
+    bool randomReference = true;
 };
 
 // What the workbench shows once a model exists. Per-trajectory vectors are in dataset order.
@@ -68,6 +54,8 @@ struct WorkbenchModel
     std::vector<Eigen::VectorXf> scores; // Detector::score: p_t (s_t for a cumulative detector)
     std::vector<Eigen::VectorXf> pseudoLabels;
     std::vector<double> uncertainty;     // U_i, mean binary entropy
+    QueueRanking ranking;                // the queue's order under request.strategy, with reasons
+    RandomReference randomReference;     // random's expected curve; empty when not computed
     std::vector<int> detectedOnset;      // tau_alpha, -1 = no alarm or no band
     std::optional<ConformalBand> band;   // none with fewer than 4 held-out successes
     QString bandNote;                    // which trajectories calibrated it, or why there is none
@@ -90,9 +78,10 @@ struct WorkbenchModel
 // phase is "loading", "weak pretraining", "fine-tuning" or "scoring"; return false to stop.
 using WorkbenchProgress = std::function<bool(const QString &phase, const TrainingProgress &progress)>;
 
-// Pretrains (when the request has no pretrained model) on the pool's weak pseudo-labels,
-// fine-tunes on the pool's human labels (when there are any), scores every trajectory,
-// calibrates the band and evaluates. Cancelling (the flag or the callback) returns promptly
+// The loop's jobs (workbenchjobs.h) in order: pretrains (when the request has no pretrained model) on the pool's weak pseudo-labels,
+// fine-tunes on the pool's human labels (when there are any), scores every trajectory, ranks
+// the queue, calibrates the band, evaluates, analyses the failure modes and computes random's
+// reference curve. Cancelling (the flag or the callback) returns promptly
 // with cancelled = true; such a model is not meant to be kept. Throws DataError for data
 // that cannot be trained on.
 WorkbenchModel trainWorkbenchModel(const ExperimentData &data, const WorkbenchSplit &split,

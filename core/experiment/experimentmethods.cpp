@@ -74,13 +74,20 @@ public:
         if (method.startsWith(QLatin1String("weak only")))
             return scored(pretrainWeak(kind));
         const bool trajectoryPretraining = method.startsWith(QLatin1String("trajectory labels"));
-        const Detector pre = trajectoryPretraining ? train(kind, LabelSource::Trajectory, outcomeTargets(), pretrainSet()) : pretrainWeak(kind);
+        const Detector pre = startModel(trajectoryPretraining ? FineTuneStart::TrajectoryLabels : FineTuneStart::Weak, kind);
         const bool random = method.contains(QLatin1String("random"));
         const std::vector<int> picked = random ? randomPick() : entropyPick(pre);
         MethodOutput out = scored(picked.empty() ? pre : fineTune(pre, picked));
         out.annotated = picked;
         return out;
     }
+
+    Detector startModel(FineTuneStart start, DetectorKind kind) const
+    {
+        return start == FineTuneStart::Weak ? pretrainWeak(kind) : train(kind, LabelSource::Trajectory, outcomeTargets(), pretrainSet());
+    }
+
+    TrainingOptions fineTuning(DetectorKind kind) const { return options(kind, m_o.fineTuneEpochs, 21); }
 
 private:
     int budget() const { return selectionBudget(m_o.budgetFraction, int(m_s.train.size() + m_s.seenEval.size())); }
@@ -169,7 +176,7 @@ private:
     Detector fineTune(const Detector &start, const std::vector<int> &picked) const
     {
         return trainDetector(start.config, LabelSource::Timestamp, setFor(m_d.groundTruth, picked), nullptr,
-                             options(start.config.kind, m_o.fineTuneEpochs, 21), {}, &start)
+                             fineTuning(start.config.kind), {}, &start)
             .detector;
     }
 
@@ -279,6 +286,24 @@ private:
 };
 
 } // namespace
+
+QString fineTuneStartName(FineTuneStart start)
+{
+    return start == FineTuneStart::Weak ? QStringLiteral("weak") : QStringLiteral("trajectory-labels");
+}
+
+Detector startingDetector(FineTuneStart start, DetectorKind kind, const ExperimentData &data, const ExperimentSplit &split,
+                          const ExperimentOptions &options)
+{
+    return MethodRunner(data, split, options).startModel(start, kind);
+}
+
+TrainingOptions fineTuneOptions(DetectorKind kind, const ExperimentOptions &options)
+{
+    const ExperimentSplit none;
+    ExperimentData empty;
+    return MethodRunner(empty, none, options).fineTuning(kind);
+}
 
 MethodOutput runMethod(const QString &method, const ExperimentData &data, const ExperimentSplit &split, const ExperimentOptions &options)
 {

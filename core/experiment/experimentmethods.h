@@ -41,6 +41,16 @@ const QStringList &overallMethods();
 const QStringList &ablationMethods();
 bool needsTimestampLabels(const QString &method);
 
+// The two starts of fine-tuning, trained on the split's training trajectories exactly as
+// runMethod's FailureSpot rows (weak pretraining on the pseudo-labels) and "trajectory labels +
+// ..." rows (a detector trained on the outcomes) are.
+enum class FineTuneStart { Weak, TrajectoryLabels };
+QString fineTuneStartName(FineTuneStart start); // "weak", "trajectory-labels"
+Detector startingDetector(FineTuneStart start, DetectorKind kind, const ExperimentData &data, const ExperimentSplit &split,
+                          const ExperimentOptions &options);
+// The options runMethod fine-tunes with (epochs, learning rate, seed, cancel flag).
+TrainingOptions fineTuneOptions(DetectorKind kind, const ExperimentOptions &options);
+
 // Trains (when the method trains) on the split's training trajectories and scores every
 // seen- and unseen-evaluation trajectory. Throws DataError for unknown methods.
 MethodOutput runMethod(const QString &method, const ExperimentData &data, const ExperimentSplit &split,

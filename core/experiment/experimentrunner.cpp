@@ -1,5 +1,6 @@
 #include "experimentrunner.h"
 
+#include "experiment/experimentevaluation.h"
 #include "experiment/experimenttables.h"
 #include "eval/metrics.h"
 
@@ -63,36 +64,11 @@ QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &spli
                      {QStringLiteral("seconds"), seconds}, {QStringLiteral("annotated"), int(out.annotated.size())}};
     if (!out.applicable)
         return cell;
-    auto group = [&](const std::vector<int> &ids) {
-        std::vector<EvaluatedTrajectory> v;
-        for (int i : ids) {
-            EvaluatedTrajectory t;
-            t.key = data.dataset->trajectory(i).key;
-            t.task = data.task[size_t(i)];
-            t.failed = data.failed[size_t(i)];
-            t.tDev = data.tDev[size_t(i)];
-            t.scores = out.scores.at(i);
-            t.labels = data.hasTimestampLabels ? Eigen::VectorXf(data.groundTruth.segment(data.features.offsets[size_t(i)], data.rows(i)))
-                                               : Eigen::VectorXf::Constant(data.rows(i), float(t.failed));
-            v.push_back(std::move(t));
-        }
-        return v;
-    };
     // The band: held-out seen-task successes, SAFE's linear quantile (as the paper reports).
-    std::vector<Eigen::VectorXf> calibration;
-    int longest = 0;
-    for (const auto &[i, p] : out.scores)
-        longest = std::max(longest, int(p.size()));
-    for (int i : split.seenEval)
-        if (!data.failed[size_t(i)])
-            calibration.push_back(out.scores.at(i));
-    std::vector<ConformalBand> bands;
-    if (calibration.size() >= 4)
-        for (double a : standardAlphas())
-            bands.push_back(calibrateBand(calibration, a, BandQuantile::Linear, 0, longest));
+    const std::vector<ConformalBand> bands = seenSuccessBands(data, split, out.scores, standardAlphas());
     for (const auto &[name, ids] : {std::pair{QStringLiteral("seen"), split.seenEval}, std::pair{QStringLiteral("unseen"), split.unseenEval}}) {
         try {
-            QJsonObject m = metricsToJson(evaluateDetection(group(ids), data.taskMinSteps, bands));
+            QJsonObject m = metricsToJson(evaluateDetection(evaluatedTrajectories(data, ids, out.scores), data.taskMinSteps, bands));
             if (!data.hasTimestampLabels) {
                 // Without timestamp labels only trajectory-level numbers mean anything.
                 m.remove(QStringLiteral("timestamp_auroc"));

@@ -60,7 +60,7 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
     d.actprobeInputs.resize(d.features.rows.rows(), 3);
     std::vector<std::pair<int, int>> lengths;
     for (const TrajectoryInfo &t : dataset.trajectories()) {
-        const TrajectoryData data = dataset.loadTrajectory(t.index);
+        TrajectoryData data = dataset.loadTrajectory(t.index);
         ActionSignals s;
         try {
             s = signalsForTrajectory(dataset.info(), t, data);
@@ -76,6 +76,9 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
         for (int k = 0; k < t.numTimestamps; ++k)
             d.actprobeInputs.row(begin + k) << s.execMagnitude[k], s.consistency[k], float(k) / 100.0f;
         d.signals.push_back(std::move(s));
+        data.features = RowMatrixXf();
+        data.signals.clear();
+        d.actions.push_back(std::move(data));
         d.failed.push_back(t.hasSuccess && !t.success);
         d.task.push_back(t.taskId);
         d.tDev.push_back(t.gtTDev);

@@ -25,6 +25,9 @@ struct ExperimentData
     StackedFeatures features;                  // all trajectories, in dataset order
     RowMatrixXf actprobeInputs;                // [r_exec, c, t/100] per row, ActProbe's input
     std::vector<ActionSignals> signals;        // per trajectory
+    // Per trajectory: its chunks, executed actions and env steps (features and signals left
+    // out, they are above), so failure-mode discovery needs no second pass over the file.
+    std::vector<TrajectoryData> actions;
     Eigen::VectorXf groundTruth;               // per row, empty without timestamp labels
     std::vector<int> failed, task, tDev;       // per trajectory
     std::map<int, int> taskMinSteps;           // shortest rollout per task over the dataset

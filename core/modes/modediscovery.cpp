@@ -17,8 +17,12 @@ ModeDiscovery discoverModes(const RolloutDataset &dataset, const ModeDiscoveryIn
     for (int i = 0; i < dataset.size(); ++i) {
         if (!input.deviated[size_t(i)])
             continue;
-        const TrajectoryData data = dataset.loadTrajectory(i);
-        features.push_back(modeFeatures(data, (*input.signals)[size_t(i)], input.onset[size_t(i)]));
+        if (input.actions) {
+            features.push_back(modeFeatures((*input.actions)[size_t(i)], (*input.signals)[size_t(i)], input.onset[size_t(i)]));
+        } else {
+            const TrajectoryData data = dataset.loadTrajectory(i);
+            features.push_back(modeFeatures(data, (*input.signals)[size_t(i)], input.onset[size_t(i)]));
+        }
         d.trajectories.push_back(i);
         tags.push_back(input.tag[size_t(i)]);
         d.tagged += !tags.back().isEmpty();

@@ -2,6 +2,8 @@
 
 #include "modes/modeclustering.h"
 
+#include "data/trajectory.h"
+
 #include <QString>
 
 #include <vector>
@@ -18,6 +20,9 @@ struct ModeDiscoveryInput
     std::vector<int> onset;          // the onset to look after (annotated, else detected), -1 unknown
     std::vector<QString> tag;        // the annotator's (or simulator's) mode, "" untagged
     std::vector<ActionSignals> const *signals = nullptr; // c, r, r_exec per trajectory
+    // The trajectories' chunks and actions when the caller holds them (ExperimentData::actions);
+    // without, each deviating trajectory is read from the dataset.
+    std::vector<TrajectoryData> const *actions = nullptr;
     unsigned seed = 0;
 };
 
@@ -34,7 +39,7 @@ struct ModeDiscovery
     std::vector<QString> suggestionByTrajectory;
 };
 
-// Loads each deviating trajectory's actions (one at a time), computes its ModeFeatures and
+// Reads each deviating trajectory's actions (from input.actions, else the dataset, one at a time), computes its ModeFeatures and
 // clusters them. Fewer than three deviating trajectories give one cluster. Throws DataError.
 ModeDiscovery discoverModes(const RolloutDataset &dataset, const ModeDiscoveryInput &input);
 

@@ -1,5 +1,7 @@
 #include "preferencesdialog.h"
 
+#include "active/selection.h"
+
 #include "shortcutseditor.h"
 #include "workbenchsettings.h"
 
@@ -113,6 +115,14 @@ QWidget *PreferencesDialog::createLabelingPage()
     m_detectorKind->addItem(tr("MLP (per frame)"), QStringLiteral("mlp"));
     m_detectorKind->addItem(tr("LSTM (sequence)"), QStringLiteral("lstm"));
 
+    m_strategy = named(new QComboBox(page), "selectionStrategy");
+    for (SelectionStrategy s : allStrategies()) {
+        const QString name = strategyName(s);
+        m_strategy->addItem(s == defaultStrategy() ? tr("%1 (default: the measured winner)").arg(name) : name, name);
+        m_strategy->setItemData(m_strategy->count() - 1, strategyDescription(s), Qt::ToolTipRole);
+    }
+    m_strategy->setToolTip(tr("How the queue orders the unlabeled trajectories (docs/results.md, \"Label efficiency\")"));
+
     auto *form = new QFormLayout(page);
     form->addRow(tr("Annotator name:"), m_annotatorName);
     form->addRow(m_autoRetrain);
@@ -123,6 +133,7 @@ QWidget *PreferencesDialog::createLabelingPage()
     form->addRow(tr("Alpha:"), m_alpha);
     form->addRow(tr("Labeling budget:"), m_budgetFraction);
     form->addRow(tr("Detector:"), m_detectorKind);
+    form->addRow(tr("Queue order:"), m_strategy);
     return page;
 }
 
@@ -153,6 +164,8 @@ void PreferencesDialog::loadSettings()
     m_budgetFraction->setValue(WorkbenchSettings::budgetFraction().get());
     const int kind = m_detectorKind->findData(WorkbenchSettings::detectorKind().get());
     m_detectorKind->setCurrentIndex(kind < 0 ? 0 : kind);
+    const int strategy = m_strategy->findData(WorkbenchSettings::selectionStrategy().get());
+    m_strategy->setCurrentIndex(strategy < 0 ? m_strategy->findData(strategyName(defaultStrategy())) : strategy);
     const int theme = m_theme->findData(int(WorkbenchSettings::theme().get()));
     m_theme->setCurrentIndex(theme < 0 ? 0 : theme);
 }
@@ -174,6 +187,7 @@ void PreferencesDialog::saveSettings() const
     WorkbenchSettings::alpha().set(m_alpha->value());
     WorkbenchSettings::budgetFraction().set(m_budgetFraction->value());
     WorkbenchSettings::detectorKind().set(m_detectorKind->currentData().toString());
+    WorkbenchSettings::selectionStrategy().set(m_strategy->currentData().toString());
     WorkbenchSettings::theme().set(static_cast<Theme>(m_theme->currentData().toInt()));
 }
 

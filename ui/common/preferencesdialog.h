@@ -50,6 +50,7 @@ private:
     QDoubleSpinBox *m_alpha = nullptr;
     QDoubleSpinBox *m_budgetFraction = nullptr;
     QComboBox *m_detectorKind = nullptr;
+    QComboBox *m_strategy = nullptr;
     QComboBox *m_theme = nullptr;
 };
 

@@ -1,5 +1,7 @@
 #include "workbenchsettings.h"
 
+#include "active/selection.h"
+
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
@@ -82,6 +84,11 @@ SettingValue<double> WorkbenchSettings::alpha()
 SettingValue<double> WorkbenchSettings::budgetFraction()
 {
     return {QStringLiteral("model/budgetFraction"), 0.15};
+}
+
+SettingValue<QString> WorkbenchSettings::selectionStrategy()
+{
+    return {QStringLiteral("model/selectionStrategy"), strategyName(defaultStrategy())};
 }
 
 SettingValue<QString> WorkbenchSettings::detectorKind()

@@ -29,6 +29,7 @@ public:
     static SettingValue<double> alpha();
     static SettingValue<double> budgetFraction();
     static SettingValue<QString> detectorKind(); // "mlp" or "lstm"
+    static SettingValue<QString> selectionStrategy(); // a strategyName(); default: the measured winner
     // The last team database URL (postgresql://user@host/db, never with a password).
     static SettingValue<QString> teamDatabase();
     // Team mode: a lease on a queue entry lapses after this long without work on it.

@@ -7,6 +7,7 @@ add_library(figures STATIC
   scorecurvesfigure.cpp
   tradeofffigure.cpp
   modefigures.cpp
+  learningcurvefigure.cpp
 )
 target_include_directories(figures PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(figures PUBLIC fs_common core Qt6::Widgets Qt6::Charts)

@@ -118,4 +118,19 @@ struct GroupedBars
 
 bool renderModeDelayFigure(const GroupedBars &bars, const QString &pngPath, QString *error);
 
+// One strategy's learning curve: the mean over seeds per round and the 95 % interval's
+// half-width (NaN: no interval drawn at that round). All three vectors have the same length.
+struct LearningCurveSeries
+{
+    QString strategy;
+    std::vector<double> labels;
+    std::vector<double> mean;
+    std::vector<double> halfWidth;
+};
+
+// AUROC against labels, one line per strategy with its interval as a translucent band
+// (docs/results.md, "Label efficiency").
+bool renderLearningCurves(const std::vector<LearningCurveSeries> &series, const QString &title, const QString &yTitle,
+                          const QString &pngPath, QString *error);
+
 } // namespace failurespot

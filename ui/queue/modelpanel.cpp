@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
+#include <QPen>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
@@ -111,8 +112,14 @@ QChartView *ModelPanel::buildLearningCurve()
     m_trajectorySeries = new QLineSeries(chart);
     m_trajectorySeries->setName(tr("trajectory AUROC"));
     m_trajectorySeries->setPointsVisible(true);
+    m_randomSeries = new QLineSeries(chart);
+    m_randomSeries->setName(tr("random, same labels (timestamp)"));
+    m_randomSeries->setVisible(false);
     chart->addSeries(m_timestampSeries);
     chart->addSeries(m_trajectorySeries);
+    chart->addSeries(m_randomSeries);
+    // After addSeries: the chart's theme has given the timestamp curve its colour by now.
+    m_randomSeries->setPen(QPen(m_timestampSeries->color(), 1.5, Qt::DashLine));
 
     m_curveX = new QValueAxis(chart);
     m_curveX->setTitleText(tr("labels"));
@@ -124,7 +131,7 @@ QChartView *ModelPanel::buildLearningCurve()
     m_curveY->setLabelFormat(QStringLiteral("%.2f"));
     chart->addAxis(m_curveX, Qt::AlignBottom);
     chart->addAxis(m_curveY, Qt::AlignLeft);
-    for (QLineSeries *s : {m_timestampSeries, m_trajectorySeries}) {
+    for (QLineSeries *s : {m_timestampSeries, m_trajectorySeries, m_randomSeries}) {
         s->attachAxis(m_curveX);
         s->attachAxis(m_curveY);
     }
@@ -227,9 +234,25 @@ void ModelPanel::setVersions(const std::vector<ModelVersion> &versions)
     const auto byX = [](const QPointF &a, const QPointF &b) { return a.x() < b.x(); };
     std::stable_sort(timestampPoints.begin(), timestampPoints.end(), byX);
     std::stable_sort(trajectoryPoints.begin(), trajectoryPoints.end(), byX);
+    m_timestampSeries->replace(timestampPoints);
+    m_trajectorySeries->replace(trajectoryPoints);
+    fitCurveAxes();
+}
+
+void ModelPanel::setRandomReference(const QList<QPointF> &points, const QString &source)
+{
+    m_randomSeries->replace(points);
+    m_randomSeries->setName(source.isEmpty() ? tr("random, same labels (timestamp)")
+                                             : tr("random, same labels (timestamp; %1)").arg(source));
+    m_randomSeries->setVisible(!points.isEmpty());
+    fitCurveAxes();
+}
+
+void ModelPanel::fitCurveAxes()
+{
     double maxX = 10, minY = 0.5;
-    for (const QList<QPointF> *points : {&timestampPoints, &trajectoryPoints}) {
-        for (const QPointF &p : *points) {
+    for (QLineSeries *s : {m_timestampSeries, m_trajectorySeries, m_randomSeries}) {
+        for (const QPointF &p : s->points()) {
             maxX = std::max(maxX, p.x());
             minY = std::min(minY, p.y());
         }
@@ -240,8 +263,6 @@ void ModelPanel::setVersions(const std::vector<ModelVersion> &versions)
     const double lowY = std::max(0.0, std::floor(minY * 10.0) / 10.0);
     m_curveY->setRange(lowY, 1.0);
     m_curveY->setTickCount(int(std::lround((1.0 - lowY) * 10.0)) + 1);
-    m_timestampSeries->replace(timestampPoints);
-    m_trajectorySeries->replace(trajectoryPoints);
 }
 
 void ModelPanel::setHeldOutDescription(const QString &text)

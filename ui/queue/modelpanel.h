@@ -36,6 +36,9 @@ public:
     // (double; missing or null = not evaluated, shown as a dash and left out of the curve).
     void setVersions(const std::vector<ModelVersion> &versions);
     void setHeldOutDescription(const QString &text);
+    // Random's expected timestamp AUROC for the same numbers of labels (x = labels), drawn
+    // dashed beside the learning curve; `source` says where its labels came from. Empty hides it.
+    void setRandomReference(const QList<QPointF> &points, const QString &source);
     void setStatusText(const QString &text);
     // What the user must know about this model that is not an error: what the detector reads
     // when the file has no policy features, why no detector can be trained, a saved version
@@ -50,6 +53,7 @@ public:
     QTableWidget *versionTable() const { return m_table; }
     QLineSeries *timestampAurocSeries() const { return m_timestampSeries; }
     QLineSeries *trajectoryAurocSeries() const { return m_trajectorySeries; }
+    QLineSeries *randomReferenceSeries() const { return m_randomSeries; }
     QLineSeries *validationSeries() const { return m_liveSeries; }
     QProgressBar *trainingProgressBar() const { return m_progress; }
     QPushButton *retrainButton() const { return m_retrain; }
@@ -63,6 +67,7 @@ private:
     QWidget *buildTrainingBox();
     QChartView *buildLearningCurve();
     void flushLiveCurve();
+    void fitCurveAxes();
 
     QLabel *m_status = nullptr;
     QLabel *m_heldOut = nullptr;
@@ -70,6 +75,7 @@ private:
     QTableWidget *m_table = nullptr;
     QLineSeries *m_timestampSeries = nullptr;
     QLineSeries *m_trajectorySeries = nullptr;
+    QLineSeries *m_randomSeries = nullptr;
     QValueAxis *m_curveX = nullptr;
     QValueAxis *m_curveY = nullptr;
 

@@ -174,7 +174,11 @@ QVariant QueueModel::data(const QModelIndex &index, int role) const
     const int column = index.column();
     switch (role) {
     case Qt::DisplayRole: return displayValue(r, column);
-    case Qt::ToolTipRole: return r.task;
+    case Qt::ToolTipRole:
+        // Why the row is where it is, on the columns that show its place and its uncertainty.
+        if ((column == RankColumn || column == UncertaintyColumn) && !r.rankingWhy.isEmpty())
+            return r.rankingWhy;
+        return r.task;
     case Qt::TextAlignmentRole:
         switch (column) {
         case RankColumn:
@@ -207,7 +211,8 @@ QVariant QueueModel::headerData(int section, Qt::Orientation orientation, int ro
     }
     if (role == Qt::ToolTipRole) {
         switch (Column(section)) {
-        case UncertaintyColumn: return tr("Detector uncertainty U_i under the current model");
+        case RankColumn: return tr("Place in the queue under the selection strategy (hover a row for why)");
+        case UncertaintyColumn: return tr("Detector uncertainty U_i (mean binary entropy of p_t) under the current model");
         case DetectedOnsetColumn: return tr("First alarm \u03c4_\u03b1 of the detector");
         case AnnotatedOnsetColumn: return tr("Annotated onset t_dev");
         default: return {};

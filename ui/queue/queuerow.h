@@ -21,7 +21,8 @@ struct QueueRow
     std::optional<bool> success;       // the rollout's recorded outcome
     int length = 0;                    // T, timestamps
     double uncertainty = std::nan(""); // U_i under the current model; NaN before any model
-    int rank = 0;                      // 1-based position by U_i among the queue's rows; 0 = unranked
+    int rank = 0;                      // 1-based position under the queue's strategy; 0 = unranked
+    QString rankingWhy;                // the strategy's score and its parts, for the tooltip
     bool inQueue = true;               // false: held out for calibration and evaluation
     AnnotationStatus status = AnnotationStatus::Unlabeled;
     QString annotator;

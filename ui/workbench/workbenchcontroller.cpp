@@ -224,7 +224,7 @@ void WorkbenchController::setReviewMode(bool on)
         m_session->setReviewMode(on);
         refreshQueue();
         Q_EMIT statusMessage(on ? tr("Review mode: %1 flagged or disputed trajectories first.").arg(m_session->reviewCount())
-                                : tr("Queue ranked by the detector's uncertainty."));
+                                : tr("Queue ranked by the %1 strategy.").arg(WorkbenchSettings::selectionStrategy().get()));
     } catch (const StoreError &e) {
         Q_EMIT errorOccurred(tr("Cannot read the review queue"), e.text());
     }
@@ -371,6 +371,8 @@ void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> 
         m_labelsSinceTraining = 0;
     }
     request.alpha = m_session->alpha();
+    request.strategy = parseStrategy(WorkbenchSettings::selectionStrategy().get()).value_or(defaultStrategy());
+    request.budgetFraction = WorkbenchSettings::budgetFraction().get();
     m_retraining->start(m_session->dataset(), m_session->split(), request, m_session->modelDirectory());
 }
 

@@ -155,18 +155,18 @@ void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, b
 
 void WorkbenchSession::startRound()
 {
-    // The round asks for the most uncertain pool trajectories nobody has finished yet.
+    // The round asks for the pool trajectories nobody has finished yet, in the strategy's order.
     std::vector<std::pair<double, int>> open;
-    for (int i : m_split.pool) {
+    for (int i : m_model->ranking.order) {
         const auto mine = m_mine.find(i);
         if ((mine != m_mine.end() && finished(mine->second)) || m_others.count(i))
             continue;
-        open.emplace_back(m_model->uncertainty[size_t(i)], i);
+        const double score = m_model->ranking.score[size_t(i)];
+        open.emplace_back(std::isfinite(score) ? score : m_model->uncertainty[size_t(i)], i);
     }
-    std::stable_sort(open.begin(), open.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
     SelectionRound r;
     r.dataset = m_fingerprint;
-    r.strategy = strategyName(SelectionStrategy::Entropy);
+    r.strategy = strategyName(m_model->ranking.strategy);
     r.budget = std::min(int(open.size()), selectionBudget(m_budgetFraction, int(m_split.pool.size())));
     r.modelVersion = m_modelVersion;
     for (const auto &[u, i] : open)
@@ -435,6 +435,8 @@ QueueRow WorkbenchSession::queueRow(int index) const
     }
     if (m_model) {
         row.uncertainty = m_model->uncertainty[size_t(index)];
+        if (size_t(index) < m_model->ranking.explanation.size())
+            row.rankingWhy = m_model->ranking.explanation[size_t(index)];
         row.detectedOnset = m_model->detectedOnset[size_t(index)];
         row.suggestedMode = m_model->suggestedMode[size_t(index)];
         if (m_model->band)
@@ -454,13 +456,9 @@ std::vector<QueueRow> WorkbenchSession::queueRows() const
         for (size_t k = 0; k < m_reviewOrder.size(); ++k)
             rows[size_t(m_reviewOrder[k])].rank = int(k) + 1;
     } else if (m_model) {
-        // Rank 1 is the most uncertain queue trajectory; held-out ones stay unranked.
-        std::vector<int> order;
-        for (int i : m_split.pool)
-            order.push_back(i);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows[size_t(a)].uncertainty > rows[size_t(b)].uncertainty; });
-        for (size_t k = 0; k < order.size(); ++k)
-            rows[size_t(order[k])].rank = int(k) + 1;
+        // Rank 1 is asked first under the strategy; held-out ones stay unranked.
+        for (size_t k = 0; k < m_model->ranking.order.size(); ++k)
+            rows[size_t(m_model->ranking.order[k])].rank = int(k) + 1;
     }
     return rows;
 }

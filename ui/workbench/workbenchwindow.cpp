@@ -323,6 +323,12 @@ void WorkbenchWindow::refreshModelPanel()
     const auto model = s->model();
     if (model)
         m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model, m_controller->taxonomy()));
+    // Random's curve belongs to the model that computed it; a loaded version has none.
+    QList<QPointF> reference;
+    if (model)
+        for (const RandomReferencePoint &p : model->randomReference.points)
+            reference.append(QPointF(p.labels, p.timestampAuroc));
+    m_model->setRandomReference(reference, model ? model->randomReference.source : QString());
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }

@@ -46,8 +46,7 @@ private Q_SLOTS:
         std::vector<char> initial(size_t(n), 0);
         initial[0] = 1;
         ActiveLearningOptions al;
-        al.rounds = 3;
-        al.budgetPerRound = 4;
+        al.schedule = {4, 8, 12};
         al.training.epochs = 30;
         al.training.learningRate = 1e-2f;
         int reports = 0;

@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <set>
 
 using namespace failurespot;
@@ -135,6 +136,71 @@ private Q_SLOTS:
         QVERIFY(m.pretrained.parameters == pre.pretrained.parameters); // reused, not retrained
         QVERIFY(m.detector.parameters != pre.pretrained.parameters);
         QCOMPARE(m.evaluationSource, QStringLiteral("human labels and ground truth"));
+    }
+
+    void queueFollowsTheStrategyAndExplainsItself()
+    {
+        const WorkbenchModel pre = trainWorkbenchModel(*m_data, m_split, quick());
+        for (SelectionStrategy strategy : {SelectionStrategy::Entropy, SelectionStrategy::Stratified, SelectionStrategy::Mixed}) {
+            WorkbenchTrainingRequest r = quick();
+            r.pretrained = pre.pretrained;
+            r.strategy = strategy;
+            r.randomReference = false;
+            for (size_t k = 0; k < 4; ++k)
+                r.labels.push_back(truth(m_split.pool[k]));
+            const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, r);
+            QCOMPARE(m.ranking.strategy, strategy);
+            QCOMPARE(m.ranking.order.size(), m_split.pool.size());
+            // Unlabeled first, the four labeled last; every pool row explained, held-out ones unranked.
+            for (size_t k = 0; k < m.ranking.order.size(); ++k) {
+                const int i = m.ranking.order[k];
+                const bool labeled = std::find(m_split.pool.begin(), m_split.pool.begin() + 4, i) != m_split.pool.begin() + 4;
+                QCOMPARE(labeled, k >= m.ranking.order.size() - 4);
+                QCOMPARE(m.ranking.rank[size_t(i)], int(k) + 1);
+                QVERIFY(labeled || m.ranking.explanation[size_t(i)].startsWith(strategyName(strategy)));
+            }
+            for (int i : m_split.evaluation)
+                QCOMPARE(m.ranking.rank[size_t(i)], 0);
+            if (strategy == SelectionStrategy::Entropy)
+                for (size_t k = 1; k < m.ranking.order.size() - 4; ++k)
+                    QVERIFY(m.uncertainty[size_t(m.ranking.order[k])] <= m.uncertainty[size_t(m.ranking.order[k - 1])]);
+        }
+    }
+
+    void randomReferenceFromTheGroundTruth()
+    {
+        WorkbenchTrainingRequest r = quick();
+        for (size_t k = 0; k < 10; ++k)
+            r.labels.push_back(truth(m_split.pool[k]));
+        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_split, r);
+        QCOMPARE(m.randomReference.source, QStringLiteral("ground truth"));
+        QCOMPARE(m.randomReference.points.size(), size_t(5)); // 2, 4, 6, 8, 10
+        QCOMPARE(m.randomReference.points.back().labels, 10);
+        for (const RandomReferencePoint &p : m.randomReference.points) {
+            QVERIFY(p.timestampAuroc > 0.0 && p.timestampAuroc < 1.0);
+            QCOMPARE(p.draws, 3);
+        }
+        // Deterministic for the seed.
+        const WorkbenchModel again = trainWorkbenchModel(*m_data, m_split, r);
+        QCOMPARE(again.randomReference.points.front().timestampAuroc, m.randomReference.points.front().timestampAuroc);
+    }
+
+    void modesFromLoadedActionsEqualModesFromTheFile()
+    {
+        ModeDiscoveryInput input;
+        input.signals = &m_data->signals;
+        for (int i = 0; i < m_dataset->size(); ++i) {
+            input.deviated.push_back(m_data->failed[size_t(i)]);
+            input.onset.push_back(m_data->tDev[size_t(i)]);
+            input.tag.push_back(QString());
+        }
+        const ModeDiscovery fromFile = discoverModes(*m_dataset, input);
+        input.actions = &m_data->actions;
+        const ModeDiscovery loaded = discoverModes(*m_dataset, input);
+        QVERIFY(!fromFile.trajectories.empty());
+        QCOMPARE(loaded.trajectories, fromFile.trajectories);
+        QCOMPARE(loaded.clustering.assignment, fromFile.clustering.assignment);
+        QCOMPARE(loaded.suggestionByTrajectory, fromFile.suggestionByTrajectory);
     }
 
     void scoreOnlyReproducesTheSavedModel()

@@ -7,3 +7,4 @@ fs_add_test(NAME tst_experimentfeatures SOURCES tst_experimentfeatures.cpp stati
 fs_add_test(NAME tst_realismstatistics SOURCES tst_realismstatistics.cpp LIBS core)
 fs_add_test(NAME tst_realism SOURCES tst_realism.cpp LIBS core)
 fs_add_test(NAME tst_realismcomparison SOURCES tst_realismcomparison.cpp LIBS core)
+fs_add_test(NAME tst_learningcurve SOURCES tst_learningcurve.cpp LIBS core TIMEOUT 600)

@@ -2,6 +2,7 @@
 
 #include <QJsonObject>
 #include <QLineSeries>
+#include <QValueAxis>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -51,6 +52,7 @@ class TestModelPanel : public QObject
 private Q_SLOTS:
     void versionsFillTable();
     void versionsFillLearningCurve();
+    void randomReferenceIsADashedLineBesideIt();
     void buttonsFollowTrainingState_data();
     void buttonsFollowTrainingState();
     void buttonsEmitSignals();
@@ -95,6 +97,24 @@ void TestModelPanel::versionsFillLearningCurve()
     panel.setVersions({versions()[1]});
     QCOMPARE(timestamp->count(), 1);
     QCOMPARE(trajectory->count(), 1);
+}
+
+void TestModelPanel::randomReferenceIsADashedLineBesideIt()
+{
+    ModelPanel panel;
+    panel.setVersions(versions());
+    QLineSeries *random = panel.randomReferenceSeries();
+    QVERIFY(!random->isVisible());
+    panel.setRandomReference({QPointF(10, 0.55), QPointF(66, 0.40)}, QStringLiteral("ground truth"));
+    QVERIFY(random->isVisible());
+    QCOMPARE(random->count(), 2);
+    QCOMPARE(random->pen().style(), Qt::DashLine);
+    QVERIFY(random->name().contains(QLatin1String("ground truth")));
+    // The axis makes room for a reference below every version's AUROC.
+    auto *y = qobject_cast<QValueAxis *>(random->attachedAxes().value(1));
+    QVERIFY(y && y->min() <= 0.40);
+    panel.setRandomReference({}, {});
+    QVERIFY(!random->isVisible());
 }
 
 void TestModelPanel::buttonsFollowTrainingState_data()

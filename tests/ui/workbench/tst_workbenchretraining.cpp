@@ -103,13 +103,24 @@ private Q_SLOTS:
         QCOMPARE(model->detector.config.kind, DetectorKind::Lstm);
         QCOMPARE(model->labels, 8);
         QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versionsBefore + 2);
+        // The default strategy (entropy) orders the unlabeled trajectories by U; the labeled ones
+        // follow them, and every row says why it is where it is.
+        QCOMPARE(model->ranking.strategy, defaultStrategy());
         double previous = std::numeric_limits<double>::infinity();
+        bool labeledSeen = false;
         for (int row = 0; row < queue->proxy()->rowCount(); ++row) {
             const int index = queue->proxy()->index(row, 0).data(QueueModel::IndexRole).toInt();
             const double u = model->uncertainty[size_t(index)];
             QCOMPARE(queue->proxy()->index(row, QueueModel::RankColumn).data(QueueModel::SortRole).toInt(), row + 1);
-            QVERIFY(u <= previous);
-            previous = u;
+            const QString why = queue->proxy()->index(row, QueueModel::RankColumn).data(Qt::ToolTipRole).toString();
+            const bool labeled = why.startsWith(QLatin1String("labeled"));
+            QVERIFY2(labeled || why.startsWith(strategyName(defaultStrategy())), qPrintable(why));
+            QVERIFY2(!(labeledSeen && !labeled), "an unlabeled trajectory ranked below a labeled one");
+            labeledSeen = labeledSeen || labeled;
+            if (!labeled) {
+                QVERIFY(u <= previous);
+                previous = u;
+            }
         }
         // The annotator is still where they were.
         QCOMPARE(queue->currentTrajectory(), chosen);

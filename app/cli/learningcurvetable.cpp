@@ -1,0 +1,95 @@
+#include "learningcurvetable.h"
+
+#include "cliprogress.h"
+#include "command.h"
+#include "figures.h"
+#include "data/dataerror.h"
+
+#include <QDir>
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace failurespot::cli {
+
+namespace {
+
+std::vector<double> numbers(const QJsonValue &v)
+{
+    std::vector<double> out;
+    for (const QJsonValue &x : v.toArray())
+        out.push_back(x.isDouble() ? x.toDouble() : std::nan(""));
+    return out;
+}
+
+QString fileSafe(QString s)
+{
+    for (QChar &c : s)
+        if (!c.isLetterOrNumber() && c != u'-' && c != u'.')
+            c = u'_';
+    return s;
+}
+
+QStringList renderFigures(const QJsonObject &results, const QString &outputDir, QString *error)
+{
+    QStringList written;
+    QDir dir(outputDir);
+    dir.mkpath(QStringLiteral("figures"));
+    const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();
+    for (auto d = datasets.begin(); d != datasets.end(); ++d) {
+        const QJsonObject starts = d.value().toObject().value(QStringLiteral("starts")).toObject();
+        for (auto s = starts.begin(); s != starts.end(); ++s) {
+            const QJsonObject mean = s.value().toObject().value(QStringLiteral("mean")).toObject();
+            const QJsonObject ci = s.value().toObject().value(QStringLiteral("ci95")).toObject();
+            for (const auto &[group, metric] : {std::pair{QStringLiteral("seen"), QStringLiteral("seen.timestamp_auroc")},
+                                                std::pair{QStringLiteral("unseen"), QStringLiteral("unseen.timestamp_auroc")}}) {
+                std::vector<LearningCurveSeries> series;
+                for (auto st = mean.begin(); st != mean.end(); ++st)
+                    series.push_back({st.key(), numbers(st.value().toObject().value(QStringLiteral("labels"))),
+                                      numbers(st.value().toObject().value(metric)), numbers(ci.value(st.key()).toObject().value(metric))});
+                const QString path = dir.filePath(QStringLiteral("figures/learning-curve-%1-%2-%3.png").arg(fileSafe(d.key()), s.key(), group));
+                const QString title = QStringLiteral("%1, %2 tasks (start: %3)").arg(d.key(), group, s.key());
+                if (renderLearningCurves(series, title, QStringLiteral("Timestamp AUROC"), path, error))
+                    written << path;
+                else
+                    return written;
+            }
+        }
+    }
+    return written;
+}
+
+} // namespace
+
+int runLearningCurveTable(const LearningCurvePlan &plan, bool figures, std::atomic<bool> &cancel)
+{
+    try {
+        CliProgress progress(QStringLiteral("experiment"));
+        auto report = progress.callback();
+        const QJsonObject results = runLearningCurves(plan, [&](long long done, long long total, const QString &label) {
+            const bool go = report(done, total, label);
+            if (!go)
+                cancel.store(true);
+            return go;
+        });
+        progress.finish();
+        out() << "wrote " << plan.outputDir << "/learning-curves.json and learning-curves.md" << Qt::endl;
+        const QJsonObject winners = results.value(QStringLiteral("winner")).toObject();
+        for (auto w = winners.begin(); w != winners.end(); ++w)
+            out() << "winner (start " << w.key() << "): " << w.value().toObject().value(QStringLiteral("strategy")).toString() << "\n";
+        if (figures) {
+            QString error;
+            for (const QString &f : renderFigures(results, plan.outputDir, &error))
+                out() << "figure " << f << "\n";
+            if (!error.isEmpty())
+                err() << "failurespot-cli experiment: figures: " << error << Qt::endl;
+        }
+        return Ok;
+    } catch (const DataError &e) {
+        return fail(QStringLiteral("experiment"), e.text());
+    } catch (const Cancelled &) {
+        return fail(QStringLiteral("experiment"), QStringLiteral("cancelled; finished curves are kept and a rerun resumes"));
+    }
+}
+
+} // namespace failurespot::cli

@@ -1,0 +1,58 @@
+#include "workbenchlabels.h"
+
+namespace failurespot {
+
+WorkbenchLabels::WorkbenchLabels(const std::vector<HumanLabel> &labels)
+{
+    for (const HumanLabel &l : labels)
+        human[l.trajectory] = l;
+}
+
+bool WorkbenchLabels::known(const ExperimentData &d, int i) const
+{
+    return human.count(i) || d.hasTimestampLabels;
+}
+
+bool WorkbenchLabels::failed(const ExperimentData &d, int i) const
+{
+    const auto it = human.find(i);
+    return it != human.end() ? it->second.failed : d.failed[size_t(i)] != 0;
+}
+
+int WorkbenchLabels::tDev(const ExperimentData &d, int i) const
+{
+    const auto it = human.find(i);
+    return it != human.end() ? it->second.tDev : d.tDev[size_t(i)];
+}
+
+Eigen::VectorXf WorkbenchLabels::labels(const ExperimentData &d, int i) const
+{
+    const auto it = human.find(i);
+    if (it != human.end())
+        return timestepLabels(d.rows(i), it->second.failed, it->second.tDev, it->second.tRec);
+    return d.groundTruth.segment(d.features.offsets[size_t(i)], d.rows(i));
+}
+
+TrainingSet emptyTrainingSet(const ExperimentData &d)
+{
+    TrainingSet t;
+    t.features = &d.features.rows;
+    t.offsets = d.features.offsets;
+    t.targets = Eigen::VectorXf::Zero(d.features.rows.rows());
+    t.failed = d.failed;
+    t.labeled.assign(d.failed.size(), 0);
+    return t;
+}
+
+void setLabels(TrainingSet &set, const ExperimentData &d, const WorkbenchLabels &labels, const std::vector<int> &which)
+{
+    for (int i : which) {
+        if (!labels.known(d, i))
+            continue;
+        set.targets.segment(d.features.offsets[size_t(i)], d.rows(i)) = labels.labels(d, i);
+        set.labeled[size_t(i)] = 1;
+        set.failed[size_t(i)] = labels.failed(d, i);
+    }
+}
+
+} // namespace failurespot

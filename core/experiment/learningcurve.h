@@ -1,0 +1,72 @@
+#pragma once
+
+#include "experiment/experimentmethods.h"
+
+#include "data/progress.h"
+
+#include <QJsonObject>
+#include <QStringList>
+
+#include <cmath>
+#include <vector>
+
+namespace failurespot {
+
+// What one point of a learning curve measures on one evaluation group, the alarm metrics at
+// alpha = 0.1 (band on the seen-evaluation successes, as the tables). NaN when undefined.
+struct CurveMetrics
+{
+    double timestampAuroc = std::nan("");
+    double trajectoryAuroc = std::nan("");
+    double balancedAccuracy = std::nan("");
+    // Mean over failed trajectories of (tau_alpha - t_dev) / T, an undetected one counting
+    // tau_alpha = T (AlphaMetrics: meanDetectedOnset - meanAnnotatedOnset).
+    double detectionDelay = std::nan("");
+};
+
+struct CurvePoint
+{
+    int labels = 0; // timestamp-labeled trajectories the detector was fine-tuned on
+    CurveMetrics seen, unseen;
+};
+
+// Not a selection strategy: takes the pool's ground-truth failures first (in the pool's order),
+// then the rest. The reference that shows the machinery can tell orders apart.
+inline const QString kOracleStrategy = QStringLiteral("oracle");
+
+struct LearningCurvePlan
+{
+    QStringList datasets;             // as ExperimentPlan::datasets
+    QStringList strategies;           // strategyNames() and/or kOracleStrategy
+    std::vector<FineTuneStart> starts{FineTuneStart::Weak};
+    int seeds = 5;
+    double roundFraction = 0.025;     // of the seen-task training trajectories, per round
+    double maxFraction = 0.4;         // the last budget
+    // Each round fine-tunes the start model on all labels so far (false: the workbench's loop,
+    // the default) or continues from the previous round's model (true); docs/method.md has
+    // the measured comparison.
+    bool warmStart = false;
+    QString outputDir;
+    ExperimentOptions options;        // epochs, hidden width, learning rate; seed set per curve
+};
+
+// The default strategies of `experiment --table learning-curve`: every strategy, plus the oracle.
+QStringList defaultCurveStrategies();
+
+// Scores the seen- and unseen-evaluation trajectories with `detector` and measures them.
+CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels);
+
+// One curve from `start` (its point, 0 labels, is `startPoint`): the rounds of the schedule
+// over the split's training trajectories, revealing ground-truth timestamp labels.
+std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const ExperimentSplit &split, const Detector &start,
+                                         const CurvePoint &startPoint, const QString &strategy, const std::vector<int> &schedule,
+                                         const LearningCurvePlan &plan, unsigned seed);
+
+// Every dataset x start x strategy x seed curve. Finished curves are read back from
+// DIR/cells/<dataset>/learning-curve/<start>/<strategy>/seed<k>.json (a corrupt or outdated one
+// is recomputed); writes DIR/learning-curves.json and DIR/learning-curves.md. Throws DataError
+// before writing anything for an unknown strategy, fractions outside (0, 1] or a dataset
+// without per-timestep ground truth; Cancelled.
+QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallback &progress = {});
+
+} // namespace failurespot

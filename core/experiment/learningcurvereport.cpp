@@ -1,0 +1,156 @@
+#include "learningcurvereport.h"
+
+#include "experiment/learningcurve.h"
+#include "experiment/learningcurvesummary.h"
+
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace failurespot {
+
+namespace {
+
+QJsonObject metricSummary(const QJsonObject &summary, const QString &strategy, const QString &metric)
+{
+    return summary.value(strategy).toObject().value(metric).toObject();
+}
+
+double areaMean(const QJsonObject &summary, const QString &strategy, const QString &metric)
+{
+    const QJsonValue v = metricSummary(summary, strategy, metric).value(QStringLiteral("area")).toObject().value(QStringLiteral("mean"));
+    return v.isDouble() ? v.toDouble() : std::nan("");
+}
+
+QString percent(const QJsonValue &v, int decimals = 1)
+{
+    return v.isDouble() ? QString::number(100.0 * v.toDouble(), 'f', decimals) : QStringLiteral("n/a");
+}
+
+QString areaCell(const QJsonObject &m)
+{
+    const QJsonObject area = m.value(QStringLiteral("area")).toObject();
+    return QStringLiteral("%1 ± %2").arg(percent(area.value(QStringLiteral("mean"))), percent(area.value(QStringLiteral("ci95"))));
+}
+
+QString differenceCell(const QJsonObject &m)
+{
+    const QJsonObject d = m.value(QStringLiteral("vs_random")).toObject();
+    if (d.isEmpty())
+        return QStringLiteral("n/a");
+    const QString sign = d.value(QStringLiteral("mean")).toDouble() >= 0 ? QStringLiteral("+") : QString();
+    return QStringLiteral("%1%2 [%3, %4]; %5/%6, p = %7")
+        .arg(sign, percent(d.value(QStringLiteral("mean"))), percent(d.value(QStringLiteral("low"))), percent(d.value(QStringLiteral("high"))))
+        .arg(d.value(QStringLiteral("wins")).toInt())
+        .arg(d.value(QStringLiteral("losses")).toInt())
+        .arg(d.value(QStringLiteral("sign_test_p")).toDouble(), 0, 'g', 2);
+}
+
+QString labelsCell(const QJsonObject &m)
+{
+    const QJsonObject l = m.value(QStringLiteral("labels_to_95")).toObject();
+    double sum = 0.0;
+    const QJsonArray values = l.value(QStringLiteral("values")).toArray();
+    for (const QJsonValue &v : values)
+        sum += v.toDouble();
+    const QJsonValue ratio = l.value(QStringLiteral("ratio_to_random"));
+    QString cell = QStringLiteral("%1 (%2)").arg(values.isEmpty() ? 0.0 : sum / values.size(), 0, 'f', 1)
+                       .arg(ratio.isDouble() ? QString::number(ratio.toDouble(), 'f', 2) : QStringLiteral("n/a"));
+    if (const int missed = l.value(QStringLiteral("not_reached")).toInt())
+        cell += QStringLiteral(", %1 not reached").arg(missed);
+    return cell;
+}
+
+} // namespace
+
+QJsonObject learningCurveWinners(const std::map<QString, std::vector<QJsonObject>> &summaries, const std::map<QString, QStringList> &datasets)
+{
+    const QString metric = learningCurveSummaryMetrics().first();
+    QJsonObject winners;
+    for (const auto &[start, perDataset] : summaries) {
+        QStringList strategies;
+        for (const QJsonObject &s : perDataset)
+            for (const QString &k : s.keys())
+                if (k != kOracleStrategy && !strategies.contains(k))
+                    strategies << k;
+        QString best;
+        int bestWins = -1;
+        double bestArea = -1.0;
+        QJsonObject detail;
+        for (const QString &strategy : strategies) {
+            int wins = 0;
+            double areaSum = 0.0;
+            QJsonArray beats, worse;
+            for (size_t d = 0; d < perDataset.size(); ++d) {
+                const double mine = areaMean(perDataset[d], strategy, metric);
+                bool top = std::isfinite(mine);
+                for (const QString &other : strategies)
+                    if (other != strategy && areaMean(perDataset[d], other, metric) > mine)
+                        top = false;
+                wins += top;
+                areaSum += std::isfinite(mine) ? mine : 0.0;
+                const QJsonObject vs = metricSummary(perDataset[d], strategy, metric).value(QStringLiteral("vs_random")).toObject();
+                if (strategy != QLatin1String("random") && vs.value(QStringLiteral("low")).toDouble() > 0)
+                    beats.append(datasets.at(start)[qsizetype(d)]);
+                if (strategy != QLatin1String("random") && vs.value(QStringLiteral("high")).toDouble() < 0)
+                    worse.append(datasets.at(start)[qsizetype(d)]);
+            }
+            detail.insert(strategy, QJsonObject{{QStringLiteral("highest_area_on"), wins}, {QStringLiteral("beats_random_on"), beats},
+                                                {QStringLiteral("worse_than_random_on"), worse}});
+            const double area = areaSum / double(std::max<size_t>(1, perDataset.size()));
+            if (worse.isEmpty() && (wins > bestWins || (wins == bestWins && area > bestArea))) {
+                best = strategy;
+                bestWins = wins;
+                bestArea = area;
+            }
+        }
+        winners.insert(start, QJsonObject{{QStringLiteral("strategy"), best}, {QStringLiteral("metric"), metric},
+                                          {QStringLiteral("datasets"), int(perDataset.size())}, {QStringLiteral("strategies"), detail}});
+    }
+    return winners;
+}
+
+QString learningCurveMarkdown(const QJsonObject &results)
+{
+    QString md = QStringLiteral("# Learning curves\n\n%1 seeds; rounds of %2 % of the seen-task training trajectories up to %3 %; "
+                                "%4. Areas are the mean level of the curve over the budget axis (normalised area), AUROC in percent, "
+                                "± the 95 % t-interval over seeds. \"vs random\": paired difference of the area, bootstrap 95 % "
+                                "interval, wins/losses over seeds and the sign test's p. \"labels to 95 %\": mean labels until the "
+                                "curve reaches 95 % of random's full-budget value in the same seed, and the ratio to random's.\n")
+                     .arg(results.value(QStringLiteral("seeds")).toInt())
+                     .arg(100.0 * results.value(QStringLiteral("round_fraction")).toDouble())
+                     .arg(100.0 * results.value(QStringLiteral("max_fraction")).toDouble())
+                     .arg(results.value(QStringLiteral("warm_start")).toBool() ? QStringLiteral("each round continues from the previous model")
+                                                                               : QStringLiteral("each round fine-tunes the start model"));
+    const QStringList &metrics = learningCurveSummaryMetrics();
+    const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();
+    for (const QJsonValue &nameValue : results.value(QStringLiteral("dataset_order")).toArray()) {
+        const QString name = nameValue.toString();
+        const QJsonObject entry = datasets.value(name).toObject();
+        const QJsonObject starts = entry.value(QStringLiteral("starts")).toObject();
+        for (auto s = starts.begin(); s != starts.end(); ++s) {
+            md += QStringLiteral("\n## %1, start: %2\n\n").arg(name, s.key());
+            if (entry.contains(QStringLiteral("note")))
+                md += entry.value(QStringLiteral("note")).toString() + QStringLiteral("\n\n");
+            md += QStringLiteral("| strategy | area, seen timestamp AUROC | vs random | labels to 95 % (ratio) | area, unseen timestamp AUROC | vs random | area, seen trajectory AUROC |\n"
+                                 "|---|---|---|---|---|---|---|\n");
+            const QJsonObject summary = s.value().toObject().value(QStringLiteral("summary")).toObject();
+            for (auto st = summary.begin(); st != summary.end(); ++st) {
+                const QJsonObject byMetric = st.value().toObject();
+                md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 |\n")
+                          .arg(st.key(), areaCell(byMetric.value(metrics[0]).toObject()), differenceCell(byMetric.value(metrics[0]).toObject()),
+                               labelsCell(byMetric.value(metrics[0]).toObject()), areaCell(byMetric.value(metrics[1]).toObject()),
+                               differenceCell(byMetric.value(metrics[1]).toObject()), areaCell(byMetric.value(metrics[2]).toObject()));
+            }
+        }
+    }
+    const QJsonObject winners = results.value(QStringLiteral("winner")).toObject();
+    md += QStringLiteral("\n## Winner (highest area of the seen timestamp AUROC on the most datasets, never worse than random beyond the interval)\n\n");
+    for (auto w = winners.begin(); w != winners.end(); ++w)
+        md += QStringLiteral("- start %1: **%2** over %3 datasets\n")
+                  .arg(w.key(), w.value().toObject().value(QStringLiteral("strategy")).toString())
+                  .arg(w.value().toObject().value(QStringLiteral("datasets")).toInt());
+    return md;
+}
+
+} // namespace failurespot

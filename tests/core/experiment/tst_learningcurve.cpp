@@ -1,0 +1,198 @@
+#include "active/activelearning.h"
+#include "data/dataerror.h"
+#include "data/rolloutdataset.h"
+#include "data/rolloutwriter.h"
+#include "experiment/learningcurve.h"
+#include "experiment/learningcurvesummary.h"
+#include "sim/rolloutsimulator.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace failurespot;
+
+// The learning-curve runner on a small simulated file: the machinery tells a strategy that
+// takes the failures first from random, curves resume from their cells, the summary's numbers
+// are the documented ones, and bad plans fail before anything is written.
+class TestLearningCurve : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_file;
+
+    LearningCurvePlan plan(const QString &out) const
+    {
+        LearningCurvePlan p;
+        p.datasets = {m_file};
+        p.strategies = {QStringLiteral("random"), kOracleStrategy};
+        p.seeds = 3;
+        p.roundFraction = 0.05;
+        p.maxFraction = 0.4;
+        p.outputDir = m_dir.filePath(out);
+        p.options.mlpEpochs = 8;
+        p.options.fineTuneEpochs = 8;
+        p.options.hidden = 16;
+        return p;
+    }
+
+    static double area(const QJsonObject &results, const QString &strategy)
+    {
+        return results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("pi0")).toObject()
+            .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+            .value(QStringLiteral("summary")).toObject().value(strategy).toObject()
+            .value(QStringLiteral("seen.timestamp_auroc")).toObject().value(QStringLiteral("area")).toObject()
+            .value(QStringLiteral("mean")).toDouble(std::nan(""));
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        SimulationOptions o;
+        o.policy = QStringLiteral("pi0");
+        o.rolloutsPerTask = 30;
+        o.featureDim = 16;
+        o.frameSize = 0;
+        o.threads = 2;
+        m_file = m_dir.filePath(QStringLiteral("pi0.h5"));
+        RolloutSimulator(o).write(m_file);
+    }
+
+    void scheduleRoundsToNearest()
+    {
+        const std::vector<int> expected = {2, 5, 7, 9, 11, 14, 16, 18, 20, 23, 25, 27, 29, 32, 34, 36};
+        QCOMPARE(labelSchedule(90, 0.025, 0.4), expected);
+        QCOMPARE(labelSchedule(10, 0.05, 0.4), (std::vector<int>{1, 2, 3, 4})); // 0.5 rounds up, empty rounds skipped
+        QVERIFY(labelSchedule(0, 0.025, 0.4).empty());
+    }
+
+    void failuresFirstBeatsRandomAndCurvesResume()
+    {
+        const LearningCurvePlan p = plan(QStringLiteral("curves"));
+        const QJsonObject first = runLearningCurves(p);
+        const double oracle = area(first, kOracleStrategy), random = area(first, QStringLiteral("random"));
+        QVERIFY2(oracle > random + 0.01, qPrintable(QStringLiteral("oracle %1, random %2").arg(oracle).arg(random)));
+        QVERIFY(QFile::exists(p.outputDir + QStringLiteral("/learning-curves.json")));
+        QVERIFY(QFile::exists(p.outputDir + QStringLiteral("/learning-curves.md")));
+
+        // Resume: a kept cell is read back (its marker survives), a deleted one is recomputed
+        // to the same numbers, a corrupt one is recomputed.
+        const QString cells = p.outputDir + QStringLiteral("/cells/pi0/learning-curve/weak/");
+        QFile kept(cells + QStringLiteral("random/seed1.json"));
+        QVERIFY(kept.open(QIODevice::ReadOnly));
+        QJsonObject cell = QJsonDocument::fromJson(kept.readAll()).object();
+        kept.close();
+        cell.insert(QStringLiteral("seconds"), -123.0);
+        QVERIFY(kept.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        kept.write(QJsonDocument(cell).toJson());
+        kept.close();
+        QVERIFY(QFile::remove(cells + QStringLiteral("oracle/seed0.json")));
+        QFile corrupt(cells + QStringLiteral("oracle/seed2.json"));
+        QVERIFY(corrupt.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        corrupt.write("{ not json");
+        corrupt.close();
+        const QJsonObject second = runLearningCurves(p);
+        const QJsonObject weak = second.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("pi0")).toObject()
+                                     .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                     .value(QStringLiteral("curves")).toObject();
+        QCOMPARE(weak.value(QStringLiteral("random")).toObject().value(QStringLiteral("1")).toObject().value(QStringLiteral("seconds")).toDouble(), -123.0);
+        QCOMPARE(area(second, kOracleStrategy), oracle);
+        QCOMPARE(area(second, QStringLiteral("random")), random);
+    }
+
+    void summaryByHand()
+    {
+        // Two seeds, labels 0, 2, 4. Random: 0.5 0.6 0.8 and 0.6 0.6 0.6; x: 0.5 0.8 0.8 and 0.6 0.7 0.9.
+        auto curve = [](std::vector<double> v) {
+            QJsonArray points;
+            for (size_t k = 0; k < v.size(); ++k)
+                points.append(QJsonObject{{QStringLiteral("labels"), int(2 * k)},
+                                          {QStringLiteral("seen"), QJsonObject{{QStringLiteral("timestamp_auroc"), v[k]}}}});
+            return QJsonObject{{QStringLiteral("points"), points}};
+        };
+        const QJsonObject curves{{QStringLiteral("random"), QJsonObject{{QStringLiteral("0"), curve({0.5, 0.6, 0.8})}, {QStringLiteral("1"), curve({0.6, 0.6, 0.6})}}},
+                                 {QStringLiteral("x"), QJsonObject{{QStringLiteral("0"), curve({0.5, 0.8, 0.8})}, {QStringLiteral("1"), curve({0.6, 0.7, 0.9})}}}};
+        QJsonObject results{{QStringLiteral("datasets"),
+                             QJsonObject{{QStringLiteral("d"), QJsonObject{{QStringLiteral("starts"), QJsonObject{{QStringLiteral("weak"), QJsonObject{{QStringLiteral("curves"), curves}}}}}}}}}};
+        summariseLearningCurves(results);
+        const QJsonObject x = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("d")).toObject()
+                                  .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                  .value(QStringLiteral("summary")).toObject().value(QStringLiteral("x")).toObject()
+                                  .value(QStringLiteral("seen.timestamp_auroc")).toObject();
+        // Areas: x (0.65 + 0.8) / 2 = 0.725 and (0.65 + 0.8) / 2 = 0.725; random 0.625 and 0.6.
+        const QJsonArray areas = x.value(QStringLiteral("area")).toObject().value(QStringLiteral("values")).toArray();
+        QCOMPARE(areas.size(), 2);
+        QVERIFY(std::abs(areas[0].toDouble() - 0.725) < 1e-12 && std::abs(areas[1].toDouble() - 0.725) < 1e-12);
+        // Targets 0.95 x random's last: 0.76 and 0.57. x reaches them at 2 and 0 labels, random at
+        // 4 and 0: the ratio is (2 + 0) / (4 + 0) = 0.5.
+        const QJsonObject labels = x.value(QStringLiteral("labels_to_95")).toObject();
+        QCOMPARE(labels.value(QStringLiteral("values")).toArray(), (QJsonArray{2.0, 0.0}));
+        QCOMPARE(labels.value(QStringLiteral("ratio_to_random")).toDouble(), 0.5);
+        const QJsonObject vs = x.value(QStringLiteral("vs_random")).toObject();
+        QCOMPARE(vs.value(QStringLiteral("wins")).toInt(), 2);
+        QVERIFY(std::abs(vs.value(QStringLiteral("mean")).toDouble() - 0.1125) < 1e-12);
+        QCOMPARE(vs.value(QStringLiteral("sign_test_p")).toDouble(), 0.5); // 2 of 2: 2 x (1/4)
+        QCOMPARE(results.value(QStringLiteral("winner")).toObject().value(QStringLiteral("weak")).toObject()
+                     .value(QStringLiteral("strategy")).toString(), QStringLiteral("x"));
+    }
+
+    void statisticsByHand()
+    {
+        QCOMPARE(signTestPValue(0, 0), 1.0);
+        QVERIFY(std::abs(signTestPValue(5, 0) - 0.0625) < 1e-12);  // 2 / 32
+        QVERIFY(std::abs(signTestPValue(4, 1) - 0.375) < 1e-12);   // 2 x 6 / 32
+        QVERIFY(std::abs(normalisedArea({0, 1, 3}, {0.0, 1.0, 1.0}) - (0.5 + 2.0) / 3.0) < 1e-12);
+        QVERIFY(std::isnan(normalisedArea({0, 1}, {0.5, std::nan("")})));
+        QCOMPARE(labelsToReach({0, 2, 4}, {0.1, 0.5, 0.9}, 0.5), 2.0);
+        QCOMPARE(labelsToReach({0, 2, 4}, {0.1, 0.5, 0.9}, 0.95), -1.0);
+        const PairedDifference d = pairedDifference({0.3, 0.3, 0.3}, {0.1, 0.1, 0.1});
+        QVERIFY(std::abs(d.low - 0.2) < 1e-12 && std::abs(d.high - 0.2) < 1e-12);
+        QVERIFY(std::abs(confidenceHalfWidth({1.0, 3.0}) - 12.706 * std::sqrt(2.0) / std::sqrt(2.0)) < 1e-9);
+    }
+
+    void badPlansWriteNothing()
+    {
+        auto refuses = [&](LearningCurvePlan p, const char *expected) {
+            try {
+                runLearningCurves(p);
+            } catch (const DataError &e) {
+                QVERIFY2(e.text().contains(QLatin1String(expected)), qPrintable(e.text()));
+                QVERIFY2(!QDir(p.outputDir).exists(), qPrintable(p.outputDir));
+                return;
+            }
+            QFAIL(expected);
+        };
+        LearningCurvePlan unknown = plan(QStringLiteral("bad1"));
+        unknown.strategies = {QStringLiteral("entropy"), QStringLiteral("coin-flip")};
+        refuses(unknown, "unknown strategy 'coin-flip'");
+        LearningCurvePlan over = plan(QStringLiteral("bad2"));
+        over.maxFraction = 1.5;
+        refuses(over, "at most 100 %");
+
+        // A file without ground truth: a copy of the simulated one with outcomes only.
+        const QString noTruth = m_dir.filePath(QStringLiteral("no-truth.h5"));
+        {
+            auto source = openRolloutDataset(m_file);
+            RolloutWriter writer(noTruth, source->info());
+            for (int i = 0; i < source->size(); ++i) {
+                TrajectoryInfo info = source->trajectory(i);
+                info.hasGroundTruth = false;
+                writer.writeTrajectory(info, source->loadTrajectory(i));
+            }
+            writer.finish();
+        }
+        LearningCurvePlan blind = plan(QStringLiteral("bad3"));
+        blind.datasets = {noTruth};
+        refuses(blind, "gt_t_dev");
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLearningCurve)
+#include "tst_learningcurve.moc"
