@@ -139,12 +139,17 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
     m.evaluationSource = evaluation.source;
     analyseWorkbenchModes(d, split, labels, request.seed, m);
 
-    if (request.randomReference && m.labels > 0 && m.phase == QLatin1String("fine-tuning")) {
+    // A loaded version was fine-tuned on the pool labels there are: its reference has as many.
+    int tuned = m.labels;
+    if (m.phase == QLatin1String("loaded"))
+        for (int i : split.pool)
+            tuned += labels.human.count(i) > 0;
+    if (request.randomReference && tuned > 0 && m.phase != QLatin1String("weak pretraining")) {
         if (progress && !progress(QStringLiteral("random reference"), {}))
             throw Cancelled();
         options.epochs = request.fineTuneEpochs;
         options.seed = request.seed * 1000u + 31u;
-        m.randomReference = randomReferenceCurve(d, split, labels, m.pretrained, m.labels, options, 3, request.seed, cancel);
+        m.randomReference = randomReferenceCurve(d, split, labels, m.pretrained, tuned, options, 3, request.seed, cancel);
     }
     return m;
 }

@@ -303,6 +303,9 @@ void ModelPanel::setTrainingRunning(bool running, const QString &phase)
 
 void ModelPanel::setTrainingProgress(int epoch, int epochs, double validation)
 {
+    // Phases without epochs (scoring, the random reference) have no validation to show.
+    if (epochs <= 0 || !std::isfinite(validation))
+        return;
     m_progress->setRange(0, std::max(1, epochs));
     m_progress->setValue(std::clamp(epoch, 0, std::max(1, epochs)));
     m_validation->setText(tr("validation %1").arg(validation, 0, 'f', 3));
