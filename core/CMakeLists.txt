@@ -62,6 +62,7 @@ add_library(core STATIC
   experiment/experimentsplit.cpp
   experiment/scoretable.cpp
   experiment/experimentevaluation.cpp
+  experiment/curvelabels.cpp
   experiment/learningcurve.cpp
   experiment/learningcurvesummary.cpp
   experiment/learningcurvereport.cpp

@@ -52,6 +52,10 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption maxBudget(QStringLiteral("max-budget"),
                                        QStringLiteral("learning-curve: the last budget, share of them (default 0.4)"), QStringLiteral("X"),
                                        QStringLiteral("0.4"));
+    const QCommandLineOption labels(QStringLiteral("labels"),
+                                    QStringLiteral("learning-curve: reveal the finished labels of this label database (SQLite "
+                                                   "file or postgresql:// URL) instead of the files' ground truth"),
+                                    QStringLiteral("DB"));
     const QCommandLineOption warmStart(QStringLiteral("warm-start"),
                                        QStringLiteral("learning-curve: continue each round from the previous round's model instead of "
                                                       "fine-tuning the start model on all labels so far (the workbench's way)"));
@@ -64,7 +68,7 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
     parser.addOptions({data, features, table, methods, seeds, threads, epochs, output, noFigures, strategies, starts, roundBudget,
-                       maxBudget, warmStart});
+                       maxBudget, warmStart, labels});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
@@ -103,6 +107,7 @@ int runExperiment(const QStringList &arguments)
         curves.seeds = parser.isSet(seeds) ? plan.seeds : 5;
         curves.strategies = parser.isSet(strategies) ? parser.value(strategies).split(u',', Qt::SkipEmptyParts) : defaultCurveStrategies();
         curves.warmStart = parser.isSet(warmStart);
+        curves.labelDatabase = parser.value(labels);
         bool okRound = false, okMax = false;
         curves.roundFraction = parser.value(roundBudget).toDouble(&okRound);
         curves.maxFraction = parser.value(maxBudget).toDouble(&okMax);

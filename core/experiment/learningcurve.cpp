@@ -1,5 +1,6 @@
 #include "learningcurve.h"
 
+#include "experiment/curvelabels.h"
 #include "experiment/experimentevaluation.h"
 #include "experiment/experimentrunner.h"
 #include "experiment/learningcurvereport.h"
@@ -15,6 +16,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
+
+#include <algorithm>
 
 namespace failurespot {
 
@@ -55,7 +58,7 @@ void writeJson(const QString &path, const QJsonObject &o)
 }
 
 // A finished curve, or an empty object when the file is missing, corrupt or from another plan.
-QJsonObject readCell(const QString &path, const std::vector<int> &schedule, bool warmStart)
+QJsonObject readCell(const QString &path, const std::vector<int> &schedule, bool warmStart, const QString &labels)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
@@ -63,6 +66,7 @@ QJsonObject readCell(const QString &path, const std::vector<int> &schedule, bool
     const QJsonObject cell = QJsonDocument::fromJson(f.readAll()).object();
     if (cell.value(QStringLiteral("schedule")).toArray() != intArray(schedule) ||
         cell.value(QStringLiteral("warm_start")).toBool() != warmStart ||
+        cell.value(QStringLiteral("labels_digest")).toString() != labels ||
         cell.value(QStringLiteral("points")).toArray().size() != qsizetype(schedule.size() + 1))
         return {};
     return cell;
@@ -171,9 +175,12 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
 {
     validate(plan);
     std::vector<std::unique_ptr<RolloutDataset>> datasets;
+    if (!plan.labelDatabase.isEmpty() && !plan.labelDatabase.contains(QLatin1String("://")) && !QFileInfo::exists(plan.labelDatabase))
+        throw DataError(plan.labelDatabase, QString(), QStringLiteral("--labels"), QStringLiteral("no such label database"));
     for (const QString &path : plan.datasets) {
         datasets.push_back(openRolloutDataset(path));
-        requireGroundTruth(*datasets.back());
+        if (plan.labelDatabase.isEmpty())
+            requireGroundTruth(*datasets.back());
     }
     QDir out(QFileInfo(plan.outputDir).absoluteFilePath());
     if (!out.mkpath(QStringLiteral(".")))
@@ -185,8 +192,12 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
     for (const auto &dataset : datasets) {
         const QString name = experimentDatasetName(*dataset, ExperimentFeatures::Policy);
         order.append(name);
-        const ExperimentData data = loadExperimentData(*dataset, {}, false);
-        QJsonObject entry{{QStringLiteral("path"), dataset->info().path}};
+        ExperimentData data = loadExperimentData(*dataset, {}, false);
+        const CurveLabels labels = applyCurveLabels(*dataset, data, plan.labelDatabase);
+        QJsonObject entry{{QStringLiteral("path"), dataset->info().path}, {QStringLiteral("labels"), labels.source}};
+        auto knownOnly = [&labels](std::vector<int> &ids) {
+            ids.erase(std::remove_if(ids.begin(), ids.end(), [&](int i) { return !labels.known[size_t(i)]; }), ids.end());
+        };
         QJsonObject byStart;
         for (FineTuneStart wanted : plan.starts) {
             FineTuneStart start = wanted;
@@ -198,7 +209,9 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
             const QString startName = fineTuneStartName(start);
             QJsonObject curves = byStart.value(startName).toObject().value(QStringLiteral("curves")).toObject();
             for (int seed = 0; seed < plan.seeds; ++seed) {
-                const ExperimentSplit split = makeExperimentSplit(*dataset, unsigned(seed));
+                ExperimentSplit split = makeExperimentSplit(*dataset, unsigned(seed));
+                for (std::vector<int> *ids : {&split.train, &split.seenEval, &split.unseenEval})
+                    knownOnly(*ids);
                 const std::vector<int> schedule = labelSchedule(int(split.train.size()), plan.roundFraction, plan.maxFraction);
                 std::optional<Detector> startModel;
                 CurvePoint startPoint;
@@ -207,7 +220,7 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
                         throw Cancelled{};
                     ++done;
                     const QString path = out.filePath(QStringLiteral("cells/%1/learning-curve/%2/%3/seed%4.json").arg(name, startName, strategy).arg(seed));
-                    QJsonObject cell = readCell(path, schedule, plan.warmStart);
+                    QJsonObject cell = readCell(path, schedule, plan.warmStart, labels.digest);
                     if (cell.isEmpty()) {
                         QElapsedTimer clock;
                         clock.start();
@@ -222,6 +235,7 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
                             points.append(pointJson(p));
                         cell = {{QStringLiteral("schedule"), intArray(schedule)}, {QStringLiteral("warm_start"), plan.warmStart},
                                 {QStringLiteral("pool"), int(split.train.size())}, {QStringLiteral("points"), points},
+                                {QStringLiteral("labels_digest"), labels.digest},
                                 {QStringLiteral("seconds"), clock.elapsed() / 1000.0}};
                         QDir().mkpath(QFileInfo(path).absolutePath());
                         writeJson(path, cell);

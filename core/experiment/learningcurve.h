@@ -47,6 +47,9 @@ struct LearningCurvePlan
     // the measured comparison.
     bool warmStart = false;
     QString outputDir;
+    // Labels to reveal from a label database (finished human labels, the newest per trajectory)
+    // instead of, or besides, the file's ground truth; trajectories with neither are left out.
+    QString labelDatabase;
     ExperimentOptions options;        // epochs, hidden width, learning rate; seed set per curve
 };
 
@@ -65,8 +68,8 @@ std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const Exper
 // Every dataset x start x strategy x seed curve. Finished curves are read back from
 // DIR/cells/<dataset>/learning-curve/<start>/<strategy>/seed<k>.json (a corrupt or outdated one
 // is recomputed); writes DIR/learning-curves.json and DIR/learning-curves.md. Throws DataError
-// before writing anything for an unknown strategy, fractions outside (0, 1] or a dataset
-// without per-timestep ground truth; Cancelled.
+// before writing anything for an unknown strategy, fractions outside (0, 1], a missing label
+// database or (without one) a dataset without per-timestep ground truth; Cancelled.
 QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallback &progress = {});
 
 } // namespace failurespot

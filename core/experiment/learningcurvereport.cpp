@@ -130,6 +130,9 @@ QString learningCurveMarkdown(const QJsonObject &results)
         const QJsonObject starts = entry.value(QStringLiteral("starts")).toObject();
         for (auto s = starts.begin(); s != starts.end(); ++s) {
             md += QStringLiteral("\n## %1, start: %2\n\n").arg(name, s.key());
+            const QString labels = entry.value(QStringLiteral("labels")).toString();
+            if (!labels.isEmpty() && labels != QLatin1String("ground truth"))
+                md += QStringLiteral("Labels revealed from %1.\n\n").arg(labels);
             if (entry.contains(QStringLiteral("note")))
                 md += entry.value(QStringLiteral("note")).toString() + QStringLiteral("\n\n");
             md += QStringLiteral("| strategy | area, seen timestamp AUROC | vs random | labels to 95 % (ratio) | area, unseen timestamp AUROC | vs random | area, seen trajectory AUROC |\n"

@@ -5,6 +5,8 @@
 #include "experiment/learningcurve.h"
 #include "experiment/learningcurvesummary.h"
 #include "sim/rolloutsimulator.h"
+#include "store/datasetregistration.h"
+#include "store/labelstore.h"
 
 #include <QDir>
 #include <QFile>
@@ -43,9 +45,9 @@ private:
         return p;
     }
 
-    static double area(const QJsonObject &results, const QString &strategy)
+    static double area(const QJsonObject &results, const QString &strategy, const QString &dataset = QStringLiteral("pi0"))
     {
-        return results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("pi0")).toObject()
+        return results.value(QStringLiteral("datasets")).toObject().value(dataset).toObject()
             .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
             .value(QStringLiteral("summary")).toObject().value(strategy).toObject()
             .value(QStringLiteral("seen.timestamp_auroc")).toObject().value(QStringLiteral("area")).toObject()
@@ -191,6 +193,63 @@ private Q_SLOTS:
         LearningCurvePlan blind = plan(QStringLiteral("bad3"));
         blind.datasets = {noTruth};
         refuses(blind, "gt_t_dev");
+    }
+    void labelsFromADatabase()
+    {
+        // The copy without ground truth, with human labels for every trajectory of three tasks
+        // (the file's own truth, entered as an annotator would): only those take part.
+        const QString noTruth = m_dir.filePath(QStringLiteral("no-truth.h5"));
+        QVERIFY(QFile::exists(noTruth)); // written by badPlansWriteNothing
+        const QString db = m_dir.filePath(QStringLiteral("labels.db"));
+        auto truth = openRolloutDataset(m_file);
+        auto blind = openRolloutDataset(noTruth);
+        int labeled = 0;
+        {
+            LabelStore store(db);
+            const QString fingerprint = registerRolloutDataset(store, *blind);
+            std::vector<Annotation> annotations;
+            for (const TrajectoryInfo &t : truth->trajectories()) {
+                if (t.taskId > 5)
+                    continue;
+                Annotation a;
+                a.dataset = fingerprint;
+                a.trajectory = t.key;
+                a.annotator = QStringLiteral("tester");
+                a.status = AnnotationStatus::Labeled;
+                a.outcome = !t.success ? Outcome::Failure : t.gtTDev >= 0 ? Outcome::Recovered : Outcome::CleanSuccess;
+                a.tDev = t.gtTDev;
+                a.tRec = t.success ? t.gtTRec : -1;
+                annotations.push_back(a);
+                ++labeled;
+            }
+            store.saveAll(annotations, false);
+        }
+        LearningCurvePlan p = plan(QStringLiteral("from-db"));
+        p.datasets = {noTruth};
+        p.seeds = 2;
+        p.labelDatabase = db;
+        const QJsonObject results = runLearningCurves(p);
+        const QJsonObject entry = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("no-truth")).toObject();
+        QVERIFY2(entry.value(QStringLiteral("labels")).toString().contains(QStringLiteral("%1 labels").arg(labeled)),
+                 qPrintable(entry.value(QStringLiteral("labels")).toString()));
+        const QJsonObject cell = entry.value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                     .value(QStringLiteral("curves")).toObject().value(QStringLiteral("random")).toObject()
+                                     .value(QStringLiteral("0")).toObject();
+        // Only labeled tasks' trajectories: the pool is at most the seen share of 6 tasks x 30.
+        QVERIFY(cell.value(QStringLiteral("pool")).toInt() > 0);
+        QVERIFY(!cell.value(QStringLiteral("labels_digest")).toString().isEmpty());
+        QVERIFY(std::isfinite(area(results, QStringLiteral("random"), QStringLiteral("no-truth"))));
+
+        LearningCurvePlan missing = p;
+        missing.labelDatabase = m_dir.filePath(QStringLiteral("nowhere.db"));
+        missing.outputDir = m_dir.filePath(QStringLiteral("bad4"));
+        try {
+            runLearningCurves(missing);
+            QFAIL("a missing database must be refused");
+        } catch (const DataError &e) {
+            QVERIFY(e.text().contains(QLatin1String("no such label database")));
+            QVERIFY(!QDir(missing.outputDir).exists());
+        }
     }
 };
 

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "model/experimentdata.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace failurespot {
+
+// Where a learning curve's revealed labels come from: the file's ground truth, or the finished
+// human labels of a label database (the newest per trajectory), which replace the ground truth
+// where both exist.
+struct CurveLabels
+{
+    std::vector<char> known; // per trajectory: has per-step labels to reveal and evaluate on
+    int fromDatabase = 0;    // trajectories labeled from the database
+    QString source;          // "ground truth", "<db>: N labels" or both, for the outputs
+    QString digest;          // changes whenever any label does, so stale cells are recomputed
+};
+
+// Without `database`, the ground truth (a trajectory without it is unknown). With it, every
+// labeled annotation of the dataset is applied to `data` (outcome, t_dev, per-step labels).
+// Throws DataError naming the file when the database does not exist or cannot be read, and
+// when no trajectory ends up with labels.
+CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data, const QString &database);
+
+} // namespace failurespot
