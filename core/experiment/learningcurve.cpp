@@ -97,7 +97,8 @@ void requireGroundTruth(const RolloutDataset &dataset)
         if (!t.hasGroundTruth)
             throw DataError(dataset.info().path, t.key, QStringLiteral("gt_t_dev"),
                             QStringLiteral("learning curves reveal per-timestep ground truth (gt_t_dev, gt_t_rec) as the "
-                                           "annotator's labels, and this trajectory has none"));
+                                           "annotator's labels, and this trajectory has none; to use human labels instead, "
+                                           "give their label database (--labels DB)"));
 }
 
 } // namespace
