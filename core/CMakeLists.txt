@@ -61,6 +61,7 @@ add_library(core STATIC
   experiment/logpzo.cpp
   experiment/experimentsplit.cpp
   experiment/scoretable.cpp
+  experiment/jsonfiles.cpp
   experiment/experimentevaluation.cpp
   experiment/curvelabels.cpp
   experiment/learningcurve.cpp

@@ -39,10 +39,10 @@ QueueRanking rankQueue(const ExperimentData &d, const WorkbenchSplit &split, con
         q.explanation[size_t(r.index)] = rankingExplanation(r, strategy);
     }
     // Labeled ones last, by entropy, so a relabel still finds them in a stable place.
-    std::stable_sort(done.begin(), done.end(), [&](int a, int b) {
-        return trajectoryUncertainty(probabilities[size_t(a)], SelectionStrategy::Entropy) >
-               trajectoryUncertainty(probabilities[size_t(b)], SelectionStrategy::Entropy);
-    });
+    std::vector<double> entropy(n, 0.0);
+    for (int i : done)
+        entropy[size_t(i)] = trajectoryUncertainty(probabilities[size_t(i)], SelectionStrategy::Entropy);
+    std::stable_sort(done.begin(), done.end(), [&](int a, int b) { return entropy[size_t(a)] > entropy[size_t(b)]; });
     for (int i : done) {
         q.order.push_back(i);
         q.explanation[size_t(i)] = QStringLiteral("labeled: ranked after every unlabeled trajectory");

@@ -38,6 +38,17 @@ bool needsTimestampLabels(const QString &method)
 
 namespace {
 
+// Epochs (0: the kind's default), learning rate, a seed salted per use, the cancel flag.
+TrainingOptions methodTrainingOptions(DetectorKind kind, int epochs, unsigned salt, const ExperimentOptions &o)
+{
+    TrainingOptions t;
+    t.epochs = epochs > 0 ? epochs : (kind == DetectorKind::Lstm ? o.lstmEpochs : o.mlpEpochs);
+    t.learningRate = o.learningRate;
+    t.seed = o.seed * 1000u + salt;
+    t.cancel = o.cancel;
+    return t;
+}
+
 class MethodRunner
 {
 public:
@@ -87,7 +98,6 @@ public:
         return start == FineTuneStart::Weak ? pretrainWeak(kind) : train(kind, LabelSource::Trajectory, outcomeTargets(), pretrainSet());
     }
 
-    TrainingOptions fineTuning(DetectorKind kind) const { return options(kind, m_o.fineTuneEpochs, 21); }
 
 private:
     int budget() const { return selectionBudget(m_o.budgetFraction, int(m_s.train.size() + m_s.seenEval.size())); }
@@ -135,15 +145,7 @@ private:
         return c;
     }
 
-    TrainingOptions options(DetectorKind kind, int epochs, unsigned salt) const
-    {
-        TrainingOptions t;
-        t.epochs = epochs > 0 ? epochs : (kind == DetectorKind::Lstm ? m_o.lstmEpochs : m_o.mlpEpochs);
-        t.learningRate = m_o.learningRate;
-        t.seed = m_o.seed * 1000u + salt;
-        t.cancel = m_o.cancel;
-        return t;
-    }
+    TrainingOptions options(DetectorKind kind, int epochs, unsigned salt) const { return methodTrainingOptions(kind, epochs, salt, m_o); }
 
     // SAFE's detectors weight each outcome by its inverse frequency (balanced); the others do
     // not, as their papers do not.
@@ -176,7 +178,7 @@ private:
     Detector fineTune(const Detector &start, const std::vector<int> &picked) const
     {
         return trainDetector(start.config, LabelSource::Timestamp, setFor(m_d.groundTruth, picked), nullptr,
-                             fineTuning(start.config.kind), {}, &start)
+                             fineTuneOptions(start.config.kind, m_o), {}, &start)
             .detector;
     }
 
@@ -300,9 +302,7 @@ Detector startingDetector(FineTuneStart start, DetectorKind kind, const Experime
 
 TrainingOptions fineTuneOptions(DetectorKind kind, const ExperimentOptions &options)
 {
-    const ExperimentSplit none;
-    ExperimentData empty;
-    return MethodRunner(empty, none, options).fineTuning(kind);
+    return methodTrainingOptions(kind, options.fineTuneEpochs, 21, options);
 }
 
 MethodOutput runMethod(const QString &method, const ExperimentData &data, const ExperimentSplit &split, const ExperimentOptions &options)

@@ -1,5 +1,6 @@
 #include "experimentrunner.h"
 
+#include "experiment/jsonfiles.h"
 #include "experiment/experimentevaluation.h"
 #include "experiment/experimenttables.h"
 #include "eval/metrics.h"
@@ -35,11 +36,6 @@ QString slug(const QString &method)
     return s;
 }
 
-QJsonValue number(double v)
-{
-    return std::isnan(v) || std::isinf(v) ? QJsonValue() : QJsonValue(v);
-}
-
 bool parseScaling(const QString &method, double &pretrain, double &budget)
 {
     // "FailureSpot-MLP p=0.2 b=0.05"
@@ -49,13 +45,6 @@ bool parseScaling(const QString &method, double &pretrain, double &budget)
     pretrain = parts[1].mid(2).toDouble();
     budget = parts[2].mid(2).toDouble();
     return true;
-}
-
-void writeJson(const QString &path, const QJsonObject &o)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson(QJsonDocument::Indented)) < 0 || !f.commit())
-        throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
 }
 
 QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &split, const MethodOutput &out, double seconds)
@@ -84,7 +73,7 @@ QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &spli
         QJsonArray band;
         const ConformalBand &b = bands[2]; // alpha = 0.1, for the example figure
         for (Eigen::Index t = 0; t < b.band.size(); ++t)
-            band.append(number(b.band[t]));
+            band.append(jsonNumber(b.band[t]));
         cell.insert(QStringLiteral("band_alpha_0.1"), band);
     }
     return cell;
@@ -172,7 +161,7 @@ QJsonObject runDatasetCells(const RolloutDataset &dataset, ExperimentFeatures fe
                     writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, cellSplit, output);
                 }
                 QDir().mkpath(QFileInfo(cellPath).absolutePath());
-                writeJson(cellPath, cell);
+                writeJsonFile(cellPath, cell);
             }
             QJsonObject byMethod = cells.value(method).toObject();
             byMethod.insert(QString::number(seed), cell);
@@ -258,7 +247,7 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
     reportProgress(progress, total, total, QStringLiteral("done"));
     QJsonObject results = aggregateResults(cellsByDataset, plan.seeds);
     results.insert(QStringLiteral("dataset_order"), order);
-    writeJson(out.filePath(QStringLiteral("results.json")), results);
+    writeJsonFile(out.filePath(QStringLiteral("results.json")), results);
     QSaveFile tables(out.filePath(QStringLiteral("tables.md")));
     if (tables.open(QIODevice::WriteOnly | QIODevice::Text)) {
         tables.write(renderTables(results, plan.table).toUtf8());

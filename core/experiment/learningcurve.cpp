@@ -1,5 +1,6 @@
 #include "learningcurve.h"
 
+#include "experiment/jsonfiles.h"
 #include "experiment/curvelabels.h"
 #include "experiment/experimentevaluation.h"
 #include "experiment/experimentrunner.h"
@@ -23,17 +24,12 @@ namespace failurespot {
 
 namespace {
 
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
 QJsonObject metricsJson(const CurveMetrics &m)
 {
-    return {{QStringLiteral("timestamp_auroc"), number(m.timestampAuroc)},
-            {QStringLiteral("trajectory_auroc"), number(m.trajectoryAuroc)},
-            {QStringLiteral("balanced_accuracy"), number(m.balancedAccuracy)},
-            {QStringLiteral("detection_delay"), number(m.detectionDelay)}};
+    return {{QStringLiteral("timestamp_auroc"), jsonNumber(m.timestampAuroc)},
+            {QStringLiteral("trajectory_auroc"), jsonNumber(m.trajectoryAuroc)},
+            {QStringLiteral("balanced_accuracy"), jsonNumber(m.balancedAccuracy)},
+            {QStringLiteral("detection_delay"), jsonNumber(m.detectionDelay)}};
 }
 
 QJsonObject pointJson(const CurvePoint &p)
@@ -47,14 +43,6 @@ QJsonArray intArray(const std::vector<int> &v)
     for (int x : v)
         a.append(x);
     return a;
-}
-
-void writeJson(const QString &path, const QJsonObject &o)
-{
-    // QSaveFile writes a temporary file and renames it: a reader never sees half a cell.
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson(QJsonDocument::Indented)) < 0 || !f.commit())
-        throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
 }
 
 // A finished curve, or an empty object when the file is missing, corrupt or from another plan.
@@ -239,7 +227,7 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
                                 {QStringLiteral("labels_digest"), labels.digest},
                                 {QStringLiteral("seconds"), clock.elapsed() / 1000.0}};
                         QDir().mkpath(QFileInfo(path).absolutePath());
-                        writeJson(path, cell);
+                        writeJsonFile(path, cell);
                     }
                     QJsonObject seeds = curves.value(strategy).toObject();
                     seeds.insert(QString::number(seed), cell);
@@ -256,7 +244,7 @@ QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallb
                         {QStringLiteral("seeds"), plan.seeds}, {QStringLiteral("round_fraction"), plan.roundFraction},
                         {QStringLiteral("max_fraction"), plan.maxFraction}, {QStringLiteral("warm_start"), plan.warmStart}};
     summariseLearningCurves(results);
-    writeJson(out.filePath(QStringLiteral("learning-curves.json")), results);
+    writeJsonFile(out.filePath(QStringLiteral("learning-curves.json")), results);
     QSaveFile md(out.filePath(QStringLiteral("learning-curves.md")));
     if (md.open(QIODevice::WriteOnly | QIODevice::Text)) {
         md.write(learningCurveMarkdown(results).toUtf8());

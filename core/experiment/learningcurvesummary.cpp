@@ -1,5 +1,6 @@
 #include "learningcurvesummary.h"
 
+#include "experiment/jsonfiles.h"
 #include "experiment/learningcurvereport.h"
 
 #include <QJsonArray>
@@ -13,11 +14,6 @@ namespace failurespot {
 
 namespace {
 
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
 double pointValue(const QJsonObject &point, const QString &key)
 {
     const QStringList parts = key.split(u'.');
@@ -29,7 +25,7 @@ QJsonArray array(const std::vector<double> &v)
 {
     QJsonArray a;
     for (double x : v)
-        a.append(number(x));
+        a.append(jsonNumber(x));
     return a;
 }
 
@@ -124,19 +120,19 @@ QJsonObject summariseStart(QJsonObject start)
                 randomSum += randomToTarget[k];
             }
             QJsonObject one{{QStringLiteral("area"), QJsonObject{{QStringLiteral("values"), array(area)},
-                                                                 {QStringLiteral("mean"), number(meanOf(area))},
-                                                                 {QStringLiteral("ci95"), number(confidenceHalfWidth(area))}}},
+                                                                 {QStringLiteral("mean"), jsonNumber(meanOf(area))},
+                                                                 {QStringLiteral("ci95"), jsonNumber(confidenceHalfWidth(area))}}},
                             {QStringLiteral("labels_to_95"), QJsonObject{{QStringLiteral("values"), array(toTarget)},
                                                                          {QStringLiteral("not_reached"), notReached},
                                                                          {QStringLiteral("ratio_to_random"),
-                                                                          number(randomSum > 0 ? sum / randomSum : std::nan(""))}}}};
+                                                                          jsonNumber(randomSum > 0 ? sum / randomSum : std::nan(""))}}}};
             if (!randomArea.empty()) {
                 const PairedDifference d = pairedDifference(area, randomArea);
                 one.insert(QStringLiteral("vs_random"),
                            QJsonObject{{QStringLiteral("pairs"), d.pairs}, {QStringLiteral("wins"), d.wins},
                                        {QStringLiteral("losses"), d.losses}, {QStringLiteral("ties"), d.ties},
-                                       {QStringLiteral("mean"), number(d.mean)}, {QStringLiteral("low"), number(d.low)},
-                                       {QStringLiteral("high"), number(d.high)}, {QStringLiteral("sign_test_p"), number(d.pValue)}});
+                                       {QStringLiteral("mean"), jsonNumber(d.mean)}, {QStringLiteral("low"), jsonNumber(d.low)},
+                                       {QStringLiteral("high"), jsonNumber(d.high)}, {QStringLiteral("sign_test_p"), jsonNumber(d.pValue)}});
             }
             s.insert(metric, one);
             m.insert(metric, array(perRoundMean));
