@@ -16,6 +16,8 @@ add_executable(failurespot-cli
   cli/bandcommand.cpp
   cli/metricscommand.cpp
   cli/experimentcommand.cpp
+  cli/experimentmerge.cpp
+  cli/experimentrunreport.cpp
   cli/experimentfigures.cpp
   cli/learningcurvetable.cpp
   cli/modescommand.cpp

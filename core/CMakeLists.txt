@@ -65,11 +65,17 @@ add_library(core STATIC
   experiment/experimentevaluation.cpp
   experiment/curvelabels.cpp
   experiment/learningcurve.cpp
+  experiment/learningcurverunner.cpp
   experiment/learningcurvesummary.cpp
   experiment/learningcurvereport.cpp
   experiment/experimentmethods.cpp
   experiment/experimenttables.cpp
+  experiment/shardspec.cpp
+  experiment/paralleljobs.cpp
+  experiment/experimentmanifest.cpp
+  experiment/experimentcells.cpp
   experiment/experimentrunner.cpp
+  experiment/experimentmerge.cpp
   experiment/realismstatistics.cpp
   experiment/realismdetection.cpp
   experiment/realism.cpp

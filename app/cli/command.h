@@ -41,6 +41,7 @@ int runSelect(const QStringList &arguments);
 int runBand(const QStringList &arguments);
 int runMetrics(const QStringList &arguments);
 int runExperiment(const QStringList &arguments);
+int runExperimentMerge(const QStringList &arguments); // "experiment merge"
 int runLabels(const QStringList &arguments);
 int runModes(const QStringList &arguments);
 int runRealism(const QStringList &arguments);

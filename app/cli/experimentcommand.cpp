@@ -1,13 +1,12 @@
 #include "command.h"
 
-#include "cliprogress.h"
+#include "experimentrunreport.h"
 #include "experimentfigures.h"
 #include "data/dataerror.h"
 #include "learningcurvetable.h"
 #include "experiment/experimentrunner.h"
 #include "experiment/learningcurve.h"
 
-#include <Eigen/Core>
 #include <QCommandLineParser>
 
 #include <atomic>
@@ -16,6 +15,12 @@ namespace failurespot::cli {
 
 int runExperiment(const QStringList &arguments)
 {
+    if (arguments.size() > 1 && arguments.at(1) == QLatin1String("merge")) {
+        QStringList rest = arguments;
+        rest[0] += QStringLiteral(" merge");
+        rest.removeAt(1);
+        return runExperimentMerge(rest);
+    }
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Runs the evaluation protocol (30 % of the tasks seen, 3 of 10, with a 60/40 split of their "
@@ -23,7 +28,9 @@ int runExperiment(const QStringList &arguments)
         "chosen table on every dataset and seed. Each --data is one policy's dataset: a rollout "
         "file, a folder of rollout files (.h5/.hdf5, one per task for example) or a comma-separated "
         "list of files, which open as one dataset. Finished cells are kept in DIR/cells and not "
-        "recomputed. Writes DIR/results.json, DIR/tables.md, DIR/scores/ and DIR/figures/."));
+        "recomputed. Writes DIR/results.json, DIR/tables.md, DIR/scores/ and DIR/figures/. With --shard I/N "
+        "only that shard's cells are computed; `failurespot-cli experiment merge DIR... -o OUT` then builds the "
+        "results (docs/experiments.md)."));
     parser.addHelpOption();
     const QCommandLineOption data(QStringLiteral("data"),
                                   QStringLiteral("one policy's dataset: a rollout file, a folder of them or FILE,FILE,... "
@@ -62,12 +69,22 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption methods(QStringLiteral("methods"), QStringLiteral("only these methods of the table, comma-separated (e.g. SAFE-MLP,STAC)"),
                                      QStringLiteral("LIST"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
-    const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("threads for the matrix products (default: all cores)"), QStringLiteral("N"));
+    const QCommandLineOption jobs(QStringLiteral("jobs"),
+                                  QStringLiteral("cells computed at the same time (default: one per core, %1 here)").arg(defaultJobOptions().jobs),
+                                  QStringLiteral("N"));
+    const QCommandLineOption threads(QStringLiteral("threads"),
+                                     QStringLiteral("matrix-product threads per cell (default 1; a cell's numbers depend on this, "
+                                                    "never on --jobs)"),
+                                     QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption shard(QStringLiteral("shard"),
+                                   QStringLiteral("compute only shard I of N (1 <= I <= N) of the cells, e.g. 2/4; "
+                                                  "`experiment merge` builds the results"),
+                                   QStringLiteral("I/N"));
     const QCommandLineOption epochs(QStringLiteral("epochs"), QStringLiteral("scale every method's epochs by this factor (default 1)"), QStringLiteral("X"),
                                     QStringLiteral("1"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
-    parser.addOptions({data, features, table, methods, seeds, threads, epochs, output, noFigures, strategies, starts, roundBudget,
+    parser.addOptions({data, features, table, methods, seeds, jobs, threads, shard, epochs, output, noFigures, strategies, starts, roundBudget,
                        maxBudget, warmStart, labels});
     parser.process(arguments);
     ExperimentPlan plan;
@@ -90,8 +107,18 @@ int runExperiment(const QStringList &arguments)
         err() << parser.helpText();
         return Usage;
     }
-    if (parser.isSet(threads))
-        Eigen::setNbThreads(std::max(1, parser.value(threads).toInt()));
+    bool okJobs = true, okThreads = false;
+    plan.jobs.jobs = parser.isSet(jobs) ? parser.value(jobs).toInt(&okJobs) : defaultJobOptions().jobs;
+    plan.jobs.threadsPerJob = parser.value(threads).toInt(&okThreads);
+    if (!okJobs || !okThreads || plan.jobs.jobs < 1 || plan.jobs.threadsPerJob < 1)
+        return fail(QStringLiteral("experiment"), QStringLiteral("--jobs and --threads need a whole number of at least 1"));
+    if (parser.isSet(shard)) {
+        try {
+            plan.shard = parseShardSpec(parser.value(shard));
+        } catch (const DataError &e) {
+            return fail(QStringLiteral("experiment"), e.text());
+        }
+    }
     auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
     plan.options.mlpEpochs = scaled(plan.options.mlpEpochs);
     plan.options.safeMlpEpochs = scaled(plan.options.safeMlpEpochs);
@@ -104,6 +131,8 @@ int runExperiment(const QStringList &arguments)
         curves.datasets = plan.datasets;
         curves.outputDir = plan.outputDir;
         curves.options = plan.options;
+        curves.jobs = plan.jobs;
+        curves.shard = plan.shard;
         curves.seeds = parser.isSet(seeds) ? plan.seeds : 5;
         curves.strategies = parser.isSet(strategies) ? parser.value(strategies).split(u',', Qt::SkipEmptyParts) : defaultCurveStrategies();
         curves.warmStart = parser.isSet(warmStart);
@@ -124,31 +153,23 @@ int runExperiment(const QStringList &arguments)
         }
         return runLearningCurveTable(curves, !parser.isSet(noFigures), cancel);
     }
-    try {
-        CliProgress progress(QStringLiteral("experiment"));
-        auto report = progress.callback();
-        const QJsonObject results = runExperiments(plan, [&](long long done, long long total, const QString &label) {
-            const bool go = report(done, total, label);
-            if (!go)
-                cancel.store(true); // also stops a training in progress between batches
-            return go;
-        });
-        progress.finish();
+    return runExperimentWork(cancel, QStringLiteral("cells"), [&](const ProgressCallback &progress, const std::function<void()> &finish) {
+        const ExperimentRun run = runExperiments(plan, progress);
+        finish();
+        reportExperimentRun(run, plan.shard, plan.outputDir);
+        if (run.results.isEmpty())
+            return int(Ok);
         out() << "wrote " << plan.outputDir << "/results.json and tables.md" << Qt::endl;
         if (!parser.isSet(noFigures)) {
             QString error;
-            const QStringList written = renderExperimentFigures(results, plan.outputDir, &error);
+            const QStringList written = renderExperimentFigures(run.results, plan.outputDir, &error);
             for (const QString &f : written)
                 out() << "figure " << f << "\n";
             if (!error.isEmpty())
                 err() << "failurespot-cli experiment: figures: " << error << Qt::endl;
         }
-        return Ok;
-    } catch (const DataError &e) {
-        return fail(QStringLiteral("experiment"), e.text());
-    } catch (const Cancelled &) {
-        return fail(QStringLiteral("experiment"), QStringLiteral("cancelled; finished cells are kept and a rerun resumes"));
-    }
+        return int(Ok);
+    });
 }
 
 } // namespace failurespot::cli

@@ -1,9 +1,9 @@
 #include "learningcurvetable.h"
 
-#include "cliprogress.h"
+#include "experimentrunreport.h"
 #include "command.h"
 #include "figures.h"
-#include "data/dataerror.h"
+#include "experiment/learningcurverunner.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -30,7 +30,9 @@ QString fileSafe(QString s)
     return s;
 }
 
-QStringList renderFigures(const QJsonObject &results, const QString &outputDir, QString *error)
+} // namespace
+
+QStringList renderLearningCurveFigures(const QJsonObject &results, const QString &outputDir, QString *error)
 {
     QStringList written;
     QDir dir(outputDir);
@@ -59,37 +61,27 @@ QStringList renderFigures(const QJsonObject &results, const QString &outputDir, 
     return written;
 }
 
-} // namespace
-
 int runLearningCurveTable(const LearningCurvePlan &plan, bool figures, std::atomic<bool> &cancel)
 {
-    try {
-        CliProgress progress(QStringLiteral("experiment"));
-        auto report = progress.callback();
-        const QJsonObject results = runLearningCurves(plan, [&](long long done, long long total, const QString &label) {
-            const bool go = report(done, total, label);
-            if (!go)
-                cancel.store(true);
-            return go;
-        });
-        progress.finish();
+    return runExperimentWork(cancel, QStringLiteral("curves"), [&](const ProgressCallback &progress, const std::function<void()> &finish) {
+        const ExperimentRun run = runLearningCurves(plan, progress);
+        finish();
+        reportExperimentRun(run, plan.shard, plan.outputDir);
+        if (run.results.isEmpty())
+            return int(Ok);
         out() << "wrote " << plan.outputDir << "/learning-curves.json and learning-curves.md" << Qt::endl;
-        const QJsonObject winners = results.value(QStringLiteral("winner")).toObject();
+        const QJsonObject winners = run.results.value(QStringLiteral("winner")).toObject();
         for (auto w = winners.begin(); w != winners.end(); ++w)
             out() << "winner (start " << w.key() << "): " << w.value().toObject().value(QStringLiteral("strategy")).toString() << "\n";
         if (figures) {
             QString error;
-            for (const QString &f : renderFigures(results, plan.outputDir, &error))
+            for (const QString &f : renderLearningCurveFigures(run.results, plan.outputDir, &error))
                 out() << "figure " << f << "\n";
             if (!error.isEmpty())
                 err() << "failurespot-cli experiment: figures: " << error << Qt::endl;
         }
-        return Ok;
-    } catch (const DataError &e) {
-        return fail(QStringLiteral("experiment"), e.text());
-    } catch (const Cancelled &) {
-        return fail(QStringLiteral("experiment"), QStringLiteral("cancelled; finished curves are kept and a rerun resumes"));
-    }
+        return int(Ok);
+    });
 }
 
 } // namespace failurespot::cli

@@ -10,4 +10,7 @@ namespace failurespot::cli {
 // PNG per dataset and start (seen and unseen timestamp AUROC) under DIR/figures/.
 int runLearningCurveTable(const LearningCurvePlan &plan, bool figures, std::atomic<bool> &cancel);
 
+// The PNGs of learning-curves.json's results under DIR/figures/; the paths written.
+QStringList renderLearningCurveFigures(const QJsonObject &results, const QString &outputDir, QString *error);
+
 } // namespace failurespot::cli

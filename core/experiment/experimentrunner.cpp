@@ -1,24 +1,19 @@
 #include "experimentrunner.h"
 
-#include "experiment/jsonfiles.h"
-#include "experiment/experimentevaluation.h"
+#include "experiment/experimentcells.h"
+#include "experiment/experimentmanifest.h"
 #include "experiment/experimenttables.h"
-#include "eval/metrics.h"
+#include "experiment/jsonfiles.h"
+#include "experiment/loadonce.h"
 
-#include "conformal/functionalband.h"
 #include "data/dataerror.h"
 #include "data/rolloutcollection.h"
 
-#include <QDir>
 #include <QElapsedTimer>
-#include <QFile>
 #include <QFileInfo>
-#include <QJsonArray>
-#include <QJsonDocument>
 #include <QSaveFile>
-#include <QTextStream>
 
-#include <cmath>
+#include <mutex>
 
 namespace failurespot {
 
@@ -27,149 +22,75 @@ namespace {
 const std::vector<double> kPretrainFractions = {0.2, 0.4, 0.6, 0.8};
 const std::vector<double> kBudgets = {0.0, 0.05, 0.1, 0.15, 0.2};
 
-QString slug(const QString &method)
+// Every cell of the plan, dataset-major as the tables list them, with the index of the
+// (dataset, features) pair whose data it needs.
+struct PlannedCell
 {
-    QString s = method.toLower();
-    for (QChar &c : s)
-        if (!c.isLetterOrNumber() && c != u'.' && c != u'=')
-            c = u'-';
-    return s;
-}
-
-bool parseScaling(const QString &method, double &pretrain, double &budget)
-{
-    // "FailureSpot-MLP p=0.2 b=0.05"
-    const QStringList parts = method.split(u' ');
-    if (parts.size() != 3 || !parts[1].startsWith(QLatin1String("p=")) || !parts[2].startsWith(QLatin1String("b=")))
-        return false;
-    pretrain = parts[1].mid(2).toDouble();
-    budget = parts[2].mid(2).toDouble();
-    return true;
-}
-
-QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &split, const MethodOutput &out, double seconds)
-{
-    QJsonObject cell{{QStringLiteral("applicable"), out.applicable}, {QStringLiteral("note"), out.note},
-                     {QStringLiteral("seconds"), seconds}, {QStringLiteral("annotated"), int(out.annotated.size())}};
-    if (!out.applicable)
-        return cell;
-    // The band: held-out seen-task successes, SAFE's linear quantile (as the paper reports).
-    const std::vector<ConformalBand> bands = seenSuccessBands(data, split, out.scores, standardAlphas());
-    for (const auto &[name, ids] : {std::pair{QStringLiteral("seen"), split.seenEval}, std::pair{QStringLiteral("unseen"), split.unseenEval}}) {
-        try {
-            QJsonObject m = metricsToJson(evaluateDetection(evaluatedTrajectories(data, ids, out.scores), data.taskMinSteps, bands));
-            if (!data.hasTimestampLabels) {
-                // Without timestamp labels only trajectory-level numbers mean anything.
-                m.remove(QStringLiteral("timestamp_auroc"));
-                m.remove(QStringLiteral("timestamp_auroc_before_task_min_step"));
-                m.remove(QStringLiteral("alphas"));
-            }
-            cell.insert(name, m);
-        } catch (const std::invalid_argument &e) {
-            cell.insert(name, QJsonObject{{QStringLiteral("error"), QString::fromUtf8(e.what())}});
-        }
-    }
-    if (!bands.empty()) {
-        QJsonArray band;
-        const ConformalBand &b = bands[2]; // alpha = 0.1, for the example figure
-        for (Eigen::Index t = 0; t < b.band.size(); ++t)
-            band.append(jsonNumber(b.band[t]));
-        cell.insert(QStringLiteral("band_alpha_0.1"), band);
-    }
-    return cell;
-}
-
-void writeScores(const QString &path, const ExperimentData &data, const ExperimentSplit &split, const MethodOutput &out)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
-    QTextStream s(&f);
-    s.setRealNumberPrecision(7);
-    // score: what the metrics and the band use; p: the method's p_t where it has one (SAFE-MLP's
-    // score is the cumulative sum of it), empty otherwise.
-    s << "trajectory,split,task,success,t,score,p,y\n";
-    for (const auto &[name, ids] : {std::pair{QStringLiteral("seen"), split.seenEval}, std::pair{QStringLiteral("unseen"), split.unseenEval}})
-        for (int i : ids) {
-            const Eigen::VectorXf &score = out.scores.at(i);
-            const auto probability = out.probabilities.find(i);
-            for (Eigen::Index t = 0; t < score.size(); ++t) {
-                const QString y = data.hasTimestampLabels ? QString::number(data.groundTruth[data.features.offsets[size_t(i)] + t]) : QString();
-                s << data.dataset->trajectory(i).key << ',' << name << ',' << data.task[size_t(i)] << ',' << int(!data.failed[size_t(i)])
-                  << ',' << t << ',' << score[t] << ',';
-                if (probability != out.probabilities.end())
-                    s << probability->second[t];
-                s << ',' << y << '\n';
-            }
-        }
-    s.flush();
-    if (!f.commit())
-        throw DataError(path, QString(), QString(), QStringLiteral("cannot write: %1").arg(f.errorString()));
-}
-
-struct Progress
-{
-    const ProgressCallback &callback;
-    long long &done;
-    long long total;
+    TableCell cell;
+    size_t source = 0;
 };
 
-// Every seed and method of one dataset read with one choice of features: finished cells are
-// read back, missing ones computed and stored. Returns method -> seed -> cell.
-QJsonObject runDatasetCells(const RolloutDataset &dataset, ExperimentFeatures features, const QString &name,
-                            const QStringList &methods, const ExperimentPlan &plan, const QDir &out, Progress p)
+struct DataSource
 {
-    std::unique_ptr<ExperimentData> data; // loaded only when a cell must be computed
-    QJsonObject cells;
-    for (int seed = 0; seed < plan.seeds; ++seed) {
-        const ExperimentSplit split = makeExperimentSplit(dataset, unsigned(seed));
-        for (const QString &method : methods) {
-            if (!reportProgress(p.callback, p.done, p.total, QStringLiteral("%1 %2 seed %3").arg(name, method).arg(seed)))
-                throw Cancelled{};
-            ++p.done;
-            const QString cellPath = out.filePath(QStringLiteral("cells/%1/%2/seed%3.json").arg(name, slug(method)).arg(seed));
-            QJsonObject cell;
-            if (QFile::exists(cellPath)) {
-                QFile f(cellPath);
-                if (f.open(QIODevice::ReadOnly))
-                    cell = QJsonDocument::fromJson(f.readAll()).object();
-            }
-            if (cell.isEmpty()) {
-                if (!data)
-                    data = std::make_unique<ExperimentData>(loadExperimentData(dataset, {}, true, features));
-                ExperimentOptions options = plan.options;
-                options.seed = unsigned(seed);
-                QString base = method;
-                double pretrain = 1.0, budget = options.budgetFraction;
-                // Data scaling, as the paper: the fraction of each seen task's rollouts in
-                // the (pretraining) training split varies, the rest is held out; the main
-                // configuration is 60 %.
-                ExperimentSplit cellSplit = split;
-                if (parseScaling(method, pretrain, budget)) {
-                    base = QStringLiteral("FailureSpot-MLP");
-                    options.budgetFraction = budget;
-                    cellSplit = makeExperimentSplit(dataset, unsigned(seed), kSeenTaskFraction, pretrain);
-                }
-                QElapsedTimer clock;
-                clock.start();
-                const MethodOutput output = runMethod(base, *data, cellSplit, options);
-                if (options.cancel && options.cancel->load())
-                    throw Cancelled{};
-                cell = evaluateCell(*data, cellSplit, output, clock.elapsed() / 1000.0);
-                if (output.applicable) {
-                    out.mkpath(QStringLiteral("scores/%1/%2").arg(name, slug(method)));
-                    writeScores(out.filePath(QStringLiteral("scores/%1/%2/seed%3.csv").arg(name, slug(method)).arg(seed)), *data, cellSplit, output);
-                }
-                QDir().mkpath(QFileInfo(cellPath).absolutePath());
-                writeJsonFile(cellPath, cell);
-            }
-            QJsonObject byMethod = cells.value(method).toObject();
-            byMethod.insert(QString::number(seed), cell);
-            cells.insert(method, byMethod);
-        }
-    }
-    return cells;
+    const RolloutDataset *dataset = nullptr;
+    ExperimentFeatures features = ExperimentFeatures::Policy;
+    QString name;
+};
+
+QString featuresName(ExperimentFeatures f)
+{
+    return f == ExperimentFeatures::Signals ? QStringLiteral("signals") : QStringLiteral("vla");
 }
+
+QJsonObject planManifest(const ExperimentPlan &plan, const QStringList &methods, const std::vector<DataSource> &sources)
+{
+    QJsonArray datasets, features;
+    for (const DataSource &s : sources)
+        datasets.append(QJsonObject{{QStringLiteral("name"), s.name},
+                                    {QStringLiteral("fingerprint"), datasetFingerprint(*s.dataset)},
+                                    {QStringLiteral("trajectories"), s.dataset->size()},
+                                    {QStringLiteral("path"), s.dataset->info().path}});
+    for (ExperimentFeatures f : plan.features)
+        features.append(featuresName(f));
+    return QJsonObject{{QStringLiteral("kind"), QStringLiteral("tables")},
+                       {QStringLiteral("table"), plan.table},
+                       {QStringLiteral("methods"), QJsonArray::fromStringList(methods)},
+                       {QStringLiteral("features"), features},
+                       {QStringLiteral("seeds"), plan.seeds},
+                       {QStringLiteral("datasets"), datasets},
+                       {QStringLiteral("options"), experimentOptionsJson(plan.options)},
+                       {QStringLiteral("threads_per_job"), plan.jobs.threadsPerJob}};
+}
+
+// Serialises the progress callback for the workers and counts finished cells.
+class CellProgress
+{
+public:
+    CellProgress(const ProgressCallback &callback, long long done, long long total) : m_callback(callback), m_total(total), m_done(done) {}
+
+    // False once the callback has asked to stop (no new cell starts after that).
+    bool report(const QString &label, bool finished)
+    {
+        std::lock_guard lock(m_mutex);
+        if (finished)
+            ++m_done;
+        if (!reportProgress(m_callback, m_done, m_total, label))
+            m_stopped = true;
+        return !m_stopped;
+    }
+    bool stopped()
+    {
+        std::lock_guard lock(m_mutex);
+        return m_stopped;
+    }
+
+private:
+    const ProgressCallback &m_callback;
+    long long m_total;
+    long long m_done;
+    bool m_stopped = false;
+    std::mutex m_mutex;
+};
 
 } // namespace
 
@@ -215,7 +136,7 @@ QStringList methodsForTable(const QString &table)
     return methods;
 }
 
-QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &progress)
+ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback &progress)
 {
     QStringList methods = methodsForTable(plan.table);
     if (methods.isEmpty())
@@ -231,28 +152,95 @@ QJsonObject runExperiments(const ExperimentPlan &plan, const ProgressCallback &p
     QDir out(QFileInfo(plan.outputDir).absoluteFilePath());
     if (!out.mkpath(QStringLiteral(".")))
         throw DataError(plan.outputDir, QString(), QString(), QStringLiteral("cannot create the output folder"));
-    const long long total = (long long)(plan.datasets.size()) * (long long)(plan.features.size()) * plan.seeds * methods.size();
-    long long done = 0;
-    QJsonObject cellsByDataset;
+
+    std::vector<std::unique_ptr<RolloutDataset>> datasets;
+    std::vector<DataSource> sources;
     QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
     for (const QString &path : plan.datasets) {
-        auto dataset = openRolloutDataset(path);
+        datasets.push_back(openRolloutDataset(path));
         for (const ExperimentFeatures features : plan.features) {
-            const QString name = experimentDatasetName(*dataset, features);
-            order.append(name);
-            cellsByDataset.insert(name, runDatasetCells(*dataset, features, name, methods, plan, out,
-                                                        Progress{progress, done, total}));
+            sources.push_back({datasets.back().get(), features, experimentDatasetName(*datasets.back(), features)});
+            order.append(sources.back().name);
         }
     }
-    reportProgress(progress, total, total, QStringLiteral("done"));
-    QJsonObject results = aggregateResults(cellsByDataset, plan.seeds);
+    claimExperimentFolder(out.path(), planManifest(plan, methods, sources));
+
+    // Every cell, read back where finished; the missing ones of this shard are computed.
+    ExperimentRun run;
+    std::vector<PlannedCell> cells;
+    std::vector<QJsonObject> stored;
+    std::vector<size_t> toCompute;
+    for (size_t source = 0; source < sources.size(); ++source)
+        for (int seed = 0; seed < plan.seeds; ++seed)
+            for (const QString &method : methods) {
+                const TableCell cell{sources[source].name, method, seed};
+                const StoredCell found = readTableCell(cell.cellPath(out));
+                if (found.state == CellState::Corrupt)
+                    run.corrupt << QStringLiteral("%1: %2").arg(cell.cellPath(out), found.problem);
+                cells.push_back({cell, source});
+                stored.push_back(found.cell);
+                if (found.state == CellState::Finished)
+                    ++run.kept;
+                else if (plan.shard.owns(cell.id()))
+                    toCompute.push_back(cells.size() - 1);
+                else
+                    ++run.otherShards;
+            }
+
+    CellProgress cellProgress(progress, run.kept, (long long)(run.kept) + (long long)(toCompute.size()));
+    if (run.kept > 0)
+        cellProgress.report(QStringLiteral("%1 finished cells kept").arg(run.kept), false);
+    LoadOnce<ExperimentData> loaded(sources.size());
+    std::mutex loadingMutex;
+    ExperimentOptions options = plan.options;
+    runParallel(plan.jobs, int(toCompute.size()), [&](int k) {
+        const PlannedCell &planned = cells[toCompute[size_t(k)]];
+        const TableCell &cell = planned.cell;
+        const QString label = QStringLiteral("%1 %2 seed %3").arg(cell.dataset, cell.method).arg(cell.seed);
+        if (cellProgress.stopped() || !cellProgress.report(label, false) || (options.cancel && options.cancel->load()))
+            throw Cancelled{};
+        const DataSource &source = sources[planned.source];
+        const ExperimentData &data = loaded.get(planned.source, [&] {
+            QElapsedTimer clock;
+            clock.start();
+            ExperimentData d = loadExperimentData(*source.dataset, {}, true, source.features);
+            std::lock_guard lock(loadingMutex);
+            run.loading << QStringLiteral("%1: %2 s").arg(source.name).arg(clock.elapsed() / 1000.0, 0, 'f', 1);
+            return d;
+        });
+        stored[toCompute[size_t(k)]] = computeTableCell(cell, data, *source.dataset, options, out);
+        cellProgress.report(label + QStringLiteral(" done"), true);
+    });
+    run.computed = int(toCompute.size());
+    if (run.otherShards > 0)
+        return run;
+
+    QJsonObject cellsByDataset;
+    for (size_t k = 0; k < cells.size(); ++k) {
+        const TableCell &cell = cells[k].cell;
+        QJsonObject byMethod = cellsByDataset.value(cell.dataset).toObject();
+        QJsonObject bySeed = byMethod.value(cell.method).toObject();
+        bySeed.insert(QString::number(cell.seed), stored[k]);
+        byMethod.insert(cell.method, bySeed);
+        cellsByDataset.insert(cell.dataset, byMethod);
+    }
+    reportProgress(progress, 1, 1, QStringLiteral("done"));
+    run.results = writeExperimentResults(out, cellsByDataset, order, plan.seeds, plan.table);
+    return run;
+}
+
+QJsonObject writeExperimentResults(const QDir &out, const QJsonObject &cellsByDataset, const QJsonArray &order, int seeds,
+                                   const QString &table)
+{
+    QJsonObject results = aggregateResults(cellsByDataset, seeds);
     results.insert(QStringLiteral("dataset_order"), order);
     writeJsonFile(out.filePath(QStringLiteral("results.json")), results);
     QSaveFile tables(out.filePath(QStringLiteral("tables.md")));
-    if (tables.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        tables.write(renderTables(results, plan.table).toUtf8());
-        tables.commit();
-    }
+    if (!tables.open(QIODevice::WriteOnly | QIODevice::Text))
+        throw DataError(tables.fileName(), QString(), QString(), QStringLiteral("cannot write: %1").arg(tables.errorString()));
+    tables.write(renderTables(results, table).toUtf8());
+    if (!tables.commit())
+        throw DataError(tables.fileName(), QString(), QString(), QStringLiteral("cannot write: %1").arg(tables.errorString()));
     return results;
 }
 

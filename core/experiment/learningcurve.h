@@ -1,6 +1,8 @@
 #pragma once
 
 #include "experiment/experimentmethods.h"
+#include "experiment/paralleljobs.h"
+#include "experiment/shardspec.h"
 
 #include "data/progress.h"
 
@@ -51,6 +53,8 @@ struct LearningCurvePlan
     // instead of, or besides, the file's ground truth; trajectories with neither are left out.
     QString labelDatabase;
     ExperimentOptions options;        // epochs, hidden width, learning rate; seed set per curve
+    JobOptions jobs;                  // (dataset, start, seed) groups at a time, threads each
+    ShardSpec shard;                  // compute only this shard's curves (the whole by default)
 };
 
 // The default strategies of `experiment --table learning-curve`: every strategy, plus the oracle.
@@ -64,12 +68,5 @@ CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit 
 std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const ExperimentSplit &split, const Detector &start,
                                          const CurvePoint &startPoint, const QString &strategy, const std::vector<int> &schedule,
                                          const LearningCurvePlan &plan, unsigned seed);
-
-// Every dataset x start x strategy x seed curve. Finished curves are read back from
-// DIR/cells/<dataset>/learning-curve/<start>/<strategy>/seed<k>.json (a corrupt or outdated one
-// is recomputed); writes DIR/learning-curves.json and DIR/learning-curves.md. Throws DataError
-// before writing anything for an unknown strategy, fractions outside (0, 1], a missing label
-// database or (without one) a dataset without per-timestep ground truth; Cancelled.
-QJsonObject runLearningCurves(const LearningCurvePlan &plan, const ProgressCallback &progress = {});
 
 } // namespace failurespot

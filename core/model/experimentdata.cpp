@@ -4,7 +4,6 @@
 #include "eval/metrics.h"
 #include "signals/weaksupervision.h"
 
-#include <numeric>
 
 namespace failurespot {
 
@@ -41,6 +40,23 @@ StackedFeatures stackSignals(const RolloutDataset &dataset, const ProgressCallba
     return s;
 }
 
+// The stacked matrix's layout for the policy features, allocated but not filled: the one pass
+// over the file below copies each trajectory's features in as it reads the trajectory.
+StackedFeatures featureLayout(const RolloutDataset &dataset)
+{
+    StackedFeatures s;
+    s.offsets.push_back(0);
+    for (const TrajectoryInfo &t : dataset.trajectories()) {
+        if (!t.hasFeatures)
+            throw DataError(dataset.info().path, t.key, QStringLiteral("vla/features"),
+                            QStringLiteral("a detector needs the policy's features, and this trajectory has none"));
+        s.trajectories.push_back(t.index);
+        s.offsets.push_back(s.offsets.back() + t.numTimestamps);
+    }
+    s.rows.resize(s.offsets.back(), dataset.info().featureDim);
+    return s;
+}
+
 } // namespace
 
 ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals,
@@ -48,19 +64,22 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
 {
     ExperimentData d;
     d.dataset = &dataset;
-    if (features == ExperimentFeatures::Signals) {
-        d.features = stackSignals(dataset, progress);
-    } else {
-        std::vector<int> all(size_t(dataset.size()));
-        std::iota(all.begin(), all.end(), 0);
-        d.features = stackFeatures(dataset, all, progress);
-    }
+    const bool policyFeatures = features == ExperimentFeatures::Policy;
+    d.features = policyFeatures ? featureLayout(dataset) : stackSignals(dataset, progress);
     d.hasTimestampLabels = true;
     d.hasOverlappingChunks = dataset.info().chunkSize > dataset.info().execSteps;
     d.actprobeInputs.resize(d.features.rows.rows(), 3);
     std::vector<std::pair<int, int>> lengths;
     for (const TrajectoryInfo &t : dataset.trajectories()) {
+        if (policyFeatures && !reportProgress(progress, t.index, dataset.size(), QStringLiteral("loading features")))
+            throw Cancelled{};
         TrajectoryData data = dataset.loadTrajectory(t.index);
+        const int begin = d.features.offsets[size_t(t.index)];
+        if (policyFeatures) {
+            if (data.features.rows() != t.numTimestamps || data.features.cols() != d.features.rows.cols())
+                throw DataError(dataset.info().path, t.key, QStringLiteral("vla/features"), QStringLiteral("shape differs from the metadata"));
+            d.features.rows.middleRows(begin, t.numTimestamps) = data.features;
+        }
         ActionSignals s;
         try {
             s = signalsForTrajectory(dataset.info(), t, data);
@@ -72,7 +91,6 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
             s = {zero, zero, zero};
             d.hasActionSignals = false;
         }
-        const int begin = d.features.offsets[size_t(t.index)];
         for (int k = 0; k < t.numTimestamps; ++k)
             d.actprobeInputs.row(begin + k) << s.execMagnitude[k], s.consistency[k], float(k) / 100.0f;
         d.signals.push_back(std::move(s));
@@ -85,6 +103,8 @@ ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressC
         d.hasTimestampLabels = d.hasTimestampLabels && t.hasGroundTruth;
         lengths.emplace_back(t.taskId, t.numTimestamps);
     }
+    if (policyFeatures)
+        reportProgress(progress, dataset.size(), dataset.size(), QStringLiteral("loading features"));
     d.taskMinSteps = taskMinimumSteps(lengths);
     if (d.hasTimestampLabels) {
         d.groundTruth.resize(d.features.rows.rows());

@@ -28,3 +28,8 @@ target_link_libraries(tst_workbenchrealdata PRIVATE Qt6::Gui)
 target_compile_definitions(tst_workbenchrealdata PRIVATE FS_GUI="$<TARGET_FILE:failurespot>" FS_CLI="$<TARGET_FILE:failurespot-cli>"
                            FS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_workbenchrealdata failurespot failurespot-cli)
+# A real one-node SLURM cluster runs a sharded experiment through scripts/slurm/submit.
+add_test(NAME tst_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_slurm.sh $<TARGET_FILE:failurespot-cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tst_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+add_test(NAME tst_cliexperimentshards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_cliexperimentshards.sh $<TARGET_FILE:failurespot-cli>)
+set_tests_properties(tst_cliexperimentshards PROPERTIES TIMEOUT 300)

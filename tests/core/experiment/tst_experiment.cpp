@@ -62,9 +62,9 @@ private Q_SLOTS:
     {
         int steps = 0;
         const QJsonObject results = runExperiments(plan(), [&](long long, long long, const QString &) {
-            ++steps;
-            return true;
-        });
+                                        ++steps;
+                                        return true;
+                                    }).results;
         QVERIFY(steps >= 18);
         const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();
         QCOMPARE(datasets.size(), 2);
@@ -134,7 +134,7 @@ private Q_SLOTS:
         QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
         f.write(QJsonDocument(cell).toJson());
         f.close();
-        const QJsonObject results = runExperiments(plan());
+        const QJsonObject results = runExperiments(plan()).results;
         const double v = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("pi0")).toObject().value(QStringLiteral("MLP"))
                              .toObject().value(QStringLiteral("metrics")).toObject().value(QStringLiteral("unseen.timestamp_auroc")).toObject()
                              .value(QStringLiteral("mean")).toDouble();

@@ -65,7 +65,7 @@ private Q_SLOTS:
     {
         ExperimentPlan plan = statisticsrollouts::quickPlan({m_path}, m_dir.filePath(QStringLiteral("out")), 1);
         plan.features = {ExperimentFeatures::Policy, ExperimentFeatures::Signals};
-        const QJsonObject results = runExperiments(plan);
+        const QJsonObject results = runExperiments(plan).results;
         QCOMPARE(results.value(QStringLiteral("dataset_order")).toArray(), (QJsonArray{QStringLiteral("stats"), QStringLiteral("stats (signals)")}));
         const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();
         for (const QString &name : {QStringLiteral("stats"), QStringLiteral("stats (signals)")}) {

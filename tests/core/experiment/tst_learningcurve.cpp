@@ -2,7 +2,7 @@
 #include "data/dataerror.h"
 #include "data/rolloutdataset.h"
 #include "data/rolloutwriter.h"
-#include "experiment/learningcurve.h"
+#include "experiment/learningcurverunner.h"
 #include "experiment/learningcurvesummary.h"
 #include "sim/rolloutsimulator.h"
 #include "store/datasetregistration.h"
@@ -78,7 +78,7 @@ private Q_SLOTS:
     void failuresFirstBeatsRandomAndCurvesResume()
     {
         const LearningCurvePlan p = plan(QStringLiteral("curves"));
-        const QJsonObject first = runLearningCurves(p);
+        const QJsonObject first = runLearningCurves(p).results;
         const double oracle = area(first, kOracleStrategy), random = area(first, QStringLiteral("random"));
         QVERIFY2(oracle > random + 0.01, qPrintable(QStringLiteral("oracle %1, random %2").arg(oracle).arg(random)));
         QVERIFY(QFile::exists(p.outputDir + QStringLiteral("/learning-curves.json")));
@@ -100,7 +100,7 @@ private Q_SLOTS:
         QVERIFY(corrupt.open(QIODevice::WriteOnly | QIODevice::Truncate));
         corrupt.write("{ not json");
         corrupt.close();
-        const QJsonObject second = runLearningCurves(p);
+        const QJsonObject second = runLearningCurves(p).results;
         const QJsonObject weak = second.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("pi0")).toObject()
                                      .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
                                      .value(QStringLiteral("curves")).toObject();
@@ -228,7 +228,7 @@ private Q_SLOTS:
         p.datasets = {noTruth};
         p.seeds = 2;
         p.labelDatabase = db;
-        const QJsonObject results = runLearningCurves(p);
+        const QJsonObject results = runLearningCurves(p).results;
         const QJsonObject entry = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("no-truth")).toObject();
         QVERIFY2(entry.value(QStringLiteral("labels")).toString().contains(QStringLiteral("%1 labels").arg(labeled)),
                  qPrintable(entry.value(QStringLiteral("labels")).toString()));

@@ -87,7 +87,7 @@ private Q_SLOTS:
         const QString path = statisticsrollouts::write(m_dir.filePath(QStringLiteral("stats.h5")), 10, 6,
                                                        [](int task, int r) { return task == 1 && r > 0; });
         const ExperimentPlan plan = statisticsrollouts::quickPlan({path}, m_dir.filePath(QStringLiteral("out")), 2);
-        const QJsonObject results = runExperiments(plan);
+        const QJsonObject results = runExperiments(plan).results;
         const QDir out(plan.outputDir);
         const QJsonObject seed0 = readJson(out.filePath(QStringLiteral("cells/stats/safe-mlp/seed0.json")));
         const QJsonObject seed1 = readJson(out.filePath(QStringLiteral("cells/stats/safe-mlp/seed1.json")));
