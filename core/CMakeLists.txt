@@ -48,6 +48,7 @@ add_library(core STATIC
   modes/permodemetrics.cpp
   modes/modediscovery.cpp
   model/experimentdata.cpp
+  model/bandfile.cpp
   active/selection.cpp
   active/embeddingclusters.cpp
   active/rankingexplanation.cpp

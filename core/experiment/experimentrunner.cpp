@@ -13,6 +13,7 @@
 #include <QFileInfo>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <mutex>
 
 namespace failurespot {
@@ -186,6 +187,14 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
                 else
                     ++run.otherShards;
             }
+
+    // The largest datasets' cells first: a cell's time grows with its dataset's rows, so the
+    // small datasets' cells fill the last minutes instead of one long cell running alone.
+    std::vector<long long> rows(sources.size(), 0);
+    for (size_t k = 0; k < sources.size(); ++k)
+        for (const TrajectoryInfo &t : sources[k].dataset->trajectories())
+            rows[k] += t.numTimestamps;
+    std::stable_sort(toCompute.begin(), toCompute.end(), [&](size_t a, size_t b) { return rows[cells[a].source] > rows[cells[b].source]; });
 
     CellProgress cellProgress(progress, run.kept, (long long)(run.kept) + (long long)(toCompute.size()));
     if (run.kept > 0)
