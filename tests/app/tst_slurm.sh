@@ -2,8 +2,9 @@
 # A real one-node SLURM cluster on this machine: munged (as the munge user, with a generated
 # key), slurmctld and slurmd with a slurm.conf written into a temporary folder (private ports,
 # state, spool, logs and pid files there). scripts/slurm/submit sends a small sharded experiment
-# (a 3-task array and its afterok merge job); the merged results.json must equal a single-process
-# run's byte for byte. Every daemon started here is stopped by its pid file at the end.
+# (a 3-task array and its afterok merge job), requeues one task while it runs (as preemption
+# does), and the merged results.json must equal a single-process run's byte for byte. Every
+# daemon started here is stopped by its pid file at the end.
 # Usage: tst_slurm.sh FAILURESPOT_CLI SOURCE_DIR. Exit 77 (skipped) without root or SLURM.
 set -euo pipefail
 cli="$1" source="$2"
@@ -98,7 +99,7 @@ echo "one-node cluster up: $host"
 # The data and the single-process reference.
 "$cli" simulate --policy pi0 --rollouts 6 --feature-dim 16 --no-frames -o "$tmp/pi0.h5" >/dev/null
 "$cli" simulate --policy pi0-fast --rollouts 6 --feature-dim 16 --no-frames -o "$tmp/pi0-fast.h5" >/dev/null
-args=(--data "$tmp/pi0.h5" --data "$tmp/pi0-fast.h5" --methods MLP,FailureSpot-MLP,STAC --seeds 2 --epochs 0.2)
+args=(--data "$tmp/pi0.h5" --data "$tmp/pi0-fast.h5" --methods MLP,FailureSpot-MLP,STAC,FailureSpot-LSTM --seeds 2 --epochs 0.5)
 "$cli" experiment "${args[@]}" --jobs 1 --no-figures -o "$tmp/single" >/dev/null 2>&1
 
 submitted="$("$source/scripts/slurm/submit" --shards 3 --cpus-per-task 1 --mem 256M --cli "$cli" -- "${args[@]}" -o "$tmp/out")"
@@ -106,6 +107,22 @@ echo "$submitted"
 read -r array merge <"$tmp/out/slurm/jobs"
 scontrol show job "$array" | grep -q "Requeue=1" || { echo "FAIL: the array's tasks are not requeued when they die"; exit 1; }
 scontrol show job "$merge" | grep -q "Dependency=afterok:$array" || { echo "FAIL: the merge job does not wait for the array (afterok)"; exit 1; }
+
+# Preemption: task 1 is requeued while it runs. SLURM makes a requeued job wait about two
+# minutes before it is eligible again; StartTime=now lifts that, so the test does not wait.
+for _ in $(seq 600); do
+  state="$(squeue -h -j "${array}_1" -o %T 2>/dev/null || true)"
+  [ "$state" = RUNNING ] || [ -z "$state" ] && break
+  sleep 0.1
+done
+[ "$state" = RUNNING ] || { echo "FAIL: array task 1 was never seen running (state '$state'), so it could not be requeued"; exit 1; }
+scontrol requeue "${array}_1"
+for _ in $(seq 100); do
+  [ "$(squeue -h -j "${array}_1" -o %T 2>/dev/null || true)" = PENDING ] && break
+  sleep 0.1
+done
+scontrol update JobId="${array}_1" StartTime=now
+echo "requeued array task 1 while it ran"
 for _ in $(seq 600); do
   [ -z "$(squeue -h -j "$array,$merge" 2>/dev/null)" ] && break
   sleep 1
@@ -114,7 +131,8 @@ done
 for k in 1 2 3; do
   grep -q "shard $k/3" "$tmp/out/slurm/shard-$k.log" || { echo "FAIL: array task $k did not run its shard"; exit 1; }
 done
-grep -q "merged 12 cells" "$tmp/out/slurm/merge.log" || { echo "FAIL: the merge job did not merge 36 cells"; exit 1; }
+grep -q "shard 1/3 .* restart 1" "$tmp/out/slurm/shard-1.log" || { echo "FAIL: the requeued task 1 did not run again"; exit 1; }
+grep -q "merged 16 cells" "$tmp/out/slurm/merge.log" || { echo "FAIL: the merge job did not merge the 16 cells (2 datasets x 4 methods x 2 seeds)"; exit 1; }
 cmp "$tmp/single/results.json" "$tmp/out/results.json" || { echo "FAIL: merged results.json differs from the single-process run's"; exit 1; }
 [ -f "$tmp/out/tables.md" ] || { echo "FAIL: no tables.md"; exit 1; }
-echo "PASS: 3 shards on SLURM merged into the single-process results"
+echo "PASS: 3 shards on SLURM, one of them requeued mid-run, merged into the single-process results"
