@@ -7,6 +7,7 @@
 #include "experiment/jsonfiles.h"
 #include "experiment/learningcurvereport.h"
 #include "experiment/learningcurvesummary.h"
+#include "experiment/loadonce.h"
 
 #include "active/activelearning.h"
 #include "data/dataerror.h"
@@ -293,9 +294,27 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
                     groups.push_back(std::move(group));
             }
 
-    long long total = run.kept, done = run.kept;
-    for (const CurveGroup &g : groups)
-        total += (long long)g.strategies.size();
+    // The largest datasets' groups first, as runExperiments orders its cells; then one job per
+    // curve, so the curves of one group spread over the workers. A group's start model is
+    // trained once, by the first of its curves to need it.
+    std::vector<long long> rows(sources.size(), 0);
+    for (size_t k = 0; k < sources.size(); ++k)
+        for (const TrajectoryInfo &t : sources[k].dataset->trajectories())
+            rows[k] += t.numTimestamps;
+    std::stable_sort(groups.begin(), groups.end(), [&](const CurveGroup &a, const CurveGroup &b) { return rows[a.source] > rows[b.source]; });
+    std::vector<std::pair<size_t, size_t>> curves; // (group, strategy)
+    for (size_t g = 0; g < groups.size(); ++g)
+        for (size_t k = 0; k < groups[g].strategies.size(); ++k)
+            curves.emplace_back(g, k);
+    struct StartModel
+    {
+        Detector detector;
+        CurvePoint point;
+    };
+    LoadOnce<StartModel> startModels(groups.size());
+
+    const long long total = run.kept + (long long)curves.size();
+    long long done = run.kept;
     std::mutex mutex; // the progress callback, `cells` and `done`
     bool stopped = !reportProgress(progress, done, total, QStringLiteral("%1 finished curves kept").arg(run.kept));
     auto report = [&](const QString &label, bool finished) {
@@ -304,35 +323,33 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
         stopped = stopped || !reportProgress(progress, done, total, label);
         return !stopped;
     };
-    runParallel(plan.jobs, int(groups.size()), [&](int k) {
-        const CurveGroup &g = groups[size_t(k)];
+    runParallel(plan.jobs, int(curves.size()), [&](int k) {
+        const CurveGroup &g = groups[curves[size_t(k)].first];
+        const QString &strategy = g.strategies[curves[size_t(k)].second];
         const CurveSource &s = sources[g.source];
         const QString startName = fineTuneStartName(g.start);
+        const QString label = QStringLiteral("%1 %2 %3 seed %4").arg(s.name, startName, strategy).arg(g.seed);
         ExperimentOptions options = plan.options;
         options.seed = unsigned(g.seed);
+        if (!report(label, false) || (options.cancel && options.cancel->load()))
+            throw Cancelled{};
         const ExperimentSplit split = curveSplit(s, g.seed);
         const std::vector<int> schedule = labelSchedule(int(split.train.size()), plan.roundFraction, plan.maxFraction);
-        std::optional<Detector> startModel;
-        CurvePoint startPoint;
-        for (const QString &strategy : g.strategies) {
-            const QString label = QStringLiteral("%1 %2 %3 seed %4").arg(s.name, startName, strategy).arg(g.seed);
-            if (!report(label, false) || (options.cancel && options.cancel->load()))
-                throw Cancelled{};
-            if (!startModel) {
-                startModel = startingDetector(g.start, DetectorKind::Mlp, s.data, split, options);
-                startPoint = evaluateCurvePoint(s.data, split, *startModel, 0);
-            }
-            const QJsonObject cell = computeCurve(s, split, *startModel, startPoint, strategy, schedule, plan, g.seed);
-            const QString id = curveCellId(s.name, startName, strategy, g.seed);
-            const QString path = out.filePath(QStringLiteral("cells/%1.json").arg(id));
-            QDir().mkpath(QFileInfo(path).absolutePath());
-            writeJsonFile(path, cell);
-            {
-                std::lock_guard lock(mutex);
-                cells[id] = cell;
-            }
-            report(label + QStringLiteral(" done"), true);
+        const StartModel &start = startModels.get(curves[size_t(k)].first, [&] {
+            Detector detector = startingDetector(g.start, DetectorKind::Mlp, s.data, split, options);
+            const CurvePoint point = evaluateCurvePoint(s.data, split, detector, 0);
+            return StartModel{std::move(detector), point};
+        });
+        const QJsonObject cell = computeCurve(s, split, start.detector, start.point, strategy, schedule, plan, g.seed);
+        const QString id = curveCellId(s.name, startName, strategy, g.seed);
+        const QString path = out.filePath(QStringLiteral("cells/%1.json").arg(id));
+        QDir().mkpath(QFileInfo(path).absolutePath());
+        writeJsonFile(path, cell);
+        {
+            std::lock_guard lock(mutex);
+            cells[id] = cell;
         }
+        report(label + QStringLiteral(" done"), true);
     });
     for (const CurveGroup &g : groups)
         run.computed += int(g.strategies.size());

@@ -14,8 +14,9 @@ namespace failurespot {
 // its labels) first, records the configuration in DIR/experiment.json (refused when the folder
 // holds cells of another configuration), reads finished curves back from
 // DIR/cells/<dataset>/learning-curve/<start>/<strategy>/seed<k>.json (a corrupt or outdated
-// one is recomputed and listed), then computes the missing ones of the shard, one (dataset,
-// start, seed) group per job: the group's start model once, then its strategies. For the whole
+// one is recomputed and listed), then computes the missing ones of the shard, one curve per
+// job (each (dataset, start, seed) group's start model trained once, by its first curve), the
+// largest datasets' first. For the whole
 // plan writes DIR/learning-curves.json and DIR/learning-curves.md. Throws DataError before
 // writing anything for an unknown strategy, fractions outside (0, 1], a missing label database
 // or (without one) a dataset without per-timestep ground truth; Cancelled.

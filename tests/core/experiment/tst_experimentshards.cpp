@@ -177,6 +177,8 @@ private Q_SLOTS:
                                      ++started;
                                      if (i == 3)
                                          throw DataError(QStringLiteral("f"), QString(), QString(), QStringLiteral("boom"));
+                                     // The others take a while, so stopping early is visible.
+                                     std::this_thread::sleep_for(std::chrono::milliseconds(2));
                                  }));
         QVERIFY(started.load() < 100);
     }
