@@ -112,8 +112,15 @@ private:
     std::shared_ptr<const TrajectoryData> data()
     {
         if (!m_data) {
-            py::gil_scoped_release release;
-            m_data = std::make_shared<const TrajectoryData>(m_dataset->loadTrajectory(m_index));
+            // Loaded without the GIL, kept with it: two Python threads reading the same
+            // trajectory load it twice at worst, never write m_data at the same time.
+            std::shared_ptr<const TrajectoryData> loaded;
+            {
+                py::gil_scoped_release release;
+                loaded = std::make_shared<const TrajectoryData>(m_dataset->loadTrajectory(m_index));
+            }
+            if (!m_data)
+                m_data = std::move(loaded);
         }
         return m_data;
     }

@@ -241,6 +241,28 @@ class TestFailureSpot(unittest.TestCase):
         else:
             self.assertEqual(len(fs.labels(db)), len(ds))
 
+    def test_threads_share_a_dataset(self):
+        # Arrays load without the GIL; threads reading one dataset (and one trajectory) get the
+        # same arrays as a single reader.
+        import threading
+        ds = fs.open(self.sim)
+        expected = [ds[i].features.copy() for i in range(len(ds))]
+        shared = fs.open(self.sim)[0]
+        failures = []
+
+        def read(offset):
+            for i in range(len(ds)):
+                k = (i + offset) % len(ds)
+                if not np.array_equal(ds[k].features, expected[k]) or not np.array_equal(shared.features, expected[0]):
+                    failures.append(k)
+
+        threads = [threading.Thread(target=read, args=(k * 7,)) for k in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(failures, [])
+
     def test_docstrings_and_stubs(self):
         for name in fs.__all__:
             self.assertTrue(getattr(fs, name).__doc__, name)
