@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QSaveFile>
 
 #include <map>
 
@@ -62,15 +63,9 @@ void copyInto(const QString &from, const QString &to)
     QFile source(from);
     if (!source.open(QIODevice::ReadOnly))
         throw DataError(from, QString(), QString(), QStringLiteral("cannot read: %1").arg(source.errorString()));
-    const QByteArray bytes = source.readAll();
-    const QString temporary = to + QStringLiteral(".merging");
-    QFile target(temporary);
-    if (!target.open(QIODevice::WriteOnly) || target.write(bytes) != bytes.size() || !target.flush())
+    QSaveFile target(to); // a temporary file renamed into place, as every cell is written
+    if (!target.open(QIODevice::WriteOnly) || target.write(source.readAll()) < 0 || !target.commit())
         throw DataError(to, QString(), QString(), QStringLiteral("cannot write: %1").arg(target.errorString()));
-    target.close();
-    QFile::remove(to);
-    if (!QFile::rename(temporary, to))
-        throw DataError(to, QString(), QString(), QStringLiteral("cannot rename the merged copy into place"));
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "experimentrunner.h"
 
+#include "experiment/cellprogress.h"
 #include "experiment/experimentcells.h"
 #include "experiment/experimentmanifest.h"
 #include "experiment/experimenttables.h"
@@ -62,36 +63,6 @@ QJsonObject planManifest(const ExperimentPlan &plan, const QStringList &methods,
                        {QStringLiteral("options"), experimentOptionsJson(plan.options)},
                        {QStringLiteral("threads_per_job"), plan.jobs.threadsPerJob}};
 }
-
-// Serialises the progress callback for the workers and counts finished cells.
-class CellProgress
-{
-public:
-    CellProgress(const ProgressCallback &callback, long long done, long long total) : m_callback(callback), m_total(total), m_done(done) {}
-
-    // False once the callback has asked to stop (no new cell starts after that).
-    bool report(const QString &label, bool finished)
-    {
-        std::lock_guard lock(m_mutex);
-        if (finished)
-            ++m_done;
-        if (!reportProgress(m_callback, m_done, m_total, label))
-            m_stopped = true;
-        return !m_stopped;
-    }
-    bool stopped()
-    {
-        std::lock_guard lock(m_mutex);
-        return m_stopped;
-    }
-
-private:
-    const ProgressCallback &m_callback;
-    long long m_total;
-    long long m_done;
-    bool m_stopped = false;
-    std::mutex m_mutex;
-};
 
 } // namespace
 
@@ -190,10 +161,9 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
 
     // The largest datasets' cells first: a cell's time grows with its dataset's rows, so the
     // small datasets' cells fill the last minutes instead of one long cell running alone.
-    std::vector<long long> rows(sources.size(), 0);
-    for (size_t k = 0; k < sources.size(); ++k)
-        for (const TrajectoryInfo &t : sources[k].dataset->trajectories())
-            rows[k] += t.numTimestamps;
+    std::vector<long long> rows;
+    for (const DataSource &source : sources)
+        rows.push_back(datasetRows(*source.dataset));
     std::stable_sort(toCompute.begin(), toCompute.end(), [&](size_t a, size_t b) { return rows[cells[a].source] > rows[cells[b].source]; });
 
     CellProgress cellProgress(progress, run.kept, (long long)(run.kept) + (long long)(toCompute.size()));
@@ -206,7 +176,7 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
         const PlannedCell &planned = cells[toCompute[size_t(k)]];
         const TableCell &cell = planned.cell;
         const QString label = QStringLiteral("%1 %2 seed %3").arg(cell.dataset, cell.method).arg(cell.seed);
-        if (cellProgress.stopped() || !cellProgress.report(label, false) || (options.cancel && options.cancel->load()))
+        if (!cellProgress.report(label, false) || (options.cancel && options.cancel->load()))
             throw Cancelled{};
         const DataSource &source = sources[planned.source];
         const ExperimentData &data = loaded.get(planned.source, [&] {

@@ -1,5 +1,6 @@
 #include "learningcurverunner.h"
 
+#include "experiment/cellprogress.h"
 #include "experiment/curvelabels.h"
 #include "experiment/experimentcells.h"
 #include "experiment/experimentmanifest.h"
@@ -297,10 +298,9 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
     // The largest datasets' groups first, as runExperiments orders its cells; then one job per
     // curve, so the curves of one group spread over the workers. A group's start model is
     // trained once, by the first of its curves to need it.
-    std::vector<long long> rows(sources.size(), 0);
-    for (size_t k = 0; k < sources.size(); ++k)
-        for (const TrajectoryInfo &t : sources[k].dataset->trajectories())
-            rows[k] += t.numTimestamps;
+    std::vector<long long> rows;
+    for (const CurveSource &source : sources)
+        rows.push_back(datasetRows(*source.dataset));
     std::stable_sort(groups.begin(), groups.end(), [&](const CurveGroup &a, const CurveGroup &b) { return rows[a.source] > rows[b.source]; });
     std::vector<std::pair<size_t, size_t>> curves; // (group, strategy)
     for (size_t g = 0; g < groups.size(); ++g)
@@ -313,16 +313,10 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
     };
     LoadOnce<StartModel> startModels(groups.size());
 
-    const long long total = run.kept + (long long)curves.size();
-    long long done = run.kept;
-    std::mutex mutex; // the progress callback, `cells` and `done`
-    bool stopped = !reportProgress(progress, done, total, QStringLiteral("%1 finished curves kept").arg(run.kept));
-    auto report = [&](const QString &label, bool finished) {
-        std::lock_guard lock(mutex);
-        done += finished ? 1 : 0;
-        stopped = stopped || !reportProgress(progress, done, total, label);
-        return !stopped;
-    };
+    CellProgress cellProgress(progress, run.kept, run.kept + (long long)curves.size());
+    if (run.kept > 0)
+        cellProgress.report(QStringLiteral("%1 finished curves kept").arg(run.kept), false);
+    std::mutex cellsMutex;
     runParallel(plan.jobs, int(curves.size()), [&](int k) {
         const CurveGroup &g = groups[curves[size_t(k)].first];
         const QString &strategy = g.strategies[curves[size_t(k)].second];
@@ -331,7 +325,7 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
         const QString label = QStringLiteral("%1 %2 %3 seed %4").arg(s.name, startName, strategy).arg(g.seed);
         ExperimentOptions options = plan.options;
         options.seed = unsigned(g.seed);
-        if (!report(label, false) || (options.cancel && options.cancel->load()))
+        if (!cellProgress.report(label, false) || (options.cancel && options.cancel->load()))
             throw Cancelled{};
         const ExperimentSplit split = curveSplit(s, g.seed);
         const std::vector<int> schedule = labelSchedule(int(split.train.size()), plan.roundFraction, plan.maxFraction);
@@ -346,16 +340,16 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
         QDir().mkpath(QFileInfo(path).absolutePath());
         writeJsonFile(path, cell);
         {
-            std::lock_guard lock(mutex);
+            std::lock_guard lock(cellsMutex);
             cells[id] = cell;
         }
-        report(label + QStringLiteral(" done"), true);
+        cellProgress.report(label + QStringLiteral(" done"), true);
     });
     for (const CurveGroup &g : groups)
         run.computed += int(g.strategies.size());
     if (run.otherShards > 0)
         return run;
-    reportProgress(progress, total, total, QStringLiteral("done"));
+    reportProgress(progress, 1, 1, QStringLiteral("done"));
     run.results = writeLearningCurveResults(out, manifest, cells);
     return run;
 }

@@ -8,7 +8,6 @@
 #include <opencv2/core.hpp>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <cstring>
 
 #include <memory>
@@ -166,6 +165,7 @@ public:
             throw py::key_error(QStringLiteral("%1: no trajectory '%2'").arg(m_dataset->info().path, QString::fromStdString(key)).toStdString());
         return Trajectory(m_dataset, index);
     }
+    bool contains(const std::string &key) const { return m_dataset->indexOf(QString::fromStdString(key)) >= 0; }
     std::vector<std::string> keys() const
     {
         std::vector<std::string> out;
@@ -237,10 +237,7 @@ void bindDataset(py::module_ &m)
         .def("__len__", &Dataset::size)
         .def("__getitem__", &Dataset::at, py::arg("index"), "The trajectory at an index (negative counts from the end).")
         .def("__getitem__", &Dataset::byKey, py::arg("key"), "The trajectory with this key.")
-        .def("__contains__", [](const Dataset &d, const std::string &key) {
-            const std::vector<std::string> k = d.keys();
-            return std::find(k.begin(), k.end(), key) != k.end();
-        })
+        .def("__contains__", &Dataset::contains, py::arg("key"))
         .def("__iter__", [](const Dataset &d) {
             py::list all;
             for (int i = 0; i < d.size(); ++i)
