@@ -40,6 +40,7 @@ add_library(core STATIC
   signals/actionsignals.cpp
   signals/weaksupervision.cpp
   eval/auroc.cpp
+  eval/auditestimate.cpp
   eval/metrics.cpp
   eval/detectionoutcome.cpp
   eval/clusteragreement.cpp
@@ -50,6 +51,8 @@ add_library(core STATIC
   model/experimentdata.cpp
   model/bandfile.cpp
   active/selection.cpp
+  active/annotationcost.cpp
+  active/strategybandit.cpp
   active/embeddingclusters.cpp
   active/rankingexplanation.cpp
   active/activelearning.cpp
@@ -68,6 +71,7 @@ add_library(core STATIC
   experiment/learningcurve.cpp
   experiment/learningcurverunner.cpp
   experiment/learningcurvesummary.cpp
+  experiment/pairedstatistics.cpp
   experiment/learningcurvereport.cpp
   experiment/experimentmethods.cpp
   experiment/experimenttables.cpp
@@ -95,6 +99,7 @@ add_library(core STATIC
   model/trainingdata.cpp
   model/onlinemonitor.cpp
   store/annotation.cpp
+  store/countinglabel.cpp
   store/annotationcodec.cpp
   store/storeerror.cpp
   store/sqlitesupport.cpp

@@ -66,9 +66,14 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption warmStart(QStringLiteral("warm-start"),
                                        QStringLiteral("learning-curve: continue each round from the previous round's model instead of "
                                                       "fine-tuning the start model on all labels so far (the workbench's way)"));
+    const QCommandLineOption auditShare(QStringLiteral("audit-share"),
+                                        QStringLiteral("learning-curve: share of the labels drawn at random as audit labels, never "
+                                                       "trained on (default %1)").arg(kDefaultAuditShare),
+                                        QStringLiteral("X"), QString::number(kDefaultAuditShare));
     const QCommandLineOption methods(QStringLiteral("methods"), QStringLiteral("only these methods of the table, comma-separated (e.g. SAFE-MLP,STAC)"),
                                      QStringLiteral("LIST"));
-    const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
+    const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3; learning-curve %1)").arg(kDefaultCurveSeeds),
+                                   QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption jobs(QStringLiteral("jobs"),
                                   QStringLiteral("cells computed at the same time (default: one per core, %1 here)").arg(defaultJobOptions().jobs),
                                   QStringLiteral("N"));
@@ -85,7 +90,7 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
     parser.addOptions({data, features, table, methods, seeds, jobs, threads, shard, epochs, output, noFigures, strategies, starts, roundBudget,
-                       maxBudget, warmStart, labels});
+                       maxBudget, warmStart, labels, auditShare});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
@@ -133,11 +138,12 @@ int runExperiment(const QStringList &arguments)
         curves.options = plan.options;
         curves.jobs = plan.jobs;
         curves.shard = plan.shard;
-        curves.seeds = parser.isSet(seeds) ? plan.seeds : 5;
+        curves.seeds = parser.isSet(seeds) ? plan.seeds : kDefaultCurveSeeds;
         curves.strategies = parser.isSet(strategies) ? parser.value(strategies).split(u',', Qt::SkipEmptyParts) : defaultCurveStrategies();
         curves.warmStart = parser.isSet(warmStart);
         curves.labelDatabase = parser.value(labels);
-        bool okRound = false, okMax = false;
+        bool okRound = false, okMax = false, okAudit = false;
+        curves.auditShare = parser.value(auditShare).toDouble(&okAudit);
         curves.roundFraction = parser.value(roundBudget).toDouble(&okRound);
         curves.maxFraction = parser.value(maxBudget).toDouble(&okMax);
         const QString startChoice = parser.value(starts);
@@ -147,7 +153,7 @@ int runExperiment(const QStringList &arguments)
             curves.starts = {FineTuneStart::Weak, FineTuneStart::TrajectoryLabels};
         else if (startChoice != QLatin1String("weak"))
             okRound = false;
-        if (!okRound || !okMax || featureChoice != QLatin1String("vla")) {
+        if (!okRound || !okMax || !okAudit || featureChoice != QLatin1String("vla")) {
             err() << parser.helpText();
             return Usage;
         }

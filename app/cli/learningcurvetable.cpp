@@ -9,6 +9,7 @@
 #include <QJsonArray>
 
 #include <cmath>
+#include <tuple>
 
 namespace failurespot::cli {
 
@@ -43,18 +44,26 @@ QStringList renderLearningCurveFigures(const QJsonObject &results, const QString
         for (auto s = starts.begin(); s != starts.end(); ++s) {
             const QJsonObject mean = s.value().toObject().value(QStringLiteral("mean")).toObject();
             const QJsonObject ci = s.value().toObject().value(QStringLiteral("ci95")).toObject();
+            const bool singleTask = d.value().toObject().value(QStringLiteral("single_task")).toBool();
             for (const auto &[group, metric] : {std::pair{QStringLiteral("seen"), QStringLiteral("seen.timestamp_auroc")},
                                                 std::pair{QStringLiteral("unseen"), QStringLiteral("unseen.timestamp_auroc")}}) {
-                std::vector<LearningCurveSeries> series;
-                for (auto st = mean.begin(); st != mean.end(); ++st)
-                    series.push_back({st.key(), numbers(st.value().toObject().value(QStringLiteral("labels"))),
-                                      numbers(st.value().toObject().value(metric)), numbers(ci.value(st.key()).toObject().value(metric))});
-                const QString path = dir.filePath(QStringLiteral("figures/learning-curve-%1-%2-%3.png").arg(fileSafe(d.key()), s.key(), group));
-                const QString title = QStringLiteral("%1, %2 tasks (start: %3)").arg(d.key(), group, s.key());
-                if (renderLearningCurves(series, title, QStringLiteral("Timestamp AUROC"), path, error))
-                    written << path;
-                else
-                    return written;
+                if (singleTask && group == QLatin1String("unseen"))
+                    continue; // no unseen tasks: nothing to draw
+                for (const auto &[axis, xKey, xTitle] :
+                     {std::tuple{QString(), QStringLiteral("labels"), QStringLiteral("Labeled trajectories (audit included)")},
+                      std::tuple{QStringLiteral("-minutes"), QStringLiteral("minutes"), QStringLiteral("Annotator-minutes (cost model)")}}) {
+                    std::vector<LearningCurveSeries> series;
+                    for (auto st = mean.begin(); st != mean.end(); ++st)
+                        series.push_back({st.key(), numbers(st.value().toObject().value(xKey)),
+                                          numbers(st.value().toObject().value(metric)), numbers(ci.value(st.key()).toObject().value(metric))});
+                    const QString path = dir.filePath(
+                        QStringLiteral("figures/learning-curve-%1-%2-%3%4.png").arg(fileSafe(d.key()), s.key(), group, axis));
+                    const QString title = QStringLiteral("%1, %2 tasks (start: %3)").arg(d.key(), group, s.key());
+                    if (renderLearningCurves(series, title, QStringLiteral("Timestamp AUROC"), path, error, xTitle))
+                        written << path;
+                    else
+                        return written;
+                }
             }
         }
     }

@@ -7,6 +7,7 @@
 #include "data/rolloutdataset.h"
 #include "experiment/modeanalysis.h"
 #include "model/detector.h"
+#include "store/countinglabel.h"
 #include "store/labelstore.h"
 #include "store/storebackend.h"
 #include "store/storeerror.h"
@@ -28,18 +29,10 @@ namespace {
 const QString kCommand = QStringLiteral("modes");
 constexpr int kStripFrames = 6;
 
-// Per trajectory of the dataset: the newest finished label of any annotator.
+// Per trajectory of the dataset: its counting label (store/countinglabel.h, the project's one rule).
 std::map<QString, Annotation> finishedLabels(LabelStore &store, const QString &fingerprint)
 {
-    std::map<QString, Annotation> labels;
-    for (const Annotation &a : store.annotations(fingerprint)) {
-        if (a.status != AnnotationStatus::Labeled || !a.outcome)
-            continue;
-        auto it = labels.find(a.trajectory);
-        if (it == labels.end() || a.updated > it->second.updated)
-            labels[a.trajectory] = a;
-    }
-    return labels;
+    return countingLabels(store.annotations(fingerprint));
 }
 
 void writeText(const QString &path, const QByteArray &bytes)

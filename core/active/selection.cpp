@@ -138,7 +138,8 @@ const std::vector<SelectionStrategy> &allStrategies()
     static const std::vector<SelectionStrategy> all = {
         SelectionStrategy::Entropy, SelectionStrategy::Random,       SelectionStrategy::LeastConfidence,
         SelectionStrategy::Margin,  SelectionStrategy::Diverse,      SelectionStrategy::OnsetEntropy,
-        SelectionStrategy::Stratified, SelectionStrategy::Mixed};
+        SelectionStrategy::Stratified, SelectionStrategy::Mixed, SelectionStrategy::EntropyPerSecond,
+        SelectionStrategy::Auto};
     return all;
 }
 
@@ -158,6 +159,8 @@ QString strategyName(SelectionStrategy s)
     case SelectionStrategy::OnsetEntropy: return QStringLiteral("onset-entropy");
     case SelectionStrategy::Stratified: return QStringLiteral("stratified");
     case SelectionStrategy::Mixed: return QStringLiteral("mixed");
+    case SelectionStrategy::EntropyPerSecond: return QStringLiteral("entropy-per-second");
+    case SelectionStrategy::Auto: return QStringLiteral("auto");
     }
     return {};
 }
@@ -173,6 +176,8 @@ QString strategyDescription(SelectionStrategy s)
     case SelectionStrategy::OnsetEntropy: return QStringLiteral("entropy of the predicted onset time (or no onset)");
     case SelectionStrategy::Stratified: return QStringLiteral("most uncertain per cluster of trajectories, fewest labels first");
     case SelectionStrategy::Mixed: return QStringLiteral("random at first, entropy as labels grow");
+    case SelectionStrategy::EntropyPerSecond: return QStringLiteral("mean entropy per predicted second of annotator time");
+    case SelectionStrategy::Auto: return QStringLiteral("a bandit over strategies, rewarded by what each round teaches on the audit labels");
     }
     return {};
 }
@@ -244,12 +249,29 @@ int selectionBudget(double fraction, int seenTrajectories)
 std::vector<RankedTrajectory> selectTrajectories(const std::vector<Candidate> &candidates, int budget,
                                                  SelectionStrategy strategy, const SelectionContext &context)
 {
+    if (strategy == SelectionStrategy::Auto)
+        strategy = context.autoArm == SelectionStrategy::Auto ? SelectionStrategy::Entropy : context.autoArm;
     std::vector<RankedTrajectory> all;
     for (const Candidate &c : candidates) {
         const double u = trajectoryUncertainty(c.scores, strategy);
         all.push_back({c.index, u, u});
     }
     budget = std::clamp(budget, 0, int(all.size()));
+    if (strategy == SelectionStrategy::EntropyPerSecond) {
+        // Expected gain per second: U_i over the trajectory's predicted cost, so of two equally
+        // uncertain trajectories the shorter one (cheaper to watch) is asked first.
+        for (size_t k = 0; k < all.size(); ++k) {
+            all[k].cost = std::max(1e-6, candidates[k].cost);
+            all[k].score = all[k].uncertainty / all[k].cost;
+        }
+        std::vector<size_t> order(all.size());
+        std::iota(order.begin(), order.end(), size_t(0));
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return all[a].score > all[b].score; });
+        std::vector<RankedTrajectory> out;
+        for (int k = 0; k < budget; ++k)
+            out.push_back(all[order[size_t(k)]]);
+        return out;
+    }
     switch (strategy) {
     case SelectionStrategy::Random:
         seededShuffle(all, context.seed);

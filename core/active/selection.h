@@ -22,6 +22,10 @@ enum class SelectionStrategy {
     OnsetEntropy,    // entropy of the predicted onset time (or "never"), not of p_t
     Stratified,      // entropy within k-means clusters of trajectory embeddings, fewest labels first
     Mixed,           // random (exploration) for a share of the budget that shrinks as labels grow
+    EntropyPerSecond,// cost-aware: mean entropy per predicted annotator-second (Candidate::cost)
+    // A bandit over strategies chosen while labeling (StrategyBandit): the caller's bandit picks
+    // the round's arm (SelectionContext::autoArm) and this ranks by that arm.
+    Auto,
 };
 
 QString strategyName(SelectionStrategy s);
@@ -50,6 +54,7 @@ struct Candidate
     int index = 0;             // caller's trajectory index
     Eigen::VectorXf scores;    // p_t
     Eigen::VectorXf embedding; // diverse and stratified: e.g. the mean feature vector
+    double cost = 1.0;         // entropy-per-second: predicted annotator-seconds (AnnotationCostModel)
 };
 
 // What a ranking may take into account besides the candidates.
@@ -65,6 +70,8 @@ struct SelectionContext
     // plus labeled, at least 2).
     std::vector<Eigen::VectorXf> labeledEmbeddings;
     int clusters = 0;
+    // auto: the strategy the caller's bandit drew for this round (never Auto itself).
+    SelectionStrategy autoArm = SelectionStrategy::Entropy;
 };
 
 // One ranked trajectory and why it is where it is.
@@ -77,6 +84,7 @@ struct RankedTrajectory
     int cluster = -1;         // stratified: its cluster, and that cluster's labels so far
     int clusterLabels = 0;
     bool explored = false;    // mixed and random: drawn at random rather than for its uncertainty
+    double cost = 0.0;        // entropy-per-second: the predicted seconds it was divided by
 };
 
 // Budget as a fraction of `seenTrajectories`, rounded to nearest (0.15 x 90 = 13.5 -> 14).

@@ -3,6 +3,7 @@
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "model/trainingdata.h"
+#include "store/countinglabel.h"
 #include "store/labelstore.h"
 #include "store/storeerror.h"
 
@@ -30,16 +31,13 @@ CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data
     }
     for (int i = 0; i < n; ++i)
         c.known[size_t(i)] = dataset.trajectory(i).hasGroundTruth;
-    std::map<QString, Annotation> newest; // trajectory key -> newest finished label
+    std::map<QString, Annotation> newest; // trajectory key -> its counting label (countinglabel.h)
     if (!database.isEmpty()) {
         if (!database.contains(QLatin1String("://")) && !QFileInfo::exists(database))
             throw DataError(database, QString(), QStringLiteral("--labels"), QStringLiteral("no such label database"));
         try {
             LabelStore store(database);
-            for (const Annotation &a : store.annotations(datasetFingerprint(dataset)))
-                if (a.status == AnnotationStatus::Labeled && a.outcome &&
-                    (!newest.count(a.trajectory) || newest[a.trajectory].updated < a.updated))
-                    newest[a.trajectory] = a;
+            newest = countingLabels(store.annotations(datasetFingerprint(dataset)));
         } catch (const StoreError &e) {
             throw DataError(database, QString(), QStringLiteral("--labels"), e.text());
         }

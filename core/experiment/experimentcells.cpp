@@ -39,7 +39,11 @@ QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &spli
         return cell;
     // The band: held-out seen-task successes, SAFE's linear quantile (as the paper reports).
     const std::vector<ConformalBand> bands = seenSuccessBands(data, split, out.scores, standardAlphas());
+    if (split.singleTask)
+        cell.insert(QStringLiteral("single_task"), true); // no unseen set: its numbers are not applicable, not undefined
     for (const auto &[name, ids] : {std::pair{QStringLiteral("seen"), split.seenEval}, std::pair{QStringLiteral("unseen"), split.unseenEval}}) {
+        if (split.singleTask && name == QLatin1String("unseen"))
+            continue;
         try {
             QJsonObject m = metricsToJson(evaluateDetection(evaluatedTrajectories(data, ids, out.scores), data.taskMinSteps, bands));
             if (!data.hasTimestampLabels) {

@@ -113,7 +113,8 @@ MergeReport mergeExperiments(const QStringList &dirs, const QString &outputDir)
         for (const QString &dir : dirs) {
             const QString path = QDir(dir).filePath(QStringLiteral("cells/%1.json").arg(ref.id));
             const StoredCell found = curves ? readCurveCell(path, {}, manifest.value(QStringLiteral("warm_start")).toBool(),
-                                                            datasetDigest(manifest, ref.id))
+                                                            datasetDigest(manifest, ref.id),
+                                                            manifest.value(QStringLiteral("audit_share")).toDouble(0.0))
                                             : readTableCell(path);
             if (found.state == CellState::Corrupt)
                 report.corrupt << QStringLiteral("%1: %2").arg(path, found.problem);

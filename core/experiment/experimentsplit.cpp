@@ -20,6 +20,32 @@ void seededShuffle(std::vector<T> &v, std::mt19937 &rng)
         std::swap(v[i - 1], v[size_t(rng() % unsigned(i))]);
 }
 
+size_t trainCut(size_t members, double trainFraction)
+{
+    return size_t(std::floor(trainFraction * double(members) + 0.5));
+}
+
+// One task: its rollouts split within each recorded outcome (failed, succeeded, unknown), so
+// both the pool and the held-out set see failures and successes in the file's proportions.
+ExperimentSplit singleTaskSplit(const RolloutDataset &dataset, int task, double trainFraction, std::mt19937 &rng)
+{
+    std::map<int, std::vector<int>> byOutcome;
+    for (const TrajectoryInfo &t : dataset.trajectories())
+        byOutcome[t.hasSuccess ? int(t.success) : -1].push_back(t.index);
+    ExperimentSplit s;
+    s.singleTask = true;
+    s.seenTasks = {task};
+    for (auto &[outcome, members] : byOutcome) {
+        seededShuffle(members, rng);
+        const size_t cut = trainCut(members.size(), trainFraction);
+        s.train.insert(s.train.end(), members.begin(), members.begin() + long(cut));
+        s.seenEval.insert(s.seenEval.end(), members.begin() + long(cut), members.end());
+    }
+    std::sort(s.train.begin(), s.train.end());
+    std::sort(s.seenEval.begin(), s.seenEval.end());
+    return s;
+}
+
 } // namespace
 
 int seenTaskCount(int tasks, double seenFraction)
@@ -40,13 +66,12 @@ ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed
     std::vector<int> tasks;
     for (const auto &[task, members] : byTask)
         tasks.push_back(task);
-    if (tasks.size() < 2)
-        throw DataError(dataset.info().path, QString(), QStringLiteral("task_id"),
-                        QStringLiteral("the protocol needs at least 2 tasks (some seen, some unseen), the dataset has %1; "
-                                       "open several tasks' files together (a folder or a comma-separated list)")
-                            .arg(tasks.size()));
-    const int seenCount = seenTaskCount(int(tasks.size()), seenFraction);
+    if (tasks.empty())
+        throw DataError(dataset.info().path, QString(), QStringLiteral("task_id"), QStringLiteral("the dataset has no trajectories"));
     std::mt19937 rng(seed * 7919u + 17u);
+    if (tasks.size() == 1)
+        return singleTaskSplit(dataset, tasks.front(), trainFraction, rng);
+    const int seenCount = seenTaskCount(int(tasks.size()), seenFraction);
     seededShuffle(tasks, rng);
     ExperimentSplit s;
     s.seenTasks.assign(tasks.begin(), tasks.begin() + seenCount);
@@ -56,7 +81,7 @@ ExperimentSplit makeExperimentSplit(const RolloutDataset &dataset, unsigned seed
     for (int task : s.seenTasks) {
         std::vector<int> members = byTask[task];
         seededShuffle(members, rng);
-        const size_t cut = size_t(std::floor(trainFraction * double(members.size()) + 0.5));
+        const size_t cut = trainCut(members.size(), trainFraction);
         s.train.insert(s.train.end(), members.begin(), members.begin() + long(cut));
         s.seenEval.insert(s.seenEval.end(), members.begin() + long(cut), members.end());
     }

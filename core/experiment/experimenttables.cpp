@@ -1,6 +1,7 @@
 #include "experimenttables.h"
 
 #include "experiment/experimentmethods.h"
+#include "experiment/experimentsplit.h"
 
 #include <QJsonArray>
 #include <QTextStream>
@@ -61,7 +62,7 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
         const QJsonObject byMethod = d.value().toObject();
         for (auto m = byMethod.begin(); m != byMethod.end(); ++m) {
             const QJsonObject bySeed = m.value().toObject();
-            bool applicable = true;
+            bool applicable = true, singleTask = false;
             QString note;
             std::map<QString, std::vector<double>> metrics;
             std::map<QString, std::map<int, std::vector<double>>> alphas; // "unseen.balanced_accuracy" -> alpha index -> values
@@ -69,6 +70,7 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
             for (auto s = bySeed.begin(); s != bySeed.end(); ++s) {
                 const QJsonObject cell = s.value().toObject();
                 applicable = applicable && cell.value(QStringLiteral("applicable")).toBool(true);
+                singleTask = singleTask || cell.value(QStringLiteral("single_task")).toBool();
                 note = cell.value(QStringLiteral("note")).toString();
                 for (const QString &split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
                     const QJsonObject part = cell.value(split).toObject();
@@ -91,6 +93,8 @@ QJsonObject aggregateResults(const QJsonObject &cells, int seeds)
             for (const auto &[key, values] : metrics)
                 summaryMetrics.insert(key, summary(values));
             QJsonObject entry{{QStringLiteral("applicable"), applicable}, {QStringLiteral("note"), note}, {QStringLiteral("metrics"), summaryMetrics}};
+            if (singleTask)
+                entry.insert(QStringLiteral("single_task"), true);
             for (const QString &split : {QStringLiteral("seen"), QStringLiteral("unseen")}) {
                 QJsonArray rows;
                 for (size_t k = 0; k < alphaValues.size(); ++k) {
@@ -117,6 +121,7 @@ struct Cell
     double std = std::nan("");
     int count = 0; // seeds with a defined value
     int seeds = 0; // seeds run
+    bool notApplicable = false; // an unseen number of a single-task dataset
 
     // " (4/5)" when some seeds had no defined value, so a mean over fewer seeds says so.
     QString seedsSuffix() const
@@ -129,14 +134,16 @@ Cell cellOf(const QJsonObject &method, const QString &key)
 {
     const QJsonObject m = method.value(QStringLiteral("metrics")).toObject().value(key).toObject();
     const int seeds = int(m.value(QStringLiteral("values")).toArray().size());
+    const bool notApplicable = method.value(QStringLiteral("single_task")).toBool() && key.startsWith(QLatin1String("unseen"));
     return {value(m.value(QStringLiteral("mean"))), value(m.value(QStringLiteral("std"))),
-            m.value(QStringLiteral("count")).toInt(seeds), seeds};
+            m.value(QStringLiteral("count")).toInt(seeds), seeds, notApplicable};
 }
 
 // The mean of two columns (the ablation's averages), over the seeds both define.
 Cell average(const Cell &a, const Cell &b)
 {
-    return {(a.mean + b.mean) / 2, std::nan(""), std::min(a.count, b.count), std::max(a.seeds, b.seeds)};
+    return {(a.mean + b.mean) / 2, std::nan(""), std::min(a.count, b.count), std::max(a.seeds, b.seeds),
+            a.notApplicable || b.notApplicable};
 }
 
 // Formats one column: best bold, second underlined (ties share the rank).
@@ -150,6 +157,10 @@ QStringList column(const std::vector<Cell> &cells, bool withStd)
     sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
     QStringList out;
     for (const Cell &c : cells) {
+        if (c.notApplicable) {
+            out << QString::fromLatin1(kNotApplicableUnseen);
+            continue;
+        }
         if (std::isnan(c.mean)) {
             out << QStringLiteral("--");
             continue;
@@ -261,7 +272,9 @@ QString renderTables(const QJsonObject &results, const QString &which)
                 for (double b : {0.0, 0.05, 0.1, 0.15, 0.2}) {
                     const Cell c = cellOf(d.methods.value(QStringLiteral("FailureSpot-MLP p=%1 b=%2").arg(p).arg(b)).toObject(),
                                           QStringLiteral("unseen.timestamp_auroc"));
-                    s << " | " << (std::isnan(c.mean) ? QStringLiteral("--") : QString::number(100 * c.mean, 'f', 1) + c.seedsSuffix());
+                    s << " | " << (c.notApplicable    ? QString::fromLatin1(kNotApplicableUnseen)
+                                   : std::isnan(c.mean) ? QStringLiteral("--")
+                                                        : QString::number(100 * c.mean, 'f', 1) + c.seedsSuffix());
                 }
                 s << " |\n";
             }

@@ -13,7 +13,8 @@ QStringList defaultCurveStrategies()
     return strategyNames() << kOracleStrategy;
 }
 
-CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels)
+CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels,
+                              const std::vector<int> &audit, unsigned seed)
 {
     std::map<int, Eigen::VectorXf> scores;
     for (const std::vector<int> *ids : {&split.seenEval, &split.unseenEval})
@@ -30,6 +31,14 @@ CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit 
             metrics->balancedAccuracy = m.perAlpha.front().balancedAccuracy;
             metrics->detectionDelay = m.perAlpha.front().meanDetectedOnset - m.perAlpha.front().meanAnnotatedOnset;
         }
+    }
+    if (!audit.empty()) {
+        std::vector<Eigen::VectorXf> auditScores, auditLabels;
+        for (int i : audit) {
+            auditScores.push_back(detector.score(data.features.trajectory(i)));
+            auditLabels.push_back(data.groundTruth.segment(data.features.offsets[size_t(i)], data.rows(i)));
+        }
+        p.auditEstimate = auditTimestampAuroc(auditScores, auditLabels, seed * 131u + unsigned(labels));
     }
     return p;
 }
@@ -65,11 +74,25 @@ std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const Exper
     } else {
         al.strategy = *parseStrategy(strategy);
     }
+    al.auditShare = plan.auditShare;
+    al.cost.resize(data.failed.size(), 0.0);
+    for (size_t i = 0; i < data.failed.size(); ++i)
+        al.cost[i] = plan.cost.seconds(data.rows(int(i))); // before labeling: the whole trajectory is watched
     std::vector<CurvePoint> points{startPoint};
     int labels = 0;
+    double seconds = 0.0;
     runActiveLearning(start, pool, {}, al, {}, [&](const ActiveLearningRound &round) {
-        labels += int(round.picked.size());
-        points.push_back(evaluateCurvePoint(data, split, round.detector, labels));
+        labels += int(round.picked.size() + round.audit.size());
+        for (const RankedTrajectory &r : round.picked)
+            seconds += al.cost[size_t(r.index)];
+        for (int i : round.audit)
+            seconds += al.cost[size_t(i)];
+        CurvePoint p = evaluateCurvePoint(data, split, round.detector, labels, round.auditSoFar, seed);
+        p.audit = int(round.auditSoFar.size());
+        p.minutes = seconds / 60.0;
+        p.arm = strategy == kOracleStrategy ? strategy : strategyName(round.arm);
+        p.reward = round.reward;
+        points.push_back(p);
         return !(options.cancel && options.cancel->load());
     });
     if (options.cancel && options.cancel->load())

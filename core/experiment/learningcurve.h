@@ -4,6 +4,9 @@
 #include "experiment/paralleljobs.h"
 #include "experiment/shardspec.h"
 
+#include "active/annotationcost.h"
+#include "eval/auditestimate.h"
+
 #include "data/progress.h"
 
 #include <QJsonObject>
@@ -28,20 +31,36 @@ struct CurveMetrics
 
 struct CurvePoint
 {
-    int labels = 0; // timestamp-labeled trajectories the detector was fine-tuned on
+    int labels = 0;       // trajectories labeled so far, audit draws included (what the annotator paid for)
+    int audit = 0;        // of them, audit draws: revealed, never trained on
+    double minutes = 0.0; // the annotator-minutes of those labels under the plan's cost model
     CurveMetrics seen, unseen;
+    // The detector's timestamp AUROC estimated from the audit labels alone, with its 95 %
+    // interval (a bootstrap over audit trajectories): checked against the held-out seen value.
+    Estimate auditEstimate;
+    QString arm;                  // the strategy that picked this round's labels (auto: the bandit's draw)
+    double reward = std::nan(""); // auto: the bandit's reward for the round
 };
 
 // Not a selection strategy: takes the pool's ground-truth failures first (in the pool's order),
 // then the rest. The reference that shows the machinery can tell orders apart.
 inline const QString kOracleStrategy = QStringLiteral("oracle");
 
+inline constexpr double kDefaultAuditShare = 0.2;
+inline constexpr int kDefaultCurveSeeds = 10;
+
 struct LearningCurvePlan
 {
     QStringList datasets;             // as ExperimentPlan::datasets
     QStringList strategies;           // strategyNames() and/or kOracleStrategy
     std::vector<FineTuneStart> starts{FineTuneStart::Weak};
-    int seeds = 5;
+    int seeds = kDefaultCurveSeeds;
+    // Of the labels so far, this share is drawn at random as audit labels (never trained on;
+    // they give the estimates and reward auto), for every strategy alike.
+    double auditShare = kDefaultAuditShare;
+    // What a label costs: the minutes axis and entropy-per-second (the default model: the
+    // simulated annotator's times are not recorded anywhere).
+    AnnotationCostModel cost = defaultCostModel();
     double roundFraction = 0.025;     // of the seen-task training trajectories, per round
     double maxFraction = 0.4;         // the last budget
     // Each round fine-tunes the start model on all labels so far (false: the workbench's loop,
@@ -60,8 +79,10 @@ struct LearningCurvePlan
 // The default strategies of `experiment --table learning-curve`: every strategy, plus the oracle.
 QStringList defaultCurveStrategies();
 
-// Scores the seen- and unseen-evaluation trajectories with `detector` and measures them.
-CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels);
+// Scores the seen- and unseen-evaluation trajectories with `detector` and measures them; with
+// `audit` trajectories, also the audit estimate of the timestamp AUROC (their ground truth).
+CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels,
+                              const std::vector<int> &audit = {}, unsigned seed = 0);
 
 // One curve from `start` (its point, 0 labels, is `startPoint`): the rounds of the schedule
 // over the split's training trajectories, revealing ground-truth timestamp labels.

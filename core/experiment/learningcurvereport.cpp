@@ -1,5 +1,6 @@
 #include "learningcurvereport.h"
 
+#include "experiment/experimentsplit.h"
 #include "experiment/learningcurve.h"
 #include "experiment/learningcurvesummary.h"
 
@@ -33,32 +34,50 @@ QString areaCell(const QJsonObject &m)
     return QStringLiteral("%1 ± %2").arg(percent(area.value(QStringLiteral("mean"))), percent(area.value(QStringLiteral("ci95"))));
 }
 
-QString differenceCell(const QJsonObject &m)
+QString differenceCell(const QJsonObject &m, const QString &key = QStringLiteral("vs_random"))
 {
-    const QJsonObject d = m.value(QStringLiteral("vs_random")).toObject();
+    const QJsonObject d = m.value(key).toObject();
     if (d.isEmpty())
         return QStringLiteral("n/a");
     const QString sign = d.value(QStringLiteral("mean")).toDouble() >= 0 ? QStringLiteral("+") : QString();
-    return QStringLiteral("%1%2 [%3, %4]; %5/%6, p = %7")
-        .arg(sign, percent(d.value(QStringLiteral("mean"))), percent(d.value(QStringLiteral("low"))), percent(d.value(QStringLiteral("high"))))
-        .arg(d.value(QStringLiteral("wins")).toInt())
-        .arg(d.value(QStringLiteral("losses")).toInt())
-        .arg(d.value(QStringLiteral("sign_test_p")).toDouble(), 0, 'g', 2);
+    QString cell = QStringLiteral("%1%2 [%3, %4]; %5/%6")
+                       .arg(sign, percent(d.value(QStringLiteral("mean"))), percent(d.value(QStringLiteral("low"))),
+                            percent(d.value(QStringLiteral("high"))))
+                       .arg(d.value(QStringLiteral("wins")).toInt())
+                       .arg(d.value(QStringLiteral("losses")).toInt());
+    if (d.value(QStringLiteral("holm_p")).isDouble())
+        cell += QStringLiteral(", Holm p = %1").arg(d.value(QStringLiteral("holm_p")).toDouble(), 0, 'g', 2);
+    return cell;
 }
 
-QString labelsCell(const QJsonObject &m)
+QString reachCell(const QJsonObject &m, const QString &key, int decimals)
 {
-    const QJsonObject l = m.value(QStringLiteral("labels_to_95")).toObject();
+    const QJsonObject l = m.value(key).toObject();
     double sum = 0.0;
     const QJsonArray values = l.value(QStringLiteral("values")).toArray();
     for (const QJsonValue &v : values)
         sum += v.toDouble();
     const QJsonValue ratio = l.value(QStringLiteral("ratio_to_random"));
-    QString cell = QStringLiteral("%1 (%2)").arg(values.isEmpty() ? 0.0 : sum / values.size(), 0, 'f', 1)
+    QString cell = QStringLiteral("%1 (%2)").arg(values.isEmpty() ? 0.0 : sum / values.size(), 0, 'f', decimals)
                        .arg(ratio.isDouble() ? QString::number(ratio.toDouble(), 'f', 2) : QStringLiteral("n/a"));
     if (const int missed = l.value(QStringLiteral("not_reached")).toInt())
         cell += QStringLiteral(", %1 not reached").arg(missed);
     return cell;
+}
+
+QString coverageLine(const QJsonObject &coverage)
+{
+    const int points = coverage.value(QStringLiteral("points")).toInt();
+    if (points == 0)
+        return QStringLiteral("Audit estimate: no round had an audit interval (too few audit labels or no failure among them).\n\n");
+    return QStringLiteral("Audit estimate of the seen timestamp AUROC (95 % bootstrap interval from the audit labels alone) "
+                          "covers the held-out seen value in %1 % of %2 (strategy, seed, round) points (mean width %3 "
+                          "points) and in %4 % of the %5 last rounds.\n\n")
+        .arg(percent(coverage.value(QStringLiteral("coverage")), 0))
+        .arg(points)
+        .arg(percent(coverage.value(QStringLiteral("mean_width")), 1))
+        .arg(percent(coverage.value(QStringLiteral("last_round_coverage")), 0))
+        .arg(coverage.value(QStringLiteral("last_round_points")).toInt());
 }
 
 } // namespace
@@ -112,21 +131,35 @@ QJsonObject learningCurveWinners(const std::map<QString, std::vector<QJsonObject
 
 QString learningCurveMarkdown(const QJsonObject &results)
 {
+    const QJsonObject cost = results.value(QStringLiteral("cost")).toObject();
     QString md = QStringLiteral("# Learning curves\n\n%1 seeds; rounds of %2 % of the seen-task training trajectories up to %3 %; "
-                                "%4. Areas are the mean level of the curve over the budget axis (normalised area), AUROC in percent, "
-                                "± the 95 % t-interval over seeds. \"vs random\": paired difference of the area, bootstrap 95 % "
-                                "interval, wins/losses over seeds and the sign test's p. \"labels to 95 %\": mean labels until the "
-                                "curve reaches 95 % of random's full-budget value in the same seed, and the ratio to random's.\n")
+                                "%4; %5 % of the labels so far are audit draws (random, never trained on). Labels cost "
+                                "%6 s + %7 s per timestep of the trajectory (cost model: %8). Areas are the mean level of "
+                                "the curve (normalised area), AUROC in percent, ± the 95 % t-interval over seeds: over "
+                                "the labels axis, and over annotator-minutes up to the minutes every strategy's curve "
+                                "reaches in the same seed. \"vs random\": paired difference of the area, bootstrap 95 % "
+                                "interval, wins/losses over seeds, and the paired t-test's p Holm-adjusted over every "
+                                "comparison with random of the table (both axes, every metric). \"labels to 95 %\": mean "
+                                "labels until the curve reaches 95 % of random's full-budget value in the same seed, and "
+                                "the ratio to random's; \"minutes to random's final\": mean minutes until it reaches random's "
+                                "full-budget value, and the ratio to random's own.\n")
                      .arg(results.value(QStringLiteral("seeds")).toInt())
                      .arg(100.0 * results.value(QStringLiteral("round_fraction")).toDouble())
                      .arg(100.0 * results.value(QStringLiteral("max_fraction")).toDouble())
                      .arg(results.value(QStringLiteral("warm_start")).toBool() ? QStringLiteral("each round continues from the previous model")
-                                                                               : QStringLiteral("each round fine-tunes the start model"));
+                                                                               : QStringLiteral("each round fine-tunes the start model"))
+                     .arg(100.0 * results.value(QStringLiteral("audit_share")).toDouble(0.0))
+                     .arg(cost.value(QStringLiteral("fixed_seconds")).toDouble())
+                     .arg(cost.value(QStringLiteral("seconds_per_timestep")).toDouble())
+                     .arg(cost.value(QStringLiteral("source")).toString());
+    if (results.contains(QStringLiteral("default_strategy")))
+        md += QStringLiteral("\nThe queue's default order: **%1**.\n").arg(results.value(QStringLiteral("default_strategy")).toString());
     const QStringList &metrics = learningCurveSummaryMetrics();
     const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();
     for (const QJsonValue &nameValue : results.value(QStringLiteral("dataset_order")).toArray()) {
         const QString name = nameValue.toString();
         const QJsonObject entry = datasets.value(name).toObject();
+        const bool singleTask = entry.value(QStringLiteral("single_task")).toBool();
         const QJsonObject starts = entry.value(QStringLiteral("starts")).toObject();
         for (auto s = starts.begin(); s != starts.end(); ++s) {
             md += QStringLiteral("\n## %1, start: %2\n\n").arg(name, s.key());
@@ -135,15 +168,24 @@ QString learningCurveMarkdown(const QJsonObject &results)
                 md += QStringLiteral("Labels revealed from %1.\n\n").arg(labels);
             if (entry.contains(QStringLiteral("note")))
                 md += entry.value(QStringLiteral("note")).toString() + QStringLiteral("\n\n");
-            md += QStringLiteral("| strategy | area, seen timestamp AUROC | vs random | labels to 95 % (ratio) | area, unseen timestamp AUROC | vs random | area, seen trajectory AUROC |\n"
-                                 "|---|---|---|---|---|---|---|\n");
+            if (singleTask)
+                md += QStringLiteral("One task: the pool and the held-out set are rollouts of the same task; unseen is not applicable.\n\n");
+            md += coverageLine(s.value().toObject().value(QStringLiteral("audit_coverage")).toObject());
+            md += QStringLiteral("| strategy | area, seen TS AUROC | vs random | area over minutes | vs random | labels to 95 % (ratio) "
+                                 "| minutes to random's final (ratio) | area, unseen TS AUROC | vs random | area, seen trajectory AUROC |\n"
+                                 "|---|---|---|---|---|---|---|---|---|---|\n");
             const QJsonObject summary = s.value().toObject().value(QStringLiteral("summary")).toObject();
+            const QString na = QString::fromLatin1(kNotApplicableUnseen);
             for (auto st = summary.begin(); st != summary.end(); ++st) {
                 const QJsonObject byMetric = st.value().toObject();
-                md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 |\n")
-                          .arg(st.key(), areaCell(byMetric.value(metrics[0]).toObject()), differenceCell(byMetric.value(metrics[0]).toObject()),
-                               labelsCell(byMetric.value(metrics[0]).toObject()), areaCell(byMetric.value(metrics[1]).toObject()),
-                               differenceCell(byMetric.value(metrics[1]).toObject()), areaCell(byMetric.value(metrics[2]).toObject()));
+                const QJsonObject seen = byMetric.value(metrics[0]).toObject(), unseen = byMetric.value(metrics[1]).toObject();
+                const QJsonObject minutesArea{{QStringLiteral("area"), seen.value(QStringLiteral("area_minutes"))}};
+                md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 | %9 | %10 |\n")
+                          .arg(st.key(), areaCell(seen), differenceCell(seen), areaCell(minutesArea),
+                               differenceCell(seen, QStringLiteral("vs_random_minutes")), reachCell(seen, QStringLiteral("labels_to_95"), 1),
+                               reachCell(seen, QStringLiteral("minutes_to_random_final"), 1), singleTask ? na : areaCell(unseen),
+                               singleTask ? na : differenceCell(unseen))
+                          .arg(areaCell(byMetric.value(metrics[2]).toObject()));
             }
         }
     }

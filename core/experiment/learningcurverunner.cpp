@@ -19,6 +19,7 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <optional>
 
@@ -36,7 +37,17 @@ QJsonObject metricsJson(const CurveMetrics &m)
 
 QJsonObject pointJson(const CurvePoint &p)
 {
-    return {{QStringLiteral("labels"), p.labels}, {QStringLiteral("seen"), metricsJson(p.seen)}, {QStringLiteral("unseen"), metricsJson(p.unseen)}};
+    QJsonObject o{{QStringLiteral("labels"), p.labels}, {QStringLiteral("audit"), p.audit}, {QStringLiteral("minutes"), p.minutes},
+                  {QStringLiteral("seen"), metricsJson(p.seen)}, {QStringLiteral("unseen"), metricsJson(p.unseen)}};
+    if (p.auditEstimate.n > 0)
+        o.insert(QStringLiteral("audit_estimate"),
+                 QJsonObject{{QStringLiteral("timestamp_auroc"), jsonNumber(p.auditEstimate.value)}, {QStringLiteral("low"), jsonNumber(p.auditEstimate.low)},
+                             {QStringLiteral("high"), jsonNumber(p.auditEstimate.high)}, {QStringLiteral("trajectories"), p.auditEstimate.n}});
+    if (!p.arm.isEmpty())
+        o.insert(QStringLiteral("arm"), p.arm);
+    if (std::isfinite(p.reward))
+        o.insert(QStringLiteral("reward"), p.reward);
+    return o;
 }
 
 QJsonArray intArray(const std::vector<int> &v)
@@ -62,6 +73,12 @@ void validate(const LearningCurvePlan &plan)
     if (!(plan.roundFraction > 0.0 && plan.roundFraction <= plan.maxFraction))
         throw DataError(where, QString(), QStringLiteral("--round-budget"),
                         QStringLiteral("the budget per round must lie in (0, %1], got %2").arg(plan.maxFraction).arg(plan.roundFraction));
+    if (!(plan.auditShare >= 0.0 && plan.auditShare < 1.0))
+        throw DataError(where, QString(), QStringLiteral("--audit-share"),
+                        QStringLiteral("the audit share must lie in [0, 1), got %1").arg(plan.auditShare));
+    if (plan.strategies.contains(strategyName(SelectionStrategy::Auto)) && plan.auditShare <= 0.0)
+        throw DataError(where, QString(), QStringLiteral("--audit-share"),
+                        QStringLiteral("the auto order learns from the audit labels: give an audit share above 0"));
     if (plan.seeds < 1 || plan.starts.empty() || plan.datasets.isEmpty())
         throw DataError(where, QString(), QString(), QStringLiteral("needs at least one dataset, start and seed"));
 }
@@ -85,6 +102,7 @@ struct CurveSource
     CurveLabels labels;
     std::vector<FineTuneStart> starts; // the plan's, weak replaced where the file has no weak inputs
     QString note;
+    bool singleTask = false;           // one task: rollouts split, unseen not applicable
 };
 
 // The curves one job computes: one start model, then these strategies.
@@ -95,6 +113,12 @@ struct CurveGroup
     int seed = 0;
     std::vector<QString> strategies;
 };
+
+QJsonObject costJson(const AnnotationCostModel &cost)
+{
+    return {{QStringLiteral("fixed_seconds"), cost.fixedSeconds}, {QStringLiteral("seconds_per_timestep"), cost.secondsPerTimestep},
+            {QStringLiteral("source"), cost.source}};
+}
 
 QString curveCellId(const QString &dataset, const QString &start, const QString &strategy, int seed)
 {
@@ -125,6 +149,8 @@ QJsonObject curveManifest(const LearningCurvePlan &plan, const std::vector<Curve
                       {QStringLiteral("starts"), used}};
         if (!s.note.isEmpty())
             d.insert(QStringLiteral("note"), s.note);
+        if (s.singleTask)
+            d.insert(QStringLiteral("single_task"), true);
         datasets.append(d);
     }
     for (FineTuneStart st : plan.starts)
@@ -136,6 +162,8 @@ QJsonObject curveManifest(const LearningCurvePlan &plan, const std::vector<Curve
                        {QStringLiteral("round_fraction"), plan.roundFraction},
                        {QStringLiteral("max_fraction"), plan.maxFraction},
                        {QStringLiteral("warm_start"), plan.warmStart},
+                       {QStringLiteral("audit_share"), plan.auditShare},
+                       {QStringLiteral("cost"), costJson(plan.cost)},
                        {QStringLiteral("datasets"), datasets},
                        {QStringLiteral("options"), experimentOptionsJson(plan.options)},
                        {QStringLiteral("threads_per_job"), plan.jobs.threadsPerJob}};
@@ -159,6 +187,7 @@ std::vector<CurveSource> loadSources(const LearningCurvePlan &plan, QStringList 
         s.name = experimentDatasetName(*s.dataset, ExperimentFeatures::Policy);
         s.data = loadExperimentData(*s.dataset, {}, false);
         s.labels = applyCurveLabels(*s.dataset, s.data, plan.labelDatabase);
+        s.singleTask = makeExperimentSplit(*s.dataset, 0).singleTask;
         for (FineTuneStart wanted : plan.starts) {
             FineTuneStart start = wanted;
             if (wanted == FineTuneStart::Weak && !s.data.hasActionSignals) {
@@ -183,13 +212,14 @@ QJsonObject computeCurve(const CurveSource &s, const ExperimentSplit &split, con
     for (const CurvePoint &p : runLearningCurve(s.data, split, startModel, startPoint, strategy, schedule, plan, unsigned(seed)))
         points.append(pointJson(p));
     return {{QStringLiteral("schedule"), intArray(schedule)}, {QStringLiteral("warm_start"), plan.warmStart},
+            {QStringLiteral("audit_share"), plan.auditShare}, {QStringLiteral("cost"), costJson(plan.cost)},
             {QStringLiteral("pool"), int(split.train.size())}, {QStringLiteral("points"), points},
             {QStringLiteral("labels_digest"), s.labels.digest}, {QStringLiteral("seconds"), clock.elapsed() / 1000.0}};
 }
 
 } // namespace
 
-StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, bool warmStart, const QString &digest)
+StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, bool warmStart, const QString &digest, double auditShare)
 {
     const StoredCell file = readCellFile(path);
     if (file.state != CellState::Finished)
@@ -201,6 +231,8 @@ StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, 
     if ((!schedule.empty() && stored != intArray(schedule)) || cell.value(QStringLiteral("warm_start")).toBool() != warmStart ||
         cell.value(QStringLiteral("labels_digest")).toString() != digest)
         return {CellState::Corrupt, {}, QStringLiteral("from another schedule, start or set of labels")};
+    if (auditShare >= 0.0 && std::abs(cell.value(QStringLiteral("audit_share")).toDouble(0.0) - auditShare) > 1e-12)
+        return {CellState::Corrupt, {}, QStringLiteral("from another audit share")};
     return file;
 }
 
@@ -228,6 +260,8 @@ QJsonObject writeLearningCurveResults(const QDir &out, const QJsonObject &manife
         QJsonObject entry{{QStringLiteral("path"), d.value(QStringLiteral("path"))}, {QStringLiteral("labels"), d.value(QStringLiteral("labels"))}};
         if (d.contains(QStringLiteral("note")))
             entry.insert(QStringLiteral("note"), d.value(QStringLiteral("note")));
+        if (d.value(QStringLiteral("single_task")).toBool())
+            entry.insert(QStringLiteral("single_task"), true);
         QJsonObject byStart;
         for (const QJsonValue &start : d.value(QStringLiteral("starts")).toArray()) {
             QJsonObject curves;
@@ -245,7 +279,10 @@ QJsonObject writeLearningCurveResults(const QDir &out, const QJsonObject &manife
     QJsonObject results{{QStringLiteral("datasets"), byDataset}, {QStringLiteral("dataset_order"), order},
                         {QStringLiteral("seeds"), seeds}, {QStringLiteral("round_fraction"), manifest.value(QStringLiteral("round_fraction"))},
                         {QStringLiteral("max_fraction"), manifest.value(QStringLiteral("max_fraction"))},
-                        {QStringLiteral("warm_start"), manifest.value(QStringLiteral("warm_start"))}};
+                        {QStringLiteral("warm_start"), manifest.value(QStringLiteral("warm_start"))},
+                        {QStringLiteral("audit_share"), manifest.value(QStringLiteral("audit_share"))},
+                        {QStringLiteral("cost"), manifest.value(QStringLiteral("cost"))},
+                        {QStringLiteral("default_strategy"), strategyName(defaultStrategy())}};
     summariseLearningCurves(results);
     writeJsonFile(out.filePath(QStringLiteral("learning-curves.json")), results);
     QSaveFile md(out.filePath(QStringLiteral("learning-curves.md")));
@@ -279,7 +316,7 @@ ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCal
                 for (const QString &strategy : plan.strategies) {
                     const QString id = curveCellId(sources[k].name, fineTuneStartName(start), strategy, seed);
                     const StoredCell found = readCurveCell(out.filePath(QStringLiteral("cells/%1.json").arg(id)), schedule, plan.warmStart,
-                                                           sources[k].labels.digest);
+                                                           sources[k].labels.digest, plan.auditShare);
                     if (found.state == CellState::Corrupt)
                         run.corrupt << QStringLiteral("%1: %2").arg(out.filePath(QStringLiteral("cells/%1.json").arg(id)), found.problem);
                     if (found.state == CellState::Finished) {

@@ -23,8 +23,10 @@ namespace failurespot {
 ExperimentRun runLearningCurves(const LearningCurvePlan &plan, const ProgressCallback &progress = {});
 
 // A learning-curve cell file read back: Finished only when it parses, has its points and
-// matches `schedule` (empty: any schedule), `warmStart` and the labels' `digest`.
-StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, bool warmStart, const QString &digest);
+// matches `schedule` (empty: any schedule), `warmStart`, the labels' `digest` and the audit
+// share (negative: any; a cell without one has share 0).
+StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, bool warmStart, const QString &digest,
+                         double auditShare = -1.0);
 
 // The cell ids of a learning-curve manifest ("<dataset>/learning-curve/<start>/<strategy>/seed<k>").
 QStringList learningCurveCellIds(const QJsonObject &manifest);

@@ -1,7 +1,9 @@
 #include "learningcurvesummary.h"
 
 #include "experiment/jsonfiles.h"
+#include "experiment/learningcurve.h"
 #include "experiment/learningcurvereport.h"
+#include "experiment/pairedstatistics.h"
 
 #include <QJsonArray>
 
@@ -41,26 +43,160 @@ double meanOf(const std::vector<double> &v)
     return n ? sum / n : std::nan("");
 }
 
-// One strategy's seeds: labels and per-metric values per round.
+// One strategy's seeds: labels, annotator-minutes and per-metric values per round, and the
+// audit estimates of the seen timestamp AUROC.
 struct SeedCurve
 {
-    std::vector<double> labels;
+    std::vector<double> labels, minutes;
     std::map<QString, std::vector<double>> values;
+    std::vector<double> estimate, low, high; // NaN where a round had no audit interval
 };
+
+double numberOr(const QJsonValue &v, double otherwise = std::nan(""))
+{
+    return v.isDouble() ? v.toDouble() : otherwise;
+}
 
 std::map<int, SeedCurve> seedCurves(const QJsonObject &bySeed)
 {
     std::map<int, SeedCurve> curves;
     for (auto it = bySeed.begin(); it != bySeed.end(); ++it) {
         SeedCurve c;
-        for (const QJsonValue &p : it.value().toObject().value(QStringLiteral("points")).toArray()) {
-            c.labels.push_back(p.toObject().value(QStringLiteral("labels")).toDouble());
+        for (const QJsonValue &value : it.value().toObject().value(QStringLiteral("points")).toArray()) {
+            const QJsonObject p = value.toObject();
+            c.labels.push_back(p.value(QStringLiteral("labels")).toDouble());
+            c.minutes.push_back(numberOr(p.value(QStringLiteral("minutes"))));
             for (const QString &m : learningCurveSummaryMetrics())
-                c.values[m].push_back(pointValue(p.toObject(), m));
+                c.values[m].push_back(pointValue(p, m));
+            const QJsonObject e = p.value(QStringLiteral("audit_estimate")).toObject();
+            c.estimate.push_back(numberOr(e.value(QStringLiteral("timestamp_auroc"))));
+            c.low.push_back(numberOr(e.value(QStringLiteral("low"))));
+            c.high.push_back(numberOr(e.value(QStringLiteral("high"))));
         }
         curves[it.key().toInt()] = std::move(c);
     }
     return curves;
+}
+
+// The mean level of (x, y) over [x_0, limit], the last segment cut at `limit` by linear
+// interpolation: curves that spend different minutes are compared on the range they all cover.
+double areaUpTo(const std::vector<double> &x, const std::vector<double> &y, double limit)
+{
+    if (x.size() < 2 || x.size() != y.size() || !(limit > x.front()))
+        return std::nan("");
+    double area = 0.0;
+    for (size_t k = 1; k < x.size() && x[k - 1] < limit; ++k) {
+        if (!std::isfinite(y[k]) || !std::isfinite(y[k - 1]) || !std::isfinite(x[k]))
+            return std::nan("");
+        const double right = std::min(x[k], limit);
+        const double yRight = x[k] > x[k - 1] ? y[k - 1] + (y[k] - y[k - 1]) * (right - x[k - 1]) / (x[k] - x[k - 1]) : y[k];
+        area += 0.5 * (y[k - 1] + yRight) * (right - x[k - 1]);
+    }
+    return area / (limit - x.front());
+}
+
+// x at which the curve first reaches `target` (the point's own x, as labelsToReach), or the
+// last x with `notReached` counted.
+double reachOrLast(const std::vector<double> &x, const std::vector<double> &y, double target, int &notReached)
+{
+    for (size_t k = 0; k < std::min(x.size(), y.size()); ++k)
+        if (std::isfinite(y[k]) && y[k] >= target)
+            return x[k];
+    ++notReached;
+    return x.empty() ? std::nan("") : x.back();
+}
+
+QJsonObject seriesJson(const std::vector<double> &values)
+{
+    return {{QStringLiteral("values"), array(values)}, {QStringLiteral("mean"), jsonNumber(meanOf(values))},
+            {QStringLiteral("ci95"), jsonNumber(confidenceHalfWidth(values))}};
+}
+
+QJsonObject reachJson(const std::vector<double> &mine, const std::vector<double> &random, int notReached)
+{
+    double sum = 0.0, randomSum = 0.0;
+    for (size_t k = 0; k < std::min(mine.size(), random.size()); ++k) {
+        sum += mine[k];
+        randomSum += random[k];
+    }
+    return {{QStringLiteral("values"), array(mine)}, {QStringLiteral("not_reached"), notReached},
+            {QStringLiteral("ratio_to_random"), jsonNumber(!random.empty() && randomSum > 0 ? sum / randomSum : std::nan(""))}};
+}
+
+QJsonObject differenceJson(const std::vector<double> &mine, const std::vector<double> &random)
+{
+    const PairedDifference d = pairedDifference(mine, random);
+    std::vector<double> differences;
+    for (size_t k = 0; k < std::min(mine.size(), random.size()); ++k)
+        differences.push_back(mine[k] - random[k]);
+    return {{QStringLiteral("pairs"), d.pairs}, {QStringLiteral("wins"), d.wins}, {QStringLiteral("losses"), d.losses},
+            {QStringLiteral("ties"), d.ties}, {QStringLiteral("mean"), jsonNumber(d.mean)}, {QStringLiteral("low"), jsonNumber(d.low)},
+            {QStringLiteral("high"), jsonNumber(d.high)}, {QStringLiteral("sign_test_p"), jsonNumber(d.pValue)},
+            {QStringLiteral("t_test_p"), jsonNumber(d.pairs >= 2 ? pairedTTestPValue(differences) : std::nan(""))}};
+}
+
+// The comparisons with random shown in one start's table, Holm-adjusted together: each
+// strategy's area difference on both axes for every summary metric.
+void adjustFamily(QJsonObject &summary)
+{
+    struct Ref
+    {
+        QString strategy, metric, key;
+    };
+    std::vector<Ref> refs;
+    std::vector<double> p;
+    for (auto st = summary.begin(); st != summary.end(); ++st) {
+        const QJsonObject byMetric = st.value().toObject();
+        for (auto m = byMetric.begin(); m != byMetric.end(); ++m)
+            for (const QString &key : {QStringLiteral("vs_random"), QStringLiteral("vs_random_minutes")}) {
+                const QJsonObject d = m.value().toObject().value(key).toObject();
+                if (st.key() == QLatin1String("random") || st.key() == kOracleStrategy || d.isEmpty())
+                    continue;
+                refs.push_back({st.key(), m.key(), key});
+                p.push_back(numberOr(d.value(QStringLiteral("t_test_p"))));
+            }
+    }
+    const std::vector<double> adjusted = holmAdjust(p);
+    for (size_t k = 0; k < refs.size(); ++k) {
+        QJsonObject byMetric = summary.value(refs[k].strategy).toObject();
+        QJsonObject one = byMetric.value(refs[k].metric).toObject();
+        QJsonObject d = one.value(refs[k].key).toObject();
+        d.insert(QStringLiteral("holm_p"), jsonNumber(adjusted[k]));
+        d.insert(QStringLiteral("family"), int(refs.size()));
+        one.insert(refs[k].key, d);
+        byMetric.insert(refs[k].metric, one);
+        summary.insert(refs[k].strategy, byMetric);
+    }
+}
+
+// How often the audit estimate's interval covers the held-out seen timestamp AUROC, over every
+// (strategy, seed, round) with an interval and at the last round only.
+QJsonObject auditCoverage(const std::map<QString, std::map<int, SeedCurve>> &all)
+{
+    int covered = 0, defined = 0, lastCovered = 0, lastDefined = 0;
+    double width = 0.0;
+    const QString metric = learningCurveSummaryMetrics().first();
+    for (const auto &[strategy, seeds] : all)
+        for (const auto &[seed, c] : seeds) {
+            const std::vector<double> &truth = c.values.at(metric);
+            for (size_t k = 0; k < truth.size(); ++k) {
+                if (!std::isfinite(c.low[k]) || !std::isfinite(c.high[k]) || !std::isfinite(truth[k]))
+                    continue;
+                const bool in = truth[k] >= c.low[k] && truth[k] <= c.high[k];
+                covered += in;
+                ++defined;
+                width += c.high[k] - c.low[k];
+                if (k + 1 == truth.size()) {
+                    lastCovered += in;
+                    ++lastDefined;
+                }
+            }
+        }
+    return {{QStringLiteral("points"), defined},
+            {QStringLiteral("coverage"), jsonNumber(defined ? double(covered) / defined : std::nan(""))},
+            {QStringLiteral("mean_width"), jsonNumber(defined ? width / defined : std::nan(""))},
+            {QStringLiteral("last_round_points"), lastDefined},
+            {QStringLiteral("last_round_coverage"), jsonNumber(lastDefined ? double(lastCovered) / lastDefined : std::nan(""))}};
 }
 
 QJsonObject summariseStart(QJsonObject start)
@@ -70,22 +206,36 @@ QJsonObject summariseStart(QJsonObject start)
     for (auto it = curves.begin(); it != curves.end(); ++it)
         all[it.key()] = seedCurves(it.value().toObject());
     const auto random = all.find(QStringLiteral("random"));
+    // Per seed, the minutes every strategy's curve covers (the smallest final spend).
+    std::map<int, double> commonMinutes;
+    for (const auto &[strategy, seeds] : all)
+        for (const auto &[seed, c] : seeds) {
+            const double last = c.minutes.empty() ? std::nan("") : c.minutes.back();
+            auto [it, added] = commonMinutes.try_emplace(seed, last);
+            if (!added)
+                it->second = std::min(it->second, last);
+        }
     QJsonObject mean, ci, summary;
     for (const auto &[strategy, seeds] : all) {
         size_t rounds = SIZE_MAX;
         for (const auto &[seed, c] : seeds)
             rounds = std::min(rounds, c.labels.size());
         QJsonObject m, h, s;
-        std::vector<double> labelsMean;
+        std::vector<double> labelsMean, minutesMean;
         for (size_t r = 0; r < rounds; ++r) {
-            std::vector<double> at;
-            for (const auto &[seed, c] : seeds)
+            std::vector<double> at, minutes;
+            for (const auto &[seed, c] : seeds) {
                 at.push_back(c.labels[r]);
+                minutes.push_back(c.minutes[r]);
+            }
             labelsMean.push_back(meanOf(at));
+            minutesMean.push_back(meanOf(minutes));
         }
         m.insert(QStringLiteral("labels"), array(labelsMean));
+        m.insert(QStringLiteral("minutes"), array(minutesMean));
         for (const QString &metric : learningCurveSummaryMetrics()) {
-            std::vector<double> perRoundMean, perRoundCi, area, toTarget, randomToTarget, randomArea;
+            std::vector<double> perRoundMean, perRoundCi, area, areaMinutes, toTarget, minutesToTarget, minutesToFinal;
+            std::vector<double> randomArea, randomAreaMinutes, randomToTarget, randomMinutesToTarget, randomMinutesToFinal;
             for (size_t r = 0; r < rounds; ++r) {
                 std::vector<double> at;
                 for (const auto &[seed, c] : seeds)
@@ -93,46 +243,35 @@ QJsonObject summariseStart(QJsonObject start)
                 perRoundMean.push_back(meanOf(at));
                 perRoundCi.push_back(confidenceHalfWidth(at));
             }
-            int notReached = 0;
+            int notReached = 0, minutesNotReached = 0, finalNotReached = 0, ignored = 0;
             for (const auto &[seed, c] : seeds) {
                 const std::vector<double> &v = c.values.at(metric);
                 area.push_back(normalisedArea(c.labels, v));
+                areaMinutes.push_back(areaUpTo(c.minutes, v, commonMinutes[seed]));
                 const SeedCurve *reference = nullptr;
                 if (random != all.end() && random->second.count(seed))
                     reference = &random->second.at(seed);
                 const std::vector<double> &rv = reference ? reference->values.at(metric) : v;
                 const double target = 0.95 * rv.back();
-                double labels = labelsToReach(c.labels, v, target);
-                if (labels < 0) {
-                    ++notReached;
-                    labels = c.labels.back();
-                }
-                toTarget.push_back(labels);
+                toTarget.push_back(reachOrLast(c.labels, v, target, notReached));
+                minutesToTarget.push_back(reachOrLast(c.minutes, v, target, minutesNotReached));
+                minutesToFinal.push_back(reachOrLast(c.minutes, v, rv.back(), finalNotReached));
                 if (reference) {
                     randomArea.push_back(normalisedArea(reference->labels, rv));
-                    const double r = labelsToReach(reference->labels, rv, target);
-                    randomToTarget.push_back(r < 0 ? reference->labels.back() : r);
+                    randomAreaMinutes.push_back(areaUpTo(reference->minutes, rv, commonMinutes[seed]));
+                    randomToTarget.push_back(reachOrLast(reference->labels, rv, target, ignored));
+                    randomMinutesToTarget.push_back(reachOrLast(reference->minutes, rv, target, ignored));
+                    randomMinutesToFinal.push_back(reachOrLast(reference->minutes, rv, rv.back(), ignored));
                 }
             }
-            double sum = 0.0, randomSum = 0.0;
-            for (size_t k = 0; k < randomToTarget.size(); ++k) {
-                sum += toTarget[k];
-                randomSum += randomToTarget[k];
-            }
-            QJsonObject one{{QStringLiteral("area"), QJsonObject{{QStringLiteral("values"), array(area)},
-                                                                 {QStringLiteral("mean"), jsonNumber(meanOf(area))},
-                                                                 {QStringLiteral("ci95"), jsonNumber(confidenceHalfWidth(area))}}},
-                            {QStringLiteral("labels_to_95"), QJsonObject{{QStringLiteral("values"), array(toTarget)},
-                                                                         {QStringLiteral("not_reached"), notReached},
-                                                                         {QStringLiteral("ratio_to_random"),
-                                                                          jsonNumber(randomSum > 0 ? sum / randomSum : std::nan(""))}}}};
+            QJsonObject one{{QStringLiteral("area"), seriesJson(area)},
+                            {QStringLiteral("area_minutes"), seriesJson(areaMinutes)},
+                            {QStringLiteral("labels_to_95"), reachJson(toTarget, randomToTarget, notReached)},
+                            {QStringLiteral("minutes_to_95"), reachJson(minutesToTarget, randomMinutesToTarget, minutesNotReached)},
+                            {QStringLiteral("minutes_to_random_final"), reachJson(minutesToFinal, randomMinutesToFinal, finalNotReached)}};
             if (!randomArea.empty()) {
-                const PairedDifference d = pairedDifference(area, randomArea);
-                one.insert(QStringLiteral("vs_random"),
-                           QJsonObject{{QStringLiteral("pairs"), d.pairs}, {QStringLiteral("wins"), d.wins},
-                                       {QStringLiteral("losses"), d.losses}, {QStringLiteral("ties"), d.ties},
-                                       {QStringLiteral("mean"), jsonNumber(d.mean)}, {QStringLiteral("low"), jsonNumber(d.low)},
-                                       {QStringLiteral("high"), jsonNumber(d.high)}, {QStringLiteral("sign_test_p"), jsonNumber(d.pValue)}});
+                one.insert(QStringLiteral("vs_random"), differenceJson(area, randomArea));
+                one.insert(QStringLiteral("vs_random_minutes"), differenceJson(areaMinutes, randomAreaMinutes));
             }
             s.insert(metric, one);
             m.insert(metric, array(perRoundMean));
@@ -142,9 +281,11 @@ QJsonObject summariseStart(QJsonObject start)
         ci.insert(strategy, h);
         summary.insert(strategy, s);
     }
+    adjustFamily(summary);
     start.insert(QStringLiteral("mean"), mean);
     start.insert(QStringLiteral("ci95"), ci);
     start.insert(QStringLiteral("summary"), summary);
+    start.insert(QStringLiteral("audit_coverage"), auditCoverage(all));
     return start;
 }
 

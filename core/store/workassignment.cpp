@@ -1,5 +1,7 @@
 #include "workassignment.h"
 
+#include "store/countinglabel.h"
+
 #include <QByteArray>
 
 #include <algorithm>
@@ -41,9 +43,9 @@ std::vector<ReviewItem> reviewOrder(const std::vector<Annotation> &annotations)
             items.push_back(ReviewItem{a.trajectory, false, false, -1, {}});
         ReviewItem &item = items[it->second];
         item.needsReview = item.needsReview || a.status == AnnotationStatus::NeedsReview;
-        if (isFinished(a.status) && a.outcome) {
+        if (labelCounts(a)) {
             for (const Annotation &other : item.labels) {
-                if (!isFinished(other.status) || !other.outcome)
+                if (!labelCounts(other))
                     continue;
                 item.outcomeDiffers = item.outcomeDiffers || *other.outcome != *a.outcome;
                 if (a.tDev >= 0 && other.tDev >= 0)

@@ -35,7 +35,8 @@ __all__ = ["open", "Dataset", "Trajectory", "RolloutWriter", "Detector", "Monito
 def labels(db, dataset=None, as_dataframe=None):
     """The finished annotations of a label database (a SQLite file or a postgresql:// URL).
 
-    Returns one row per finished ("labeled") annotation, with the keys of the label export
+    Returns one row per counting annotation (status "labeled" or "needs review", with an
+    outcome: the rule of docs/labels.md, "Which label counts"), with the keys of the label export
     (dataset fingerprint, trajectory, outcome, t_dev, t_rec, annotator, failure_mode,
     failure_mode_name, note, ...). t_dev and t_rec are timestamp indices, None when absent.
 

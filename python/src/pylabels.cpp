@@ -4,6 +4,7 @@
 
 #include "data/datasetfingerprint.h"
 #include "data/rolloutdataset.h"
+#include "store/countinglabel.h"
 #include "store/labelexport.h"
 #include "store/labelstore.h"
 
@@ -45,7 +46,7 @@ py::list finishedLabels(const std::string &database, const std::optional<std::st
         LabelStore store(QString::fromStdString(database));
         const LabelSet set = collectLabels(store, fingerprint);
         for (const Annotation &a : set.annotations)
-            if (a.status == AnnotationStatus::Labeled)
+            if (labelCounts(a)) // the project's one rule: labeled or needs review, with an outcome
                 rows.push_back(annotationToExportJson(a, set.taxonomy));
     }
     py::list out;
@@ -63,7 +64,7 @@ py::list finishedLabels(const std::string &database, const std::optional<std::st
 void bindLabels(py::module_ &m)
 {
     m.def("_labels", &finishedLabels, py::arg("db"), py::arg("dataset") = py::none(),
-          "The finished ('labeled') annotations of a label database as a list of dicts; see failurespot.labels.");
+          "The counting annotations of a label database (status 'labeled' or 'needs review', with an outcome) as a list of dicts; see failurespot.labels.");
 }
 
 } // namespace failurespot::python

@@ -153,11 +153,19 @@ private Q_SLOTS:
         QCOMPARE(o.value(QStringLiteral("tasks")).toArray().size(), 2);
     }
 
-    void experimentNeedsSeveralTasks()
+    void experimentOnOneTaskSplitsRollouts()
     {
-        const CliResult r = run({QStringLiteral("experiment"), QStringLiteral("--data"), m_file, QStringLiteral("-o"), out(QStringLiteral("one"))});
-        QCOMPARE(r.code, 1);
-        QVERIFY2(r.err.contains("at least 2 tasks"), r.err.constData());
+        // One task: the protocol splits its rollouts, and every unseen number is not applicable.
+        const QString dir = out(QStringLiteral("one"));
+        const CliResult r = run({QStringLiteral("experiment"), QStringLiteral("--data"), m_file, QStringLiteral("--methods"),
+                                 QStringLiteral("SAFE-MLP"), QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--epochs"),
+                                 QStringLiteral("0.03"), QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--no-figures"),
+                                 QStringLiteral("-o"), dir});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QFile f(QDir(dir).filePath(QStringLiteral("tables.md")));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray tables = f.readAll();
+        QVERIFY2(tables.contains("n/a (one task)"), tables.constData());
     }
 
     void experimentOnTheFolderBothFeatures()

@@ -130,7 +130,9 @@ struct LearningCurveSeries
 
 // AUROC against labels, one line per strategy with its interval as a translucent band
 // (docs/results.md, "Label efficiency").
+// `xTitle` names the budget axis (labels, or annotator-minutes).
 bool renderLearningCurves(const std::vector<LearningCurveSeries> &series, const QString &title, const QString &yTitle,
-                          const QString &pngPath, QString *error);
+                          const QString &pngPath, QString *error,
+                          const QString &xTitle = QStringLiteral("Labeled trajectories (audit included)"));
 
 } // namespace failurespot

@@ -17,7 +17,7 @@ namespace failurespot {
 using namespace figurecanvas;
 
 bool renderLearningCurves(const std::vector<LearningCurveSeries> &series, const QString &title, const QString &yTitle,
-                          const QString &pngPath, QString *error)
+                          const QString &pngPath, QString *error, const QString &xTitle)
 {
     if (series.empty())
         return fail(error, QStringLiteral("learning-curve figure: no series"));
@@ -43,7 +43,7 @@ bool renderLearningCurves(const std::vector<LearningCurveSeries> &series, const 
     yMax = std::clamp(std::ceil((yMax + 0.01) * 20.0) / 20.0, 0.0, 1.0);
     QGraphicsScene scene;
     QChart *chart = newChart(title);
-    auto *xAxis = newValueAxis(QStringLiteral("Timestamp-labeled trajectories"), 0.0, std::max(1.0, xMax), QStringLiteral("%.0f"), 9);
+    auto *xAxis = newValueAxis(xTitle, 0.0, std::max(1.0, xMax), QStringLiteral("%.0f"), 9);
     auto *yAxis = newValueAxis(yTitle, yMin, yMax, QStringLiteral("%.2f"), qRound((yMax - yMin) * 20.0) + 1);
     chart->addAxis(xAxis, Qt::AlignBottom);
     chart->addAxis(yAxis, Qt::AlignLeft);

@@ -14,15 +14,20 @@ namespace {
 class TaskDataset : public RolloutDataset
 {
 public:
-    // Task t (ids 0..tasks-1) has 5 + t % 3 rollouts, stored task after task.
-    explicit TaskDataset(int tasks)
+    // Task t (ids 0..tasks-1) has 5 + t % 3 rollouts (or `rollouts`), stored task after task;
+    // with `failEvery` > 0 every failEvery-th rollout of a task is a recorded failure.
+    explicit TaskDataset(int tasks, int rollouts = 0, int failEvery = 0)
     {
         for (int task = 0; task < tasks; ++task)
-            for (int r = 0; r < 5 + task % 3; ++r) {
+            for (int r = 0; r < (rollouts > 0 ? rollouts : 5 + task % 3); ++r) {
                 TrajectoryInfo t;
                 t.index = size();
                 t.key = QStringLiteral("task%1_%2").arg(task).arg(r);
                 t.taskId = task;
+                if (failEvery > 0) {
+                    t.hasSuccess = true;
+                    t.success = r % failEvery != 0;
+                }
                 m_trajectories.push_back(t);
             }
     }
@@ -101,15 +106,41 @@ private Q_SLOTS:
         }
     }
 
-    void oneTaskFailsClearly()
+    void oneTaskSplitsItsRollouts()
     {
-        const TaskDataset dataset(1);
-        try {
-            makeExperimentSplit(dataset, 0);
-            QFAIL("one task was split");
-        } catch (const DataError &e) {
-            QVERIFY2(e.text().contains(QStringLiteral("at least 2 tasks")), qPrintable(e.text()));
+        // 40 rollouts, 14 failures (every third): 60 % of each outcome train, the rest evaluate.
+        const TaskDataset dataset(1, 40, 3);
+        int failures = 0;
+        for (const TrajectoryInfo &t : dataset.trajectories())
+            failures += !t.success;
+        QCOMPARE(failures, 14);
+        std::vector<int> firstTrain;
+        for (unsigned seed = 0; seed < 4; ++seed) {
+            const ExperimentSplit s = makeExperimentSplit(dataset, seed);
+            QVERIFY(s.singleTask);
+            QCOMPARE(s.seenTasks, std::vector<int>{0});
+            QVERIFY(s.unseenTasks.empty());
+            QVERIFY(s.unseenEval.empty());
+            QCOMPARE(s.train.size() + s.seenEval.size(), size_t(40));
+            int trainFailures = 0;
+            for (int i : s.train)
+                trainFailures += !dataset.trajectory(i).success;
+            QCOMPARE(trainFailures, 8);                  // round(0.6 x 14) = 8.4 -> 8
+            QCOMPARE(int(s.train.size()) - trainFailures, 16); // round(0.6 x 26) = 15.6 -> 16
+            for (int i : s.train)
+                QVERIFY(!std::binary_search(s.seenEval.begin(), s.seenEval.end(), i));
+            QVERIFY(std::is_sorted(s.train.begin(), s.train.end()));
+            if (seed == 0)
+                firstTrain = s.train;
+            else
+                QVERIFY2(s.train != firstTrain, "the seed does not change the rollout split");
+            QCOMPARE(makeExperimentSplit(dataset, seed).train, s.train); // reproducible
         }
+    }
+
+    void severalTasksAreNotSingleTask()
+    {
+        QVERIFY(!makeExperimentSplit(TaskDataset(2), 0).singleTask);
     }
 };
 

@@ -4,6 +4,7 @@
 #include "data/rolloutwriter.h"
 #include "experiment/learningcurverunner.h"
 #include "experiment/learningcurvesummary.h"
+#include "experiment/pairedstatistics.h"
 #include "sim/rolloutsimulator.h"
 #include "store/datasetregistration.h"
 #include "store/labelstore.h"
@@ -145,6 +146,96 @@ private Q_SLOTS:
                      .value(QStringLiteral("strategy")).toString(), QStringLiteral("x"));
     }
 
+    void minutesAxisByHand()
+    {
+        // One seed. Random spends 1 minute per round (0, 1, 2), x 2 minutes (0, 2, 4): both are
+        // compared over the first 2 minutes every curve covers.
+        auto curve = [](std::vector<double> minutes, std::vector<double> v) {
+            QJsonArray points;
+            for (size_t k = 0; k < v.size(); ++k)
+                points.append(QJsonObject{{QStringLiteral("labels"), int(2 * k)}, {QStringLiteral("minutes"), minutes[k]},
+                                          {QStringLiteral("seen"), QJsonObject{{QStringLiteral("timestamp_auroc"), v[k]}}}});
+            return QJsonObject{{QStringLiteral("points"), points}};
+        };
+        const QJsonObject curves{{QStringLiteral("random"), QJsonObject{{QStringLiteral("0"), curve({0, 1, 2}, {0.5, 0.7, 0.8})}}},
+                                 {QStringLiteral("x"), QJsonObject{{QStringLiteral("0"), curve({0, 2, 4}, {0.5, 0.9, 0.9})}}}};
+        QJsonObject results{{QStringLiteral("datasets"),
+                             QJsonObject{{QStringLiteral("d"), QJsonObject{{QStringLiteral("starts"), QJsonObject{{QStringLiteral("weak"), QJsonObject{{QStringLiteral("curves"), curves}}}}}}}}}};
+        summariseLearningCurves(results);
+        const QJsonObject summary = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("d")).toObject()
+                                        .value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                        .value(QStringLiteral("summary")).toObject();
+        auto seen = [&](const QString &strategy) {
+            return summary.value(strategy).toObject().value(QStringLiteral("seen.timestamp_auroc")).toObject();
+        };
+        // Random over [0, 2]: (0.6 + 0.75) / 2 = 0.675; x over [0, 2]: (0.5 + 0.9) / 2 = 0.7.
+        const double randomArea = seen(QStringLiteral("random")).value(QStringLiteral("area_minutes")).toObject().value(QStringLiteral("mean")).toDouble();
+        const double xArea = seen(QStringLiteral("x")).value(QStringLiteral("area_minutes")).toObject().value(QStringLiteral("mean")).toDouble();
+        QVERIFY2(std::abs(randomArea - 0.675) < 1e-12, qPrintable(QString::number(randomArea)));
+        QVERIFY2(std::abs(xArea - 0.7) < 1e-12, qPrintable(QString::number(xArea)));
+        // Random's final 0.8: x reaches it at 2 minutes, random at 2: ratio 1. Over labels x
+        // reaches 0.95 x 0.8 = 0.76 at 2 labels, random at 4.
+        const QJsonObject toFinal = seen(QStringLiteral("x")).value(QStringLiteral("minutes_to_random_final")).toObject();
+        QCOMPARE(toFinal.value(QStringLiteral("values")).toArray(), QJsonArray{2.0});
+        QCOMPARE(toFinal.value(QStringLiteral("ratio_to_random")).toDouble(), 1.0);
+        QCOMPARE(seen(QStringLiteral("x")).value(QStringLiteral("labels_to_95")).toObject().value(QStringLiteral("ratio_to_random")).toDouble(), 0.5);
+    }
+
+    void holmAndTTestByHand()
+    {
+        // Holm on 0.01, 0.04, 0.03, NaN (m = 3): sorted 0.01 x 3 = 0.03, 0.03 x 2 = 0.06, 0.04 x 1 -> max 0.06.
+        const std::vector<double> adjusted = holmAdjust({0.01, 0.04, 0.03, std::nan("")});
+        QVERIFY(std::abs(adjusted[0] - 0.03) < 1e-12);
+        QVERIFY(std::abs(adjusted[2] - 0.06) < 1e-12);
+        QVERIFY(std::abs(adjusted[1] - 0.06) < 1e-12);
+        QVERIFY(std::isnan(adjusted[3]));
+        // t = mean / (sd / sqrt n) for 1, 2, 3: mean 2, sd 1, t = 2 sqrt 3 = 3.464 on 2 df: p = 0.0742
+        // (scipy.stats.ttest_1samp([1, 2, 3], 0).pvalue = 0.07417990022744853).
+        QVERIFY2(std::abs(pairedTTestPValue({1.0, 2.0, 3.0}) - 0.07417990022744853) < 1e-9,
+                 qPrintable(QString::number(pairedTTestPValue({1.0, 2.0, 3.0}), 'g', 15)));
+        // Large df tends to the normal: t = 1.96 on 10,000 df gives p close to 0.05.
+        QVERIFY(std::abs(studentTwoSidedP(1.96, 1e4) - 0.05) < 1e-3);
+        QCOMPARE(pairedTTestPValue({0.5}), 1.0);
+    }
+
+    void oneTaskDatasetSplitsRollouts()
+    {
+        // The simulated file's first task alone, as a lab that labels one task at a time has it.
+        const QString oneTask = m_dir.filePath(QStringLiteral("one-task.h5"));
+        {
+            auto source = openRolloutDataset(m_file);
+            RolloutWriter writer(oneTask, source->info());
+            const int task = source->trajectory(0).taskId;
+            for (int i = 0; i < source->size(); ++i)
+                if (source->trajectory(i).taskId == task)
+                    writer.writeTrajectory(source->trajectory(i), source->loadTrajectory(i));
+            writer.finish();
+        }
+        LearningCurvePlan p = plan(QStringLiteral("one-task"));
+        p.datasets = {oneTask};
+        p.strategies = {QStringLiteral("random"), QStringLiteral("entropy")};
+        p.seeds = 2;
+        p.maxFraction = 0.5;
+        p.roundFraction = 0.1;
+        const QJsonObject results = runLearningCurves(p).results;
+        const QJsonObject entry = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("one-task")).toObject();
+        QVERIFY(entry.value(QStringLiteral("single_task")).toBool());
+        const QJsonObject curve = entry.value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                      .value(QStringLiteral("curves")).toObject().value(QStringLiteral("entropy")).toObject()
+                                      .value(QStringLiteral("0")).toObject();
+        QCOMPARE(curve.value(QStringLiteral("pool")).toInt(), 18); // 60 % of the task's 30 rollouts
+        const QJsonObject last = curve.value(QStringLiteral("points")).toArray().last().toObject();
+        QVERIFY(last.value(QStringLiteral("seen")).toObject().value(QStringLiteral("timestamp_auroc")).isDouble());
+        QVERIFY(last.value(QStringLiteral("unseen")).toObject().value(QStringLiteral("timestamp_auroc")).isNull());
+        QCOMPARE(last.value(QStringLiteral("audit")).toInt(), auditCount(kDefaultAuditShare, last.value(QStringLiteral("labels")).toInt()));
+        QVERIFY(last.value(QStringLiteral("minutes")).toDouble() > 0.0);
+        QFile md(p.outputDir + QStringLiteral("/learning-curves.md"));
+        QVERIFY(md.open(QIODevice::ReadOnly));
+        const QByteArray text = md.readAll();
+        QVERIFY2(text.contains("n/a (one task)"), text.constData());
+        QCOMPARE(results.value(QStringLiteral("default_strategy")).toString(), strategyName(defaultStrategy()));
+    }
+
     void statisticsByHand()
     {
         QCOMPARE(signTestPValue(0, 0), 1.0);
@@ -177,6 +268,10 @@ private Q_SLOTS:
         LearningCurvePlan over = plan(QStringLiteral("bad2"));
         over.maxFraction = 1.5;
         refuses(over, "at most 100 %");
+        LearningCurvePlan blindAuto = plan(QStringLiteral("bad4"));
+        blindAuto.strategies = {QStringLiteral("auto")};
+        blindAuto.auditShare = 0.0;
+        refuses(blindAuto, "audit share above 0");
 
         // A file without ground truth: a copy of the simulated one with outcomes only.
         const QString noTruth = m_dir.filePath(QStringLiteral("no-truth.h5"));

@@ -28,3 +28,4 @@ target_compile_definitions(tst_teamload PRIVATE FS_TEAM_WORKER="$<TARGET_FILE:te
 fs_add_test(NAME tst_failuretaxonomy SOURCES tst_failuretaxonomy.cpp LIBS core)
 fs_add_test(NAME tst_taxonomystore SOURCES tst_taxonomystore.cpp bothbackendstest.h oldschemadatabase.h pgtestserver.cpp ../data/testfiles.cpp LIBS core)
 target_include_directories(tst_taxonomystore PRIVATE ../data)
+fs_add_test(NAME tst_countinglabel SOURCES tst_countinglabel.cpp LIBS core)
