@@ -56,8 +56,12 @@ add_library(core STATIC
   active/embeddingclusters.cpp
   active/rankingexplanation.cpp
   active/activelearning.cpp
+  active/workbenchaudit.cpp
   active/workbenchlabels.cpp
   active/workbenchjobs.cpp
+  active/workbenchestimates.cpp
+  active/workbenchversions.cpp
+  active/workbenchassessment.cpp
   active/queueranking.cpp
   active/workbenchmodes.cpp
   active/randomreference.cpp
@@ -83,7 +87,11 @@ add_library(core STATIC
   experiment/experimentmerge.cpp
   experiment/realismstatistics.cpp
   experiment/realismdetection.cpp
+  experiment/realismunits.cpp
+  experiment/realismresampling.cpp
   experiment/realism.cpp
+  experiment/realisminterval.cpp
+  experiment/realismentries.cpp
   experiment/realismcomparison.cpp
   experiment/realismjson.cpp
   experiment/modeanalysis.cpp
@@ -100,6 +108,7 @@ add_library(core STATIC
   model/onlinemonitor.cpp
   store/annotation.cpp
   store/countinglabel.cpp
+  store/labeltime.cpp
   store/annotationcodec.cpp
   store/storeerror.cpp
   store/sqlitesupport.cpp
@@ -134,7 +143,8 @@ qt_add_resources(core "schema"
   FILES "${PROJECT_SOURCE_DIR}/resources/schema/001_initial.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql"
-        "${PROJECT_SOURCE_DIR}/resources/schema/004_failure_taxonomy.sql")
+        "${PROJECT_SOURCE_DIR}/resources/schema/004_failure_taxonomy.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/005_timesteps_watched.sql")
 target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})

@@ -70,6 +70,10 @@ int runExperiment(const QStringList &arguments)
                                         QStringLiteral("learning-curve: share of the labels drawn at random as audit labels, never "
                                                        "trained on (default %1)").arg(kDefaultAuditShare),
                                         QStringLiteral("X"), QString::number(kDefaultAuditShare));
+    const QCommandLineOption reveal(QStringLiteral("reveal"),
+                                    QStringLiteral("learning-curve: what a round reveals: timestamps (default; the files' ground truth "
+                                                   "or --labels) or outcomes (trajectory outcomes only, for data without timestamps)"),
+                                    QStringLiteral("WHAT"), QStringLiteral("timestamps"));
     const QCommandLineOption methods(QStringLiteral("methods"), QStringLiteral("only these methods of the table, comma-separated (e.g. SAFE-MLP,STAC)"),
                                      QStringLiteral("LIST"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("number of seeds (default 3; learning-curve %1)").arg(kDefaultCurveSeeds),
@@ -90,7 +94,7 @@ int runExperiment(const QStringList &arguments)
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("output folder"), QStringLiteral("DIR"));
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
     parser.addOptions({data, features, table, methods, seeds, jobs, threads, shard, epochs, output, noFigures, strategies, starts, roundBudget,
-                       maxBudget, warmStart, labels, auditShare});
+                       maxBudget, warmStart, labels, auditShare, reveal});
     parser.process(arguments);
     ExperimentPlan plan;
     plan.datasets = parser.values(data);
@@ -142,6 +146,8 @@ int runExperiment(const QStringList &arguments)
         curves.strategies = parser.isSet(strategies) ? parser.value(strategies).split(u',', Qt::SkipEmptyParts) : defaultCurveStrategies();
         curves.warmStart = parser.isSet(warmStart);
         curves.labelDatabase = parser.value(labels);
+        curves.revealOutcomes = parser.value(reveal) == QLatin1String("outcomes");
+        const bool okReveal = curves.revealOutcomes || parser.value(reveal) == QLatin1String("timestamps");
         bool okRound = false, okMax = false, okAudit = false;
         curves.auditShare = parser.value(auditShare).toDouble(&okAudit);
         curves.roundFraction = parser.value(roundBudget).toDouble(&okRound);
@@ -153,7 +159,7 @@ int runExperiment(const QStringList &arguments)
             curves.starts = {FineTuneStart::Weak, FineTuneStart::TrajectoryLabels};
         else if (startChoice != QLatin1String("weak"))
             okRound = false;
-        if (!okRound || !okMax || !okAudit || featureChoice != QLatin1String("vla")) {
+        if (!okRound || !okMax || !okAudit || !okReveal || featureChoice != QLatin1String("vla")) {
             err() << parser.helpText();
             return Usage;
         }

@@ -1,11 +1,14 @@
 #include "command.h"
 
 #include "cliprogress.h"
+#include "active/annotationcost.h"
 #include "active/rankingexplanation.h"
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "model/detector.h"
+#include "store/countinglabel.h"
 #include "store/labelstore.h"
+#include "store/labeltime.h"
 #include "store/storeerror.h"
 
 #include <QCommandLineParser>
@@ -47,12 +50,20 @@ int runSelect(const QStringList &arguments)
         const Detector detector = Detector::load(parser.positionalArguments()[0]);
         auto dataset = openRolloutDataset(parser.positionalArguments()[1]);
         std::set<QString> labeled;
+        AnnotationCostModel cost = defaultCostModel();
         if (parser.isSet(labels)) {
             LabelStore store(parser.value(labels));
-            for (const Annotation &a : store.annotations(datasetFingerprint(*dataset)))
-                if (a.status == AnnotationStatus::Labeled)
-                    labeled.insert(a.trajectory);
+            const QString fingerprint = datasetFingerprint(*dataset);
+            for (const auto &[key, a] : countingLabels(store.annotations(fingerprint)))
+                labeled.insert(key);
+            std::vector<RecordedCost> records;
+            for (const LabelTime &t : recordedLabelTimes(store, fingerprint))
+                records.push_back({t.seconds, t.timestepsWatched});
+            cost = fitCostModel(records);
         }
+        if (*chosen == SelectionStrategy::Auto)
+            err() << "failurespot-cli select: auto learns its order from a campaign's audit labels, which one ranking does not "
+                     "have; this ranking is its first arm's (entropy)\n";
         CliProgress progress(QStringLiteral("select"));
         auto report = progress.callback();
         std::vector<Candidate> candidates;
@@ -69,7 +80,7 @@ int runSelect(const QStringList &arguments)
             if (done)
                 context.labeledEmbeddings.push_back(std::move(embedding));
             else
-                candidates.push_back({t.index, detector.probabilities(d.features), std::move(embedding)});
+                candidates.push_back({t.index, detector.probabilities(d.features), std::move(embedding), cost.seconds(t.numTimestamps)});
         }
         progress.finish();
         const int count = selectionBudget(fraction, dataset->size());

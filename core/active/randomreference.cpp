@@ -1,6 +1,8 @@
 #include "randomreference.h"
 
+#include "active/workbenchestimates.h"
 #include "active/workbenchjobs.h"
+#include "data/rolloutdataset.h"
 
 #include <cmath>
 #include <random>
@@ -8,32 +10,40 @@
 
 namespace failurespot {
 
-RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchSplit &split, const WorkbenchLabels &labels,
-                                     const Detector &pretrained, int labelsSoFar, const TrainingOptions &options, int draws,
-                                     unsigned seed, const std::atomic<bool> *cancel)
+RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+                                     const Detector &start, int labelsSoFar, const TrainingOptions &options, int draws,
+                                     unsigned seed, const AnnotationCostModel &cost, const std::atomic<bool> *cancel)
 {
     RandomReference r;
     std::vector<int> drawFrom;
     if (d.hasTimestampLabels) {
-        drawFrom = split.pool;
+        drawFrom = audit.others;
         r.source = QStringLiteral("ground truth");
     } else {
-        for (int i : split.pool)
+        for (int i : audit.others)
             if (labels.human.count(i))
                 drawFrom.push_back(i);
         r.source = QStringLiteral("your labels");
     }
-    bool evaluable = false;
-    for (int i : split.evaluation)
-        evaluable = evaluable || labels.known(d, i);
-    if (labelsSoFar < 1 || drawFrom.empty() || !evaluable)
+    std::vector<int> measured; // the labeled audit trajectories: the only ones the AUROC reads
+    for (int i : audit.members)
+        if (labels.human.count(i))
+            measured.push_back(i);
+    // Without failing and healthy audit timesteps no draw could be measured: skip the fine-tunings.
+    bool failing = false, healthy = false;
+    for (int i : measured) {
+        const Eigen::VectorXf y = labels.labels(d, i);
+        failing = failing || (y.array() >= 0.5f).any();
+        healthy = healthy || (y.array() < 0.5f).any();
+    }
+    if (labelsSoFar < 1 || drawFrom.empty() || !failing || !healthy)
         return {};
     std::set<int> counts;
     for (int k = 1; k <= 5; ++k)
         counts.insert(std::max(1, int(std::lround(k * std::min<double>(labelsSoFar, drawFrom.size()) / 5.0))));
     std::mt19937 rng(seed * 7919u + 3u);
     for (int count : counts) {
-        double sum = 0.0;
+        double sum = 0.0, seconds = 0.0;
         int defined = 0;
         for (int draw = 0; draw < draws; ++draw) {
             if (cancel && cancel->load())
@@ -43,27 +53,31 @@ RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchSpl
                 std::swap(pick[i - 1], pick[size_t(rng() % unsigned(i))]);
             pick.resize(size_t(count));
             WorkbenchLabels drawn;
+            double drawSeconds = 0.0;
             for (int i : pick) {
                 const auto human = labels.human.find(i);
                 if (human != labels.human.end())
                     drawn.human[i] = human->second;
                 else // the file's ground truth, in the form of a human label
                     drawn.human[i] = HumanLabel{i, d.failed[size_t(i)] != 0, d.tDev[size_t(i)], d.dataset->trajectory(i).gtTRec, {}};
+                const double recorded = drawn.human[i].seconds;
+                drawSeconds += recorded > 0.0 ? recorded : cost.seconds(d.rows(i));
             }
             TrainingOptions o = options;
             o.seed = options.seed + unsigned(1000 * count + draw);
-            const Detector tuned = fineTuneOnLabels(d, pick, drawn, pretrained, o, nullptr).detector;
+            const Detector tuned = fineTuneOnLabels(d, pick, drawn, start, o, nullptr).detector;
             std::vector<Eigen::VectorXf> scores(d.failed.size());
-            for (int i : split.evaluation)
+            for (int i : measured)
                 scores[size_t(i)] = tuned.score(d.features.trajectory(i));
-            const double auroc = evaluateOnHeldOut(d, split.evaluation, labels, scores).timestampAuroc;
+            const double auroc = auditAurocValue(d, audit, labels, scores);
             if (std::isfinite(auroc)) {
                 sum += auroc;
+                seconds += drawSeconds;
                 ++defined;
             }
         }
         if (defined > 0)
-            r.points.push_back({count, sum / defined, defined});
+            r.points.push_back({count, seconds / defined, sum / defined, defined});
     }
     return r;
 }

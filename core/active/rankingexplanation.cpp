@@ -17,6 +17,9 @@ QString rankingExplanation(const RankedTrajectory &r, SelectionStrategy strategy
     case SelectionStrategy::Mixed:
         return r.explored ? QStringLiteral("mixed: drawn at random for exploration (U = %1)").arg(u)
                           : QStringLiteral("mixed: exploitation, U = %1 (mean binary entropy)").arg(u);
+    case SelectionStrategy::EntropyPerSecond:
+        return QStringLiteral("entropy-per-second: score %1 = U %2 (mean binary entropy) / %3 predicted seconds to label")
+            .arg(QString::number(r.score, 'g', 3), u, QString::number(r.cost, 'f', 0));
     default:
         return QStringLiteral("%1: U = %2 (%3)").arg(strategyName(strategy), u, strategyDescription(strategy));
     }

@@ -145,7 +145,11 @@ const std::vector<SelectionStrategy> &allStrategies()
 
 SelectionStrategy defaultStrategy()
 {
-    return SelectionStrategy::Entropy;
+    // The measured winner of the label-efficiency study (docs/results.md, "Label efficiency"):
+    // the highest seen area on 12 of its 14 (dataset, start) tables and never below random
+    // beyond its interval on any, the real SO-101 and RoboCasa data included; auto, also never
+    // below random, had a lower area everywhere.
+    return SelectionStrategy::Stratified;
 }
 
 QString strategyName(SelectionStrategy s)

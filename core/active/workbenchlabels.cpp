@@ -44,15 +44,4 @@ TrainingSet emptyTrainingSet(const ExperimentData &d)
     return t;
 }
 
-void setLabels(TrainingSet &set, const ExperimentData &d, const WorkbenchLabels &labels, const std::vector<int> &which)
-{
-    for (int i : which) {
-        if (!labels.known(d, i))
-            continue;
-        set.targets.segment(d.features.offsets[size_t(i)], d.rows(i)) = labels.labels(d, i);
-        set.labeled[size_t(i)] = 1;
-        set.failed[size_t(i)] = labels.failed(d, i);
-    }
-}
-
 } // namespace failurespot

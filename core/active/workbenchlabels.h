@@ -1,13 +1,26 @@
 #pragma once
 
-#include "active/workbenchsplit.h"
 #include "model/experimentdata.h"
 #include "model/trainer.h"
+
+#include <QString>
 
 #include <map>
 #include <vector>
 
 namespace failurespot {
+
+// One human label in the form the method trains on (dataset index; a recovered success has
+// failed = false with both times; a clean success has tDev = -1).
+struct HumanLabel
+{
+    int trajectory = -1;
+    bool failed = false;
+    int tDev = -1;
+    int tRec = -1;
+    QString mode;         // failure mode tag, "" = none
+    double seconds = 0.0; // what it cost the annotator: recorded, else the cost model's prediction
+};
 
 // The workbench's labels in the form the jobs read them: the human label of a trajectory when
 // there is one, else the file's ground truth (when the file has it).
@@ -25,8 +38,5 @@ struct WorkbenchLabels
 
 // A TrainingSet over every trajectory of `d` with nothing labeled yet.
 TrainingSet emptyTrainingSet(const ExperimentData &d);
-
-// Marks `which` (dataset indices) labeled where their labels are known, with those labels.
-void setLabels(TrainingSet &set, const ExperimentData &d, const WorkbenchLabels &labels, const std::vector<int> &which);
 
 } // namespace failurespot

@@ -7,7 +7,7 @@
 
 namespace failurespot {
 
-void analyseWorkbenchModes(const ExperimentData &d, const WorkbenchSplit &split, const WorkbenchLabels &labels, unsigned seed,
+void analyseWorkbenchModes(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels, unsigned seed,
                            WorkbenchModel &m)
 {
     // Discovery after each onset (the annotator's, else the detected one), then the per-mode
@@ -16,7 +16,7 @@ void analyseWorkbenchModes(const ExperimentData &d, const WorkbenchSplit &split,
     const int n = int(d.failed.size());
     std::vector<char> trainedOn(size_t(n), 0);
     if (m.labels > 0 || m.phase == QLatin1String("loaded")) // a loaded version was tuned on the labels there are
-        for (int i : split.pool)
+        for (int i : audit.others)
             trainedOn[size_t(i)] = labels.human.count(i) > 0;
     ModeDiscoveryInput input;
     input.signals = &d.signals;

@@ -6,62 +6,31 @@
 #include "model/experimentdata.h"
 #include "signals/weaksupervision.h"
 
-#include <QCryptographicHash>
-
 #include <algorithm>
-#include <cmath>
-#include <map>
+#include <numeric>
 
 namespace failurespot {
 
 namespace {
 
-quint64 keyHash(const QString &key)
-{
-    const QByteArray digest = QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha256);
-    quint64 h = 0;
-    for (int i = 0; i < 8; ++i)
-        h = (h << 8) | quint8(digest[i]);
-    return h;
-}
-
-bool anyLabeled(const TrainingSet &set)
-{
-    return std::any_of(set.labeled.begin(), set.labeled.end(), [](char c) { return c != 0; });
-}
+const QString kWeakStart = QStringLiteral("weak pretraining");
+const QString kTrajectoryStart = QStringLiteral("trajectory labels");
 
 } // namespace
 
-WorkbenchSplit makeWorkbenchSplit(const RolloutDataset &dataset, double heldOutFraction)
-{
-    // Within each recorded outcome, order by key hash and hold out the first share, alternating
-    // validation and evaluation, so both halves see successes and failures.
-    std::map<int, std::vector<std::pair<quint64, int>>> byOutcome;
-    for (const TrajectoryInfo &t : dataset.trajectories())
-        byOutcome[t.hasSuccess ? int(t.success) : -1].emplace_back(keyHash(t.key), t.index);
-    WorkbenchSplit s;
-    for (auto &[outcome, members] : byOutcome) {
-        std::sort(members.begin(), members.end());
-        const size_t held = size_t(std::floor(heldOutFraction * double(members.size()) + 0.5));
-        for (size_t k = 0; k < members.size(); ++k) {
-            std::vector<int> &to = k >= held ? s.pool : (k % 2 == 0 ? s.evaluation : s.validation);
-            to.push_back(members[k].second);
-        }
-    }
-    for (auto *v : {&s.pool, &s.validation, &s.evaluation})
-        std::sort(v->begin(), v->end());
-    return s;
-}
-
-WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit &split,
-                                   const WorkbenchTrainingRequest &request, const WorkbenchProgress &progress,
-                                   const std::atomic<bool> *cancel)
+WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchTrainingRequest &request,
+                                   const WorkbenchProgress &progress, const std::atomic<bool> *cancel)
 {
     WorkbenchModel m;
     const WorkbenchLabels labels(request.labels);
-    TrainingSet validation = emptyTrainingSet(d);
-    setLabels(validation, d, labels, split.validation);
-    const TrainingSet *validationSet = anyLabeled(validation) ? &validation : nullptr;
+    const int n = int(d.failed.size());
+    std::vector<int> everyTrajectory(static_cast<size_t>(n));
+    std::iota(everyTrajectory.begin(), everyTrajectory.end(), 0);
+    m.start = d.hasActionSignals ? kWeakStart : kTrajectoryStart;
+    if (!d.hasActionSignals)
+        m.startNote = QStringLiteral("No weak labels: this file has no action chunks and no chunk_mse/action_norm signals. The "
+                                     "detector starts from the recorded outcomes (every step of a failed run a positive, the "
+                                     "\"trajectory labels\" start) and is fine-tuned on your labels.");
 
     DetectorConfig config;
     config.kind = request.kind;
@@ -77,6 +46,16 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
         };
     };
 
+    // Audit labels measure and never train: only the other trajectories' labels count here.
+    for (int i : audit.others)
+        if (const auto it = labels.human.find(i); it != labels.human.end())
+            m.trainingSeconds += it->second.seconds;
+    for (int i : audit.members)
+        if (const auto it = labels.human.find(i); it != labels.human.end()) {
+            ++m.auditLabels;
+            m.auditSeconds += it->second.seconds;
+        }
+
     if (request.scoreOnly && request.current && request.pretrained) {
         m.pretrained = *request.pretrained;
         m.detector = *request.current;
@@ -85,9 +64,13 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
         if (request.pretrained) {
             m.pretrained = *request.pretrained;
         } else {
+            // The start model learns from every trajectory's weak labels or recorded outcome, the
+            // audit ones included: those are not the audit labels, which only a human gives.
             options.epochs = request.pretrainEpochs > 0 ? request.pretrainEpochs : (request.kind == DetectorKind::Lstm ? 12 : 30);
             options.seed = request.seed * 1000u + 11u;
-            TrainingResult r = pretrainOnPseudoLabels(d, split.pool, config, options, validationSet, report(QStringLiteral("weak pretraining")));
+            TrainingResult r = d.hasActionSignals
+                                   ? pretrainOnPseudoLabels(d, everyTrajectory, config, options, nullptr, report(kWeakStart))
+                                   : trainOnTrajectoryLabels(d, everyTrajectory, config, options, report(kTrajectoryStart));
             m.pretrained = std::move(r.detector);
             if (r.cancelled) {
                 m.cancelled = true;
@@ -95,22 +78,24 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
             }
         }
         m.detector = m.pretrained;
-        m.phase = QStringLiteral("weak pretraining");
+        m.phase = m.start;
         int used = 0;
-        for (int i : split.pool)
+        for (int i : audit.others)
             used += labels.human.count(i) > 0;
         m.labels = request.fineTune ? used : 0;
+        if (!request.fineTune)
+            m.trainingSeconds = 0.0;
         if (m.labels > 0) {
             options.epochs = request.fineTuneEpochs;
             options.seed = request.seed * 1000u + 21u;
-            TrainingResult r = fineTuneOnLabels(d, split.pool, labels, m.pretrained, options, validationSet,
+            TrainingResult r = fineTuneOnLabels(d, audit.others, labels, m.pretrained, options, nullptr,
                                                 report(QStringLiteral("fine-tuning")));
             if (r.cancelled) {
                 m.cancelled = true;
                 return m;
             }
             m.detector = std::move(r.detector);
-            m.detector.parent = QStringLiteral("weak pretraining");
+            m.detector.parent = m.start;
             m.phase = QStringLiteral("fine-tuning");
         }
     }
@@ -118,38 +103,36 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchSplit
         throw Cancelled();
 
     std::vector<Eigen::VectorXf> probabilities;
-    for (int i = 0; i < int(d.failed.size()); ++i) {
+    for (int i = 0; i < n; ++i) {
         probabilities.push_back(m.detector.probabilities(d.features.trajectory(i)));
         m.scores.push_back(m.detector.scoreFromProbabilities(probabilities.back()));
-        m.pseudoLabels.push_back(pseudoLabels(d.signals[size_t(i)], m.pretrained.weak));
+        // Zeros would draw a flat "pseudo-label" where there is none: empty hides the curve.
+        m.pseudoLabels.push_back(d.hasActionSignals ? pseudoLabels(d.signals[size_t(i)], m.pretrained.weak) : Eigen::VectorXf());
         m.uncertainty.push_back(trajectoryUncertainty(probabilities.back(), SelectionStrategy::Entropy)); // entropy is of p_t
     }
-    m.ranking = rankQueue(d, split, labels, probabilities, request.strategy, request.seed, request.budgetFraction);
 
-    HeldOutBand band = calibrateOnHeldOutSuccesses(d, split.evaluation, labels, m.scores, request.alpha, request.seed);
-    m.band = std::move(band.band);
-    m.bandNote = band.note;
-    for (const Eigen::VectorXf &s : m.scores)
-        m.detectedOnset.push_back(m.band ? m.band->firstAlarm(s) : -1);
+    if (progress && !progress(QStringLiteral("assessing"), {}))
+        throw Cancelled();
+    QueueRankingOptions ranking;
+    ranking.strategy = request.strategy;
+    ranking.autoArm = assessWorkbenchModel(d, audit, labels, request, cancel, m);
+    ranking.seed = request.seed;
+    ranking.budgetFraction = request.budgetFraction;
+    ranking.cost = request.cost;
+    m.ranking = rankQueue(d, audit, labels, probabilities, ranking);
+    analyseWorkbenchModes(d, audit, labels, request.seed, m);
 
-    const HeldOutEvaluation evaluation = evaluateOnHeldOut(d, split.evaluation, labels, m.scores);
-    m.timestampAuroc = evaluation.timestampAuroc;
-    m.trajectoryAuroc = evaluation.trajectoryAuroc;
-    m.evaluated = evaluation.evaluated;
-    m.evaluationSource = evaluation.source;
-    analyseWorkbenchModes(d, split, labels, request.seed, m);
-
-    // A loaded version was fine-tuned on the pool labels there are: its reference has as many.
+    // A loaded version was fine-tuned on the non-audit labels there are: its reference has as many.
     int tuned = m.labels;
     if (m.phase == QLatin1String("loaded"))
-        for (int i : split.pool)
+        for (int i : audit.others)
             tuned += labels.human.count(i) > 0;
-    if (request.randomReference && tuned > 0 && m.phase != QLatin1String("weak pretraining")) {
+    if (request.randomReference && tuned > 0 && m.phase != m.start) {
         if (progress && !progress(QStringLiteral("random reference"), {}))
             throw Cancelled();
         options.epochs = request.fineTuneEpochs;
         options.seed = request.seed * 1000u + 31u;
-        m.randomReference = randomReferenceCurve(d, split, labels, m.pretrained, tuned, options, 3, request.seed, cancel);
+        m.randomReference = randomReferenceCurve(d, audit, labels, m.pretrained, tuned, options, 3, request.seed, request.cost, cancel);
     }
     return m;
 }

@@ -23,6 +23,21 @@ double pooledAuroc(const std::vector<Eigen::VectorXf> &scores, const std::vector
     return auroc(s, y);
 }
 
+// The expanded percentile bootstrap (Hesterberg 2015): the plain percentile interval is too
+// narrow for small samples (it ignores that the spread is itself estimated), so the tails are
+// taken at Phi(-sqrt(n / (n - 1)) t_{0.975, n - 1}) instead of 2.5 %: 0.4 % for 7 trajectories,
+// 1.1 % for 12, 1.9 % for 30.
+double expandedTail(int n)
+{
+    static const double t975[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+    const int df = std::max(1, n - 1);
+    const double t = df <= 30 ? t975[df - 1] : 1.96;
+    const double z = std::sqrt(double(n) / double(df)) * t;
+    return 0.5 * std::erfc(z / std::sqrt(2.0));
+}
+
 } // namespace
 
 Estimate auditTimestampAuroc(const std::vector<Eigen::VectorXf> &scores, const std::vector<Eigen::VectorXf> &labels, unsigned seed,
@@ -31,27 +46,34 @@ Estimate auditTimestampAuroc(const std::vector<Eigen::VectorXf> &scores, const s
     Estimate e;
     const size_t n = std::min(scores.size(), labels.size());
     e.n = int(n);
-    std::vector<size_t> all(n);
-    for (size_t k = 0; k < n; ++k)
+    std::vector<size_t> all(n), failing, clean;
+    for (size_t k = 0; k < n; ++k) {
         all[k] = k;
+        (labels[k].size() > 0 && labels[k].maxCoeff() >= 0.5f ? failing : clean).push_back(k);
+    }
     e.value = pooledAuroc(scores, labels, all);
-    if (!e.defined() || int(n) < kMinimumAuditTrajectories || resamples <= 0)
+    if (!e.defined() || int(n) < kMinimumAuditTrajectories || int(failing.size()) < kMinimumAuditPerClass ||
+        int(clean.size()) < kMinimumAuditPerClass || resamples <= 0)
         return e;
+    // Stratified: failing and clean trajectories are resampled within their own group, so every
+    // resample has both classes and none is dropped (dropping the resamples without a failure
+    // would condition on the few failures there are and narrow the interval).
     std::mt19937 rng(seed * 2654435761u + 97u);
     std::vector<double> values;
-    std::vector<size_t> draw(n);
+    std::vector<size_t> draw;
     for (int r = 0; r < resamples; ++r) {
-        for (size_t &k : draw)
-            k = size_t(rng() % unsigned(n));
+        draw.clear();
+        for (const std::vector<size_t> *group : {&failing, &clean})
+            for (size_t k = 0; k < group->size(); ++k)
+                draw.push_back((*group)[size_t(rng() % unsigned(group->size()))]);
         const double v = pooledAuroc(scores, labels, draw);
         if (std::isfinite(v))
             values.push_back(v);
     }
-    if (values.size() < 20)
-        return e;
     std::sort(values.begin(), values.end());
-    e.low = values[size_t(0.025 * double(values.size() - 1))];
-    e.high = values[size_t(std::ceil(0.975 * double(values.size() - 1)))];
+    const double tail = expandedTail(int(n));
+    e.low = values[size_t(tail * double(values.size() - 1))];
+    e.high = values[size_t(std::ceil((1.0 - tail) * double(values.size() - 1)))];
     return e;
 }
 

@@ -22,12 +22,16 @@ struct Estimate
 // trajectories has almost no distinct resamples and its interval would claim a precision the
 // labels do not have.
 inline constexpr int kMinimumAuditTrajectories = 5;
+// ... and at least this many with a failing step and this many without: one failure cannot show
+// how much failures differ from each other.
+inline constexpr int kMinimumAuditPerClass = 2;
 
 // Timestamp AUROC over every timestep of the audit trajectories (scores against per-step labels,
 // 1 = failing), with a 95 % percentile interval from a bootstrap over trajectories (timesteps of
-// one trajectory are not independent, so whole trajectories are resampled; 2,000 resamples,
-// seeded; resamples with one class only are skipped). NaN without both classes; no interval
-// below kMinimumAuditTrajectories.
+// one trajectory are not independent, so whole trajectories are resampled; stratified: those
+// with a failing step and those without within their own group; 2,000 resamples, seeded; the
+// expanded percentile interval, whose tails widen for few trajectories). NaN
+// without both classes; no interval below kMinimumAuditTrajectories or kMinimumAuditPerClass.
 Estimate auditTimestampAuroc(const std::vector<Eigen::VectorXf> &scores, const std::vector<Eigen::VectorXf> &labels,
                              unsigned seed = 0, int resamples = 2000);
 

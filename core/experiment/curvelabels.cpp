@@ -77,4 +77,27 @@ CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data
     return c;
 }
 
+CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, ExperimentData &data)
+{
+    CurveLabels c;
+    const int n = dataset.size();
+    c.known.assign(size_t(n), 0);
+    data.groundTruth = Eigen::VectorXf::Zero(data.features.rows.rows());
+    int known = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!dataset.trajectory(i).hasSuccess)
+            continue;
+        data.groundTruth.segment(data.features.offsets[size_t(i)], data.rows(i)).setConstant(float(data.failed[size_t(i)]));
+        c.known[size_t(i)] = 1;
+        ++known;
+    }
+    if (known == 0)
+        throw DataError(dataset.info().path, QString(), QStringLiteral("success"),
+                        QStringLiteral("revealing outcomes needs trajectories with a recorded outcome, and none has one"));
+    data.hasTimestampLabels = false;
+    c.source = QStringLiteral("trajectory outcomes (every step labeled with the outcome)");
+    c.digest = QStringLiteral("outcomes");
+    return c;
+}
+
 } // namespace failurespot

@@ -25,4 +25,13 @@ struct CurveLabels
 // when no trajectory ends up with labels.
 CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data, const QString &database);
 
+// Trajectory outcomes as the revealed labels (`--reveal outcomes`, for data without timestamps
+// such as the real pi0.5 RoboCasa rollouts): every step of a trajectory is labeled with its
+// recorded outcome, so fine-tuning on them trains the trajectory-label detector on the labeled
+// trajectories only; trajectories without an outcome are unknown. `hasTimestampLabels` is left
+// false, so the evaluation's timestamp numbers are per-step AUROCs against the outcome and the
+// trajectory AUROC is the one that means what it says. Throws DataError when no trajectory has an
+// outcome.
+CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, ExperimentData &data);
+
 } // namespace failurespot

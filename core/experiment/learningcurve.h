@@ -5,6 +5,7 @@
 #include "experiment/shardspec.h"
 
 #include "active/annotationcost.h"
+#include "active/workbenchaudit.h"
 #include "eval/auditestimate.h"
 
 #include "data/progress.h"
@@ -46,7 +47,6 @@ struct CurvePoint
 // then the rest. The reference that shows the machinery can tell orders apart.
 inline const QString kOracleStrategy = QStringLiteral("oracle");
 
-inline constexpr double kDefaultAuditShare = 0.2;
 inline constexpr int kDefaultCurveSeeds = 10;
 
 struct LearningCurvePlan
@@ -71,6 +71,9 @@ struct LearningCurvePlan
     // Labels to reveal from a label database (finished human labels, the newest per trajectory)
     // instead of, or besides, the file's ground truth; trajectories with neither are left out.
     QString labelDatabase;
+    // Reveal trajectory outcomes instead of timestamp labels (outcomeCurveLabels): the curve of
+    // the trajectory-label detector as labels grow, on data without timestamps.
+    bool revealOutcomes = false;
     ExperimentOptions options;        // epochs, hidden width, learning rate; seed set per curve
     JobOptions jobs;                  // (dataset, start, seed) groups at a time, threads each
     ShardSpec shard;                  // compute only this shard's curves (the whole by default)

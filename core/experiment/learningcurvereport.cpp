@@ -152,6 +152,10 @@ QString learningCurveMarkdown(const QJsonObject &results)
                      .arg(cost.value(QStringLiteral("fixed_seconds")).toDouble())
                      .arg(cost.value(QStringLiteral("seconds_per_timestep")).toDouble())
                      .arg(cost.value(QStringLiteral("source")).toString());
+    if (results.value(QStringLiteral("reveal")).toString() == QLatin1String("outcomes"))
+        md += QStringLiteral("\nThe rounds reveal **trajectory outcomes** (every step labeled with the outcome), not timestamps: "
+                             "the \"TS AUROC\" columns are per-step AUROCs against the outcome, and the seen trajectory AUROC "
+                             "(max score before the task's shortest rollout) is the one to read.\n");
     if (results.contains(QStringLiteral("default_strategy")))
         md += QStringLiteral("\nThe queue's default order: **%1**.\n").arg(results.value(QStringLiteral("default_strategy")).toString());
     const QStringList &metrics = learningCurveSummaryMetrics();
@@ -186,6 +190,19 @@ QString learningCurveMarkdown(const QJsonObject &results)
                                reachCell(seen, QStringLiteral("minutes_to_random_final"), 1), singleTask ? na : areaCell(unseen),
                                singleTask ? na : differenceCell(unseen))
                           .arg(areaCell(byMetric.value(metrics[2]).toObject()));
+            }
+            for (auto st = summary.begin(); st != summary.end(); ++st) {
+                const QJsonObject arms = st.value().toObject().value(QStringLiteral("arms")).toObject();
+                if (arms.isEmpty())
+                    continue;
+                QStringList parts;
+                for (auto a = arms.begin(); a != arms.end(); ++a)
+                    parts << QStringLiteral("%1 %2 % (mean reward %3)")
+                                 .arg(a.key(), percent(a.value().toObject().value(QStringLiteral("share")), 0),
+                                      a.value().toObject().value(QStringLiteral("mean_reward")).isDouble()
+                                          ? QString::number(a.value().toObject().value(QStringLiteral("mean_reward")).toDouble(), 'f', 3)
+                                          : QStringLiteral("n/a"));
+                md += QStringLiteral("\n%1's rounds by arm: %2.\n").arg(st.key(), parts.join(QStringLiteral(", ")));
             }
         }
     }

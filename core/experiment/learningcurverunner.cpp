@@ -73,6 +73,8 @@ void validate(const LearningCurvePlan &plan)
     if (!(plan.roundFraction > 0.0 && plan.roundFraction <= plan.maxFraction))
         throw DataError(where, QString(), QStringLiteral("--round-budget"),
                         QStringLiteral("the budget per round must lie in (0, %1], got %2").arg(plan.maxFraction).arg(plan.roundFraction));
+    if (plan.revealOutcomes && !plan.labelDatabase.isEmpty())
+        throw DataError(where, QString(), QStringLiteral("--reveal"), QStringLiteral("outcomes are revealed from the files: give either --reveal outcomes or --labels"));
     if (!(plan.auditShare >= 0.0 && plan.auditShare < 1.0))
         throw DataError(where, QString(), QStringLiteral("--audit-share"),
                         QStringLiteral("the audit share must lie in [0, 1), got %1").arg(plan.auditShare));
@@ -113,6 +115,10 @@ struct CurveGroup
     int seed = 0;
     std::vector<QString> strategies;
 };
+
+// Bumped when auditTimestampAuroc's interval changes, so kept cells get the new estimates
+// (2: stratified, expanded percentile bootstrap, at least 2 audits of each class).
+constexpr int kAuditEstimatorVersion = 2;
 
 QJsonObject costJson(const AnnotationCostModel &cost)
 {
@@ -164,6 +170,7 @@ QJsonObject curveManifest(const LearningCurvePlan &plan, const std::vector<Curve
                        {QStringLiteral("warm_start"), plan.warmStart},
                        {QStringLiteral("audit_share"), plan.auditShare},
                        {QStringLiteral("cost"), costJson(plan.cost)},
+                       {QStringLiteral("reveal"), plan.revealOutcomes ? QStringLiteral("outcomes") : QStringLiteral("timestamps")},
                        {QStringLiteral("datasets"), datasets},
                        {QStringLiteral("options"), experimentOptionsJson(plan.options)},
                        {QStringLiteral("threads_per_job"), plan.jobs.threadsPerJob}};
@@ -177,7 +184,7 @@ std::vector<CurveSource> loadSources(const LearningCurvePlan &plan, QStringList 
     for (const QString &path : plan.datasets) {
         CurveSource s;
         s.dataset = openRolloutDataset(path);
-        if (plan.labelDatabase.isEmpty())
+        if (plan.labelDatabase.isEmpty() && !plan.revealOutcomes)
             requireGroundTruth(*s.dataset);
         sources.push_back(std::move(s));
     }
@@ -186,7 +193,7 @@ std::vector<CurveSource> loadSources(const LearningCurvePlan &plan, QStringList 
         clock.start();
         s.name = experimentDatasetName(*s.dataset, ExperimentFeatures::Policy);
         s.data = loadExperimentData(*s.dataset, {}, false);
-        s.labels = applyCurveLabels(*s.dataset, s.data, plan.labelDatabase);
+        s.labels = plan.revealOutcomes ? outcomeCurveLabels(*s.dataset, s.data) : applyCurveLabels(*s.dataset, s.data, plan.labelDatabase);
         s.singleTask = makeExperimentSplit(*s.dataset, 0).singleTask;
         for (FineTuneStart wanted : plan.starts) {
             FineTuneStart start = wanted;
@@ -213,6 +220,7 @@ QJsonObject computeCurve(const CurveSource &s, const ExperimentSplit &split, con
         points.append(pointJson(p));
     return {{QStringLiteral("schedule"), intArray(schedule)}, {QStringLiteral("warm_start"), plan.warmStart},
             {QStringLiteral("audit_share"), plan.auditShare}, {QStringLiteral("cost"), costJson(plan.cost)},
+            {QStringLiteral("audit_estimator"), kAuditEstimatorVersion},
             {QStringLiteral("pool"), int(split.train.size())}, {QStringLiteral("points"), points},
             {QStringLiteral("labels_digest"), s.labels.digest}, {QStringLiteral("seconds"), clock.elapsed() / 1000.0}};
 }
@@ -233,6 +241,8 @@ StoredCell readCurveCell(const QString &path, const std::vector<int> &schedule, 
         return {CellState::Corrupt, {}, QStringLiteral("from another schedule, start or set of labels")};
     if (auditShare >= 0.0 && std::abs(cell.value(QStringLiteral("audit_share")).toDouble(0.0) - auditShare) > 1e-12)
         return {CellState::Corrupt, {}, QStringLiteral("from another audit share")};
+    if (auditShare > 0.0 && cell.value(QStringLiteral("audit_estimator")).toInt() != kAuditEstimatorVersion)
+        return {CellState::Corrupt, {}, QStringLiteral("from another audit estimator")};
     return file;
 }
 
@@ -282,6 +292,7 @@ QJsonObject writeLearningCurveResults(const QDir &out, const QJsonObject &manife
                         {QStringLiteral("warm_start"), manifest.value(QStringLiteral("warm_start"))},
                         {QStringLiteral("audit_share"), manifest.value(QStringLiteral("audit_share"))},
                         {QStringLiteral("cost"), manifest.value(QStringLiteral("cost"))},
+                        {QStringLiteral("reveal"), manifest.value(QStringLiteral("reveal"))},
                         {QStringLiteral("default_strategy"), strategyName(defaultStrategy())}};
     summariseLearningCurves(results);
     writeJsonFile(out.filePath(QStringLiteral("learning-curves.json")), results);

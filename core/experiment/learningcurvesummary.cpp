@@ -50,6 +50,8 @@ struct SeedCurve
     std::vector<double> labels, minutes;
     std::map<QString, std::vector<double>> values;
     std::vector<double> estimate, low, high; // NaN where a round had no audit interval
+    std::vector<QString> arms;               // per round after the start: the strategy that picked
+    std::vector<double> rewards;             // auto: the bandit's reward per round (NaN otherwise)
 };
 
 double numberOr(const QJsonValue &v, double otherwise = std::nan(""))
@@ -68,6 +70,10 @@ std::map<int, SeedCurve> seedCurves(const QJsonObject &bySeed)
             c.minutes.push_back(numberOr(p.value(QStringLiteral("minutes"))));
             for (const QString &m : learningCurveSummaryMetrics())
                 c.values[m].push_back(pointValue(p, m));
+            if (p.contains(QStringLiteral("arm"))) {
+                c.arms.push_back(p.value(QStringLiteral("arm")).toString());
+                c.rewards.push_back(numberOr(p.value(QStringLiteral("reward"))));
+            }
             const QJsonObject e = p.value(QStringLiteral("audit_estimate")).toObject();
             c.estimate.push_back(numberOr(e.value(QStringLiteral("timestamp_auroc"))));
             c.low.push_back(numberOr(e.value(QStringLiteral("low"))));
@@ -199,6 +205,27 @@ QJsonObject auditCoverage(const std::map<QString, std::map<int, SeedCurve>> &all
             {QStringLiteral("last_round_coverage"), jsonNumber(lastDefined ? double(lastCovered) / lastDefined : std::nan(""))}};
 }
 
+// Which strategies picked a strategy's rounds (auto: the bandit's draws) and their mean reward.
+QJsonObject armShares(const std::map<int, SeedCurve> &seeds)
+{
+    std::map<QString, std::pair<int, std::vector<double>>> byArm;
+    int rounds = 0;
+    for (const auto &[seed, c] : seeds)
+        for (size_t k = 0; k < c.arms.size(); ++k) {
+            auto &[count, rewards] = byArm[c.arms[k]];
+            ++count;
+            ++rounds;
+            if (std::isfinite(c.rewards[k]))
+                rewards.push_back(c.rewards[k]);
+        }
+    QJsonObject out;
+    for (const auto &[arm, entry] : byArm)
+        out.insert(arm, QJsonObject{{QStringLiteral("rounds"), entry.first},
+                                    {QStringLiteral("share"), double(entry.first) / std::max(1, rounds)},
+                                    {QStringLiteral("mean_reward"), jsonNumber(meanOf(entry.second))}});
+    return out;
+}
+
 QJsonObject summariseStart(QJsonObject start)
 {
     const QJsonObject curves = start.value(QStringLiteral("curves")).toObject();
@@ -277,6 +304,9 @@ QJsonObject summariseStart(QJsonObject start)
             m.insert(metric, array(perRoundMean));
             h.insert(metric, array(perRoundCi));
         }
+        const QJsonObject arms = armShares(seeds);
+        if (arms.size() > 1)
+            s.insert(QStringLiteral("arms"), arms);
         mean.insert(strategy, m);
         ci.insert(strategy, h);
         summary.insert(strategy, s);

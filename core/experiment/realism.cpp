@@ -23,6 +23,32 @@ void checkRealismInput(const RolloutDataset &dataset)
     }
 }
 
+void checkRealismReplicates(const std::vector<const RolloutDataset *> &replicates)
+{
+    const auto tasks = [](const RolloutDataset &d) {
+        std::set<int> ids;
+        for (const TrajectoryInfo &t : d.trajectories())
+            ids.insert(t.taskId);
+        return ids;
+    };
+    if (replicates.empty())
+        return;
+    const RolloutDataset &first = *replicates.front();
+    const std::set<int> firstTasks = tasks(first);
+    std::set<QString> paths;
+    for (const RolloutDataset *d : replicates) {
+        const QString &path = d->info().path;
+        if (!paths.insert(path).second)
+            throw DataError(path, QString(), QString(), QStringLiteral("given twice as a replicate: replicates are different files of one source"));
+        if (tasks(*d) != firstTasks)
+            throw DataError(path, QString(), QStringLiteral("task_id"),
+                            QStringLiteral("other tasks than the first replicate %1: replicates of one source share their tasks").arg(first.info().path));
+        if (d->info().featureDim != first.info().featureDim)
+            throw DataError(path, QString(), QLatin1String(format::kFeatures),
+                            QStringLiteral("%1 features, the first replicate %2 has %3").arg(d->info().featureDim).arg(first.info().path).arg(first.info().featureDim));
+    }
+}
+
 RealismReport computeRealism(const RolloutDataset &dataset, const RealismOptions &options, const ProgressCallback &progress)
 {
     checkRealismInput(dataset);
@@ -49,6 +75,8 @@ RealismReport computeRealism(const ExperimentData &data, const RealismOptions &o
     r.smoothness = temporalSmoothness(data.features);
     r.action = actionSide(data);
     reportProgress(progress, 1, 1, QStringLiteral("feature statistics"));
+    if (options.resamples > 0)
+        r.resamples = resampleRealism(data, options.resamples, options.resampleSeed, progress);
     return r;
 }
 

@@ -1,8 +1,7 @@
 #include "realismdetection.h"
 
 #include "eval/auroc.h"
-
-#include "data/dataerror.h"
+#include "experiment/experimentsplit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -79,16 +78,8 @@ EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, c
     for (int seed = 0; seed < seeds; ++seed) {
         if (!reportProgress(progress, seed, seeds, QStringLiteral("training SAFE-MLP")))
             throw Cancelled{};
-        ExperimentSplit split;
-        try {
-            split = makeExperimentSplit(dataset, unsigned(seed));
-        } catch (const DataError &error) {
-            // Too few tasks for some seen and the rest unseen: the statistic does not exist for this
-            // file, which is a result of the report, not a failure of it.
-            e.applicable = false;
-            e.reason = error.message();
-            return e;
-        }
+        const ExperimentSplit split = makeExperimentSplit(dataset, unsigned(seed));
+        e.singleTask = split.singleTask;
         ExperimentOptions o = options;
         o.seed = unsigned(seed);
         const MethodOutput out = runMethod(QStringLiteral("SAFE-MLP"), data, split, o);
@@ -96,40 +87,34 @@ EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, c
             throw Cancelled{}; // training stops early but returns: its scores are not a result
         for (size_t k = 0; k < earlyFractions().size(); ++k) {
             e.seen[k].perSeed.push_back(earlyTrajectoryAuroc(out.scores, split.seenEval, data, earlyFractions()[k]));
-            e.unseen[k].perSeed.push_back(earlyTrajectoryAuroc(out.scores, split.unseenEval, data, earlyFractions()[k]));
+            if (!split.singleTask)
+                e.unseen[k].perSeed.push_back(earlyTrajectoryAuroc(out.scores, split.unseenEval, data, earlyFractions()[k]));
         }
-        e.gap.perSeed.push_back(e.seen[atOne].perSeed.back() - e.unseen[atOne].perSeed.back()); // NaN if either is
+        if (!split.singleTask)
+            e.gap.perSeed.push_back(e.seen[atOne].perSeed.back() - e.unseen[atOne].perSeed.back()); // NaN if either is
     }
     reportProgress(progress, seeds, seeds, QStringLiteral("training SAFE-MLP"));
     e.applicable = true;
     return e;
 }
 
-ActionSide actionSide(const ExperimentData &data)
+QString actionSideNotApplicable(const ExperimentData &data)
 {
-    ActionSide a;
-    const DatasetInfo &info = data.dataset->info();
-    if (!data.hasActionSignals) {
-        a.reason = QStringLiteral("no action chunks and no chunk_mse/action_norm signals");
-        return a;
-    }
-    if (!data.hasOverlappingChunks && !info.signalNames.contains(QLatin1String("chunk_mse"))) {
-        a.reason = QStringLiteral("H = K: consecutive chunks do not overlap, so there is no chunk consistency");
-        return a;
-    }
-    a.applicable = true;
-    const int n = int(data.signals.size());
-    std::vector<double> s;
-    std::vector<int> y;
-    // Per decile of t/T and outcome: the sum over trajectories of the trajectory's mean c_t in
-    // that decile, and how many trajectories have a timestep there. Averaging per trajectory
-    // first keeps long failures from outweighing short successes.
-    std::array<std::array<double, 10>, 2> sum{}, count{};
-    for (int i = 0; i < n; ++i) {
-        const Eigen::VectorXf &c = data.signals[size_t(i)].consistency;
-        const int failed = data.failed[size_t(i)];
-        s.push_back(windowMax(c, taskMinStep(data, i)));
-        y.push_back(failed);
+    if (!data.hasActionSignals)
+        return QStringLiteral("no action chunks and no chunk_mse/action_norm signals");
+    if (!data.hasOverlappingChunks && !data.dataset->info().signalNames.contains(QLatin1String("chunk_mse")))
+        return QStringLiteral("H = K: consecutive chunks do not overlap, so there is no chunk consistency");
+    return {};
+}
+
+std::vector<TrajectoryActionSide> trajectoryActionSides(const ExperimentData &data)
+{
+    std::vector<TrajectoryActionSide> parts;
+    for (size_t i = 0; i < data.signals.size(); ++i) {
+        const Eigen::VectorXf &c = data.signals[i].consistency;
+        TrajectoryActionSide p;
+        p.failed = data.failed[i];
+        p.stacScore = windowMax(c, taskMinStep(data, int(i)));
         const int T = int(c.size());
         std::array<double, 10> binSum{}, binCount{};
         for (int t = 0; t < T; ++t) {
@@ -137,10 +122,31 @@ ActionSide actionSide(const ExperimentData &data)
             binSum[size_t(bin)] += double(c[t]);
             ++binCount[size_t(bin)];
         }
+        for (size_t b = 0; b < 10; ++b)
+            p.decileMean[b] = binCount[b] > 0 ? binSum[b] / binCount[b] : kNaN;
+        parts.push_back(p);
+    }
+    return parts;
+}
+
+ActionSide summariseActionSide(const std::vector<TrajectoryActionSide> &parts, const std::vector<int> &trajectories)
+{
+    ActionSide a;
+    a.applicable = true;
+    std::vector<double> s;
+    std::vector<int> y;
+    // Per decile of t/T and outcome: the sum over trajectories of the trajectory's mean c_t in
+    // that decile, and how many trajectories have a timestep there. Averaging per trajectory
+    // first keeps long failures from outweighing short successes.
+    std::array<std::array<double, 10>, 2> sum{}, count{};
+    for (int i : trajectories) {
+        const TrajectoryActionSide &p = parts[size_t(i)];
+        s.push_back(p.stacScore);
+        y.push_back(p.failed);
         for (size_t b = 0; b < 10; ++b) {
-            if (binCount[b] > 0) {
-                sum[size_t(failed)][b] += binSum[b] / binCount[b];
-                ++count[size_t(failed)][b];
+            if (!std::isnan(p.decileMean[b])) {
+                sum[size_t(p.failed)][b] += p.decileMean[b];
+                ++count[size_t(p.failed)][b];
             }
         }
     }
@@ -158,6 +164,18 @@ ActionSide actionSide(const ExperimentData &data)
     }
     a.meanRatio = defined > 0 ? ratioSum / defined : kNaN;
     return a;
+}
+
+ActionSide actionSide(const ExperimentData &data)
+{
+    ActionSide a;
+    a.reason = actionSideNotApplicable(data);
+    if (!a.reason.isEmpty())
+        return a;
+    std::vector<int> every(data.signals.size());
+    for (size_t i = 0; i < every.size(); ++i)
+        every[i] = int(i);
+    return summariseActionSide(trajectoryActionSides(data), every);
 }
 
 } // namespace failurespot

@@ -44,15 +44,19 @@ struct EarlyPredictability
 {
     bool applicable = false;
     QString reason;                           // why not, when not applicable
+    // One task: the split held out rollouts of that task, so `seen` is the held-out set and
+    // `unseen` and `gap` stay empty (kNotApplicableUnseen).
+    bool singleTask = false;
     std::array<SeededValue, 4> seen, unseen;  // per earlyFractions()
     SeededValue gap;                          // statistic 5: seen - unseen at q = 1, per seed
 };
 
 // Statistics 1 and 5: for each seed 0..seeds-1 the protocol's split (makeExperimentSplit),
 // SAFE-MLP trained once through runMethod (options as given, seed set per seed), and every q
-// evaluated from the same scores. Not applicable (with the reason) when the file has too few
-// tasks for the protocol, or when seeds < 1 (statistics 1 and 5 are then left out, as when only
-// the cheap statistics are wanted). Throws Cancelled when progress returns false or options.cancel is set.
+// evaluated from the same scores. A one-task file gets the split of its rollouts (singleTask).
+// Not applicable (with the reason) when seeds < 1 (statistics 1 and 5 are then left out, as when
+// only the cheap statistics are wanted). Throws Cancelled when progress returns false or
+// options.cancel is set.
 EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, const ExperimentOptions &options,
                                         const ProgressCallback &progress = {});
 
@@ -66,9 +70,28 @@ struct ActionSide
     double meanRatio = 0.0;        // over the deciles where the ratio is defined
 };
 
-// Uses data.signals[i].consistency (c_t from overlapping chunks, or the file's chunk_mse).
-// Not applicable without action signals, or with chunks that do not overlap (H = K), as STAC
-// in the experiments.
+// What one trajectory contributes to statistic 6, so that the statistic of any multiset of
+// trajectories (a bootstrap resample) follows without reading c_t again.
+struct TrajectoryActionSide
+{
+    int failed = 0;
+    double stacScore = 0.0;             // max c_t over t < task_min_step
+    std::array<double, 10> decileMean{}; // mean c_t over the decile's timesteps (NaN: none there)
+};
+
+// Why statistic 6 does not apply to the file; empty when it does. Without action signals, or
+// with chunks that do not overlap (H = K) and no chunk_mse signal, as STAC in the experiments.
+QString actionSideNotApplicable(const ExperimentData &data);
+
+// Per trajectory in dataset order, from data.signals[i].consistency (c_t from overlapping
+// chunks, or the file's chunk_mse).
+std::vector<TrajectoryActionSide> trajectoryActionSides(const ExperimentData &data);
+
+// Statistic 6 over `trajectories` (indices into `parts`, repeats allowed: each counts as often
+// as it appears).
+ActionSide summariseActionSide(const std::vector<TrajectoryActionSide> &parts, const std::vector<int> &trajectories);
+
+// Statistic 6 over every trajectory of the file (n/a with the reason where it does not apply).
 ActionSide actionSide(const ExperimentData &data);
 
 } // namespace failurespot

@@ -2,6 +2,7 @@
 
 #include <QJsonArray>
 
+#include <array>
 #include <cmath>
 
 namespace failurespot {
@@ -18,23 +19,16 @@ QJsonValue text(const QString &s)
     return s.isEmpty() ? QJsonValue() : QJsonValue(s);
 }
 
-QJsonObject toleranceJson(const RealismTolerance &t)
-{
-    if (t.kind == RealismTolerance::None)
-        return {{QStringLiteral("kind"), QStringLiteral("not compared")}};
-    return {{QStringLiteral("kind"), t.kind == RealismTolerance::Absolute ? QStringLiteral("absolute") : QStringLiteral("factor")},
-            {QStringLiteral("amount"), t.amount}};
-}
-
-QJsonObject reportJson(const RealismReport &r)
+QJsonObject statisticsJson(const std::vector<RealismEntry> &entries)
 {
     QJsonObject statistics;
-    for (const RealismEntry &e : realismEntries(r)) {
+    for (const RealismEntry &e : entries) {
         QJsonObject o{{QStringLiteral("label"), e.label},
                       {QStringLiteral("applicable"), e.applicable},
                       {QStringLiteral("reason"), text(e.reason)},
-                      {QStringLiteral("value"), e.applicable ? number(e.value) : QJsonValue()},
-                      {QStringLiteral("tolerance"), toleranceJson(e.tolerance)}};
+                      {QStringLiteral("value"), number(e.value)},
+                      {QStringLiteral("interval"), e.interval.defined() ? QJsonValue(QJsonArray{e.interval.low, e.interval.high}) : QJsonValue()},
+                      {QStringLiteral("interval_rule"), e.applicable ? text(e.intervalRule) : QJsonValue()}};
         if (e.definedSeeds >= 0) {
             QJsonArray perSeed;
             for (double v : e.perSeed)
@@ -44,54 +38,85 @@ QJsonObject reportJson(const RealismReport &r)
         }
         statistics.insert(e.key, o);
     }
-    QJsonArray deciles;
-    for (double v : r.action.ratio)
-        deciles.append(r.action.applicable ? number(v) : QJsonValue());
-    return {{QStringLiteral("path"), r.path},
-            {QStringLiteral("trajectories"), r.trajectories},
-            {QStringLiteral("failures"), r.failures},
-            {QStringLiteral("tasks"), r.tasks},
-            {QStringLiteral("feature_dim"), r.featureDim},
-            {QStringLiteral("rows"), double(r.rows)},
-            {QStringLiteral("seeds"), r.seeds},
-            {QStringLiteral("smoothness_trajectories"), r.smoothness.trajectories},
-            {QStringLiteral("consistency_ratio_deciles"), deciles},
-            {QStringLiteral("statistics"), statistics}};
+    return statistics;
 }
 
-QJsonArray reportsJson(const std::vector<RealismReport> &reports)
+QJsonObject sourceJson(const RealismSource &s)
+{
+    const RealismReport &first = s.replicates.front();
+    int trajectories = 0, failures = 0, smoothed = 0;
+    double rows = 0.0;
+    QJsonArray paths, perReplicate;
+    std::array<double, 10> deciles{};
+    for (const RealismReport &r : s.replicates) {
+        trajectories += r.trajectories;
+        failures += r.failures;
+        smoothed += r.smoothness.trajectories;
+        rows += double(r.rows);
+        paths.append(r.path);
+        for (size_t b = 0; b < deciles.size(); ++b)
+            deciles[b] += r.action.ratio[b] / double(s.replicates.size()); // NaN stays NaN
+        if (s.replicates.size() > 1)
+            perReplicate.append(QJsonObject{{QStringLiteral("path"), r.path}, {QStringLiteral("statistics"), statisticsJson(realismEntries(r))}});
+    }
+    QJsonArray ratio;
+    for (double v : deciles)
+        ratio.append(first.action.applicable ? number(v) : QJsonValue());
+    QJsonObject o{{QStringLiteral("path"), s.name},
+                  {QStringLiteral("replicates"), paths},
+                  {QStringLiteral("trajectories"), trajectories},
+                  {QStringLiteral("failures"), failures},
+                  {QStringLiteral("tasks"), first.tasks},
+                  {QStringLiteral("feature_dim"), first.featureDim},
+                  {QStringLiteral("rows"), rows},
+                  {QStringLiteral("seeds"), first.seeds},
+                  {QStringLiteral("resamples"), int(first.resamples.values.size())},
+                  {QStringLiteral("resample_unit"), text(first.resamples.unit)},
+                  {QStringLiteral("resample_seed"), double(first.resamples.seed)},
+                  {QStringLiteral("smoothness_trajectories"), smoothed},
+                  {QStringLiteral("consistency_ratio_deciles"), ratio},
+                  {QStringLiteral("statistics"), statisticsJson(realismEntries(s))}};
+    if (!perReplicate.isEmpty())
+        o.insert(QStringLiteral("per_replicate"), perReplicate);
+    return o;
+}
+
+QJsonArray sourcesJson(const std::vector<RealismSource> &sources)
 {
     QJsonArray a;
-    for (const RealismReport &r : reports)
-        a.append(reportJson(r));
+    for (const RealismSource &s : sources)
+        a.append(sourceJson(s));
     return a;
 }
 
 } // namespace
 
-QJsonObject realismToJson(const std::vector<RealismReport> &files, const std::vector<RealismReport> &reals,
+QJsonObject realismToJson(const std::vector<RealismSource> &files, const std::vector<RealismSource> &reals,
                           const std::vector<RealismComparison> &comparisons)
 {
     QJsonArray compared;
     for (const RealismComparison &c : comparisons) {
         QJsonObject verdicts;
-        for (const auto &[key, v] : c.verdicts)
-            verdicts.insert(key, realismVerdictName(v));
+        for (size_t k = 0; k < c.verdicts.size(); ++k)
+            verdicts.insert(c.verdicts[k].first, QJsonObject{{QStringLiteral("verdict"), realismVerdictName(c.verdicts[k].second)},
+                                                             {QStringLiteral("real_in_file"), c.checks[k].realInFile},
+                                                             {QStringLiteral("file_in_real"), c.checks[k].fileInReal}});
         compared.append(QJsonObject{{QStringLiteral("file"), c.file},
                                     {QStringLiteral("real"), c.real},
                                     {QStringLiteral("verdicts"), verdicts},
-                                    {QStringLiteral("ok"), c.ok},
-                                    {QStringLiteral("off"), c.off},
+                                    {QStringLiteral("consistent"), c.consistent},
+                                    {QStringLiteral("inconsistent"), c.inconsistent},
                                     {QStringLiteral("not_available"), c.notAvailable},
-                                    {QStringLiteral("off_statistics"), QJsonArray::fromStringList(c.offKeys)}});
+                                    {QStringLiteral("inconsistent_statistics"), QJsonArray::fromStringList(c.inconsistentKeys)}});
     }
     QJsonArray fractions;
     for (double q : earlyFractions())
         fractions.append(q);
     return {{QStringLiteral("auroc_scale"), QStringLiteral("fraction in [0, 1]")},
+            {QStringLiteral("interval_level"), 0.95},
             {QStringLiteral("early_fractions"), fractions},
-            {QStringLiteral("files"), reportsJson(files)},
-            {QStringLiteral("real"), reportsJson(reals)},
+            {QStringLiteral("files"), sourcesJson(files)},
+            {QStringLiteral("real"), sourcesJson(reals)},
             {QStringLiteral("comparisons"), compared}};
 }
 

@@ -77,6 +77,13 @@ int effectiveDimension(const Eigen::Ref<const RowMatrixXf> &rows, double target)
         scatter = Eigen::MatrixXd::Zero(n, n);
         scatter.selfadjointView<Eigen::Lower>().rankUpdate(centred);
     }
+    return effectiveDimensionOfScatter(scatter, target);
+}
+
+int effectiveDimensionOfScatter(const Eigen::MatrixXd &scatter, double target)
+{
+    if (scatter.rows() == 0)
+        return 0;
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(scatter, Eigen::EigenvaluesOnly);
     const Eigen::VectorXd lambda = solver.eigenvalues().cwiseMax(0.0); // ascending; rounding can give -1e-13
     const double total = lambda.sum();
@@ -117,16 +124,20 @@ TemporalSmoothness temporalSmoothness(const StackedFeatures &features)
     }
     TemporalSmoothness s;
     s.trajectories = int(r.size());
-    if (r.empty()) {
-        s.median = kNaN;
-        return s;
-    }
-    const size_t mid = r.size() / 2;
-    std::nth_element(r.begin(), r.begin() + long(mid), r.end());
-    s.median = r[mid];
-    if (r.size() % 2 == 0) // the mean of the two middle values, as numpy's median
-        s.median = 0.5 * (s.median + *std::max_element(r.begin(), r.begin() + long(mid)));
+    s.median = medianOf(std::move(r));
     return s;
+}
+
+double medianOf(std::vector<double> values)
+{
+    if (values.empty())
+        return kNaN;
+    const size_t mid = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + long(mid), values.end());
+    double median = values[mid];
+    if (values.size() % 2 == 0) // the mean of the two middle values, as numpy's median
+        median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + long(mid)));
+    return median;
 }
 
 } // namespace failurespot

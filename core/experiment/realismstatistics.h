@@ -20,6 +20,10 @@ double taskVarianceShare(const StackedFeatures &features, const std::vector<int>
 // eigenvalues sum to at least `target` of the total variance (0 when nothing varies).
 int effectiveDimension(const Eigen::Ref<const RowMatrixXf> &rows, double target = 0.9);
 
+// The same count from a scatter matrix of centred rows (symmetric; only its lower triangle is
+// read), so the bootstrap (realismunits.h) can count on scatters it sums from parts.
+int effectiveDimensionOfScatter(const Eigen::MatrixXd &scatter, double target = 0.9);
+
 // Lag-1 autocorrelation of one trajectory (T x F), pooled over features, each feature centred
 // by the trajectory's own mean:
 //   r = sum_f sum_t (x_t,f - m_f)(x_t+1,f - m_f) / sum_f sum_t (x_t,f - m_f)^2
@@ -34,5 +38,8 @@ struct TemporalSmoothness
 
 // Statistic 4: the median of lag1Autocorrelation over the trajectories where it is defined.
 TemporalSmoothness temporalSmoothness(const StackedFeatures &features);
+
+// numpy's median (the mean of the two middle values for an even count); NaN when empty.
+double medianOf(std::vector<double> values);
 
 } // namespace failurespot

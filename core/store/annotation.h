@@ -39,6 +39,11 @@ struct Annotation
     QString note;
     QString failureMode;           // empty, or "repeated-grasp", "stagnation", "swinging", "drop", "other"
     double secondsSpent = 0.0;
+    // The "frames watched", counted in policy timesteps so that files without video
+    // count too: the distinct timesteps that were on screen (the timestep of each video frame
+    // shown, or of the score chart's cursor without video) while the trajectory was open, in
+    // [0, T]. On a later visit the workbench keeps the larger of the stored and the new count.
+    int timestepsWatched = 0;
     AnnotationSource source = AnnotationSource::Human;
     QDateTime created;             // UTC, set by the store
     QDateTime updated;

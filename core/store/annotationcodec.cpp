@@ -31,6 +31,7 @@ QJsonObject annotationToJson(const Annotation &a)
         {QStringLiteral("note"), a.note},
         {QStringLiteral("failure_mode"), optionalText(a.failureMode)},
         {QStringLiteral("seconds_spent"), a.secondsSpent},
+        {QStringLiteral("timesteps_watched"), a.timestepsWatched},
         {QStringLiteral("source"), sourceName(a.source)},
         {QStringLiteral("created"), a.created.isValid() ? QJsonValue(a.created.toString(Qt::ISODateWithMs)) : QJsonValue()},
         {QStringLiteral("updated"), a.updated.isValid() ? QJsonValue(a.updated.toString(Qt::ISODateWithMs)) : QJsonValue()},
@@ -72,6 +73,13 @@ Annotation annotationFromJson(const QJsonObject &o, const QString &origin)
     a.note = o.value(QStringLiteral("note")).toString();
     a.failureMode = o.value(QStringLiteral("failure_mode")).toString();
     a.secondsSpent = o.value(QStringLiteral("seconds_spent")).toDouble();
+    // Absent in events and files written before version 5: 0, "not measured".
+    const QJsonValue watched = o.value(QStringLiteral("timesteps_watched"));
+    if (!watched.isNull() && !watched.isUndefined()) {
+        if (!watched.isDouble() || watched.toDouble() != double(watched.toInt()) || watched.toInt() < 0)
+            throw bad("timesteps_watched", QStringLiteral("expected a whole number of timesteps >= 0"));
+        a.timestepsWatched = watched.toInt();
+    }
     const auto source = parseSource(o.value(QStringLiteral("source")).toString(QStringLiteral("imported")));
     if (!source)
         throw bad("source", QStringLiteral("'%1' is not a source").arg(o.value(QStringLiteral("source")).toString()));

@@ -17,6 +17,9 @@ void validateAnnotation(const Annotation &a, const TrajectoryRecord &t, const Fa
         bad("t_dev", QStringLiteral("%1 is outside [0, T = %2)").arg(a.tDev).arg(t.length));
     if (a.tRec >= t.length || a.tRec < -1)
         bad("t_rec", QStringLiteral("%1 is outside [0, T = %2)").arg(a.tRec).arg(t.length));
+    // Distinct timesteps of this trajectory: never more than it has.
+    if (a.timestepsWatched < 0 || a.timestepsWatched > t.length)
+        bad("timesteps_watched", QStringLiteral("%1 is outside [0, T = %2]").arg(a.timestepsWatched).arg(t.length));
     if (a.tRec >= 0 && a.outcome != Outcome::Recovered)
         bad("t_rec", QStringLiteral("only a recovered success has a recovery time"));
     // Retired modes stay valid: the labels that carry them were right when they were made.

@@ -14,8 +14,8 @@ const QStringList &labelCsvColumns()
     static const QStringList columns = {
         QStringLiteral("trajectory"), QStringLiteral("dataset"),   QStringLiteral("outcome"),      QStringLiteral("status"),
         QStringLiteral("t_dev"),      QStringLiteral("t_rec"),     QStringLiteral("annotator"),    QStringLiteral("note"),
-        QStringLiteral("failure_mode"), QStringLiteral("failure_mode_name"), QStringLiteral("seconds_spent"), QStringLiteral("source"), QStringLiteral("created"),
-        QStringLiteral("updated")};
+        QStringLiteral("failure_mode"), QStringLiteral("failure_mode_name"), QStringLiteral("seconds_spent"),
+        QStringLiteral("timesteps_watched"), QStringLiteral("source"), QStringLiteral("created"), QStringLiteral("updated")};
     return columns;
 }
 
@@ -117,9 +117,10 @@ QJsonObject csvRecordToJson(const QStringList &header, const QStringList &record
     for (qsizetype c = 0; c < header.size(); ++c) {
         const QString &column = header.at(c);
         const QString value = c < record.size() ? record.at(c) : QString();
-        if (column == QLatin1String("t_dev") || column == QLatin1String("t_rec") || column == QLatin1String("seconds_spent")) {
+        const bool measured = column == QLatin1String("seconds_spent") || column == QLatin1String("timesteps_watched");
+        if (column == QLatin1String("t_dev") || column == QLatin1String("t_rec") || measured) {
             if (value.trimmed().isEmpty()) {
-                if (column != QLatin1String("seconds_spent"))
+                if (!measured) // an empty time is "not measured": the codec's 0
                     o.insert(column, QJsonValue());
                 continue;
             }

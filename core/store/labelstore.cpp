@@ -185,13 +185,14 @@ void LabelStore::applyState(qint64 trajectoryId, const QString &annotator, const
     const QString created = a.created.isValid() ? a.created.toString(Qt::ISODateWithMs) : now();
     run(db,
         QStringLiteral("INSERT INTO annotations (trajectory_id, annotator, outcome, t_dev, t_rec, status, note, failure_mode, "
-                       "seconds_spent, source, created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+                       "seconds_spent, timesteps_watched, source, created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
                        "ON CONFLICT (trajectory_id, annotator) DO UPDATE SET outcome = excluded.outcome, t_dev = excluded.t_dev, "
                        "t_rec = excluded.t_rec, status = excluded.status, note = excluded.note, failure_mode = excluded.failure_mode, "
-                       "seconds_spent = excluded.seconds_spent, source = excluded.source, updated_at = excluded.updated_at"),
+                       "seconds_spent = excluded.seconds_spent, timesteps_watched = excluded.timesteps_watched, source = excluded.source, "
+                       "updated_at = excluded.updated_at"),
         {trajectoryId, annotator, a.outcome ? QVariant(outcomeName(*a.outcome)) : QVariant(QMetaType(QMetaType::QString)),
          nullableInt(a.tDev), nullableInt(a.tRec), statusName(a.status), a.note, nullableText(a.failureMode), a.secondsSpent,
-         sourceName(a.source), created, a.updated.isValid() ? a.updated.toString(Qt::ISODateWithMs) : now()},
+         a.timestepsWatched, sourceName(a.source), created, a.updated.isValid() ? a.updated.toString(Qt::ISODateWithMs) : now()},
         m_path, a.trajectory);
 }
 

@@ -13,7 +13,7 @@ const QString &annotationColumns()
 {
     static const QString columns = QStringLiteral(
         "a.id, t.trajectory_key, a.outcome, a.t_dev, a.t_rec, a.status, a.annotator, a.note, a.failure_mode, "
-        "a.seconds_spent, a.source, a.created_at, a.updated_at, d.fingerprint");
+        "a.seconds_spent, a.source, a.created_at, a.updated_at, d.fingerprint, a.timesteps_watched");
     return columns;
 }
 
@@ -35,6 +35,7 @@ Annotation annotationFromRow(const QSqlQuery &q)
     a.created = parseTime(q.value(11));
     a.updated = parseTime(q.value(12));
     a.dataset = q.value(13).toString();
+    a.timestepsWatched = q.value(14).toInt();
     return a;
 }
 

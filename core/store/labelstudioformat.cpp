@@ -64,6 +64,8 @@ QByteArray labelStudioTasks(const LabelSet &labels)
                         {QStringLiteral("failure_mode_name"), a.failureMode.isEmpty() ? QJsonValue() : QJsonValue(labels.taxonomy.displayName(a.failureMode))},
                         {QStringLiteral("note"), a.note},
                         {QStringLiteral("source"), sourceName(a.source)},
+                        // lead_time is Label Studio's seconds; it has no field for how much was watched.
+                        {QStringLiteral("timesteps_watched"), a.timestepsWatched},
                     }},
                 });
             }

@@ -58,7 +58,7 @@ private Q_SLOTS:
         // A second annotator whose onset for demo_2 is one timestamp later (3 instead of 2).
         QByteArray csv = readAll(path("first.csv"));
         csv.replace("failure,labeled,2,,simulated,", "failure,labeled,3,,bob,");
-        csv.replace(",simulated,,,,0,simulated,", ",bob,,,,0,human,"); // note, failure_mode, its name: empty
+        csv.replace(",simulated,,,,0,0,simulated,", ",bob,,,,0,0,human,"); // note, failure_mode, its name: empty; no time
         const QString bob = path("bob.csv");
         testfiles::writeBytes(bob, csv);
         r = run({QStringLiteral("import"), db, bob});

@@ -156,6 +156,27 @@ private Q_SLOTS:
         const QImage shot(png);
         QVERIFY2(!shot.isNull() && shot.width() >= 800, qPrintable(png));
     }
+
+    // Real SO-101 episodes have outcomes and features but no chunks or signals for weak labels:
+    // the workbench starts from the trajectory labels and ranks every episode, the audit ones
+    // among them (issue 25: it used to fail training and list 32 of 40).
+    void actSo101OpensToARankedQueueOfEveryEpisode()
+    {
+        const QString path = QDir(QStringLiteral(FS_SHARED_DATA_DIR)).filePath(QStringLiteral("act-so101/act_so101_failures.h5"));
+        if (!QFileInfo::exists(path))
+            QSKIP(qPrintable(QStringLiteral("no %1: the real SO-101 episodes cannot be opened").arg(path)));
+        const QString work = m_dir.filePath(QStringLiteral("act-so101"));
+        QVERIFY(QDir().mkpath(work));
+        const QString png = QDir(work).filePath(QStringLiteral("model-tab.png"));
+        const GuiResult r = runWorkbench(work, {path, QStringLiteral("--model-tab"), QStringLiteral("--screenshot"), png,
+                                                QStringLiteral("--db"), QDir(work).filePath(QStringLiteral("labels.db")),
+                                                QStringLiteral("--screenshot-timeout"), QString::number(kScreenshotTimeoutSeconds)});
+        const QString log = r.out + r.err;
+        QVERIFY2(r.code == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.code).arg(log)));
+        QVERIFY2(r.out.contains(QStringLiteral("failurespot: queue ranked: 40 trajectories, version 1: trajectory labels on 0 labels")),
+                 qPrintable(log));
+        QVERIFY2(!log.contains(QStringLiteral("Training failed")), qPrintable(log));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestWorkbenchRealData)

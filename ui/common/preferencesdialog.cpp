@@ -1,6 +1,7 @@
 #include "preferencesdialog.h"
 
 #include "active/selection.h"
+#include "active/workbenchaudit.h"
 
 #include "shortcutseditor.h"
 #include "workbenchsettings.h"
@@ -15,6 +16,9 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
 
 namespace failurespot {
 
@@ -123,6 +127,12 @@ QWidget *PreferencesDialog::createLabelingPage()
     }
     m_strategy->setToolTip(tr("How the queue orders the unlabeled trajectories (docs/results.md, \"Label efficiency\")"));
 
+    m_auditShare = named(new QSpinBox(page), "auditShare");
+    m_auditShare->setRange(0, int(std::lround(100 * kMaximumAuditShare)));
+    m_auditShare->setSuffix(tr(" %"));
+    m_auditShare->setToolTip(tr("Share of every round drawn at random and marked audit: those labels are never trained on "
+                                "and give the Model tab's estimates. Takes effect at the next retrain."));
+
     auto *form = new QFormLayout(page);
     form->addRow(tr("Annotator name:"), m_annotatorName);
     form->addRow(m_autoRetrain);
@@ -134,6 +144,7 @@ QWidget *PreferencesDialog::createLabelingPage()
     form->addRow(tr("Labeling budget:"), m_budgetFraction);
     form->addRow(tr("Detector:"), m_detectorKind);
     form->addRow(tr("Queue order:"), m_strategy);
+    form->addRow(tr("Audit share:"), m_auditShare);
     return page;
 }
 
@@ -166,6 +177,7 @@ void PreferencesDialog::loadSettings()
     m_detectorKind->setCurrentIndex(kind < 0 ? 0 : kind);
     const int strategy = m_strategy->findData(WorkbenchSettings::selectionStrategy().get());
     m_strategy->setCurrentIndex(strategy < 0 ? m_strategy->findData(strategyName(defaultStrategy())) : strategy);
+    m_auditShare->setValue(int(std::lround(100 * std::clamp(WorkbenchSettings::auditShare().get(), 0.0, kMaximumAuditShare))));
     const int theme = m_theme->findData(int(WorkbenchSettings::theme().get()));
     m_theme->setCurrentIndex(theme < 0 ? 0 : theme);
 }
@@ -188,6 +200,7 @@ void PreferencesDialog::saveSettings() const
     WorkbenchSettings::budgetFraction().set(m_budgetFraction->value());
     WorkbenchSettings::detectorKind().set(m_detectorKind->currentData().toString());
     WorkbenchSettings::selectionStrategy().set(m_strategy->currentData().toString());
+    WorkbenchSettings::auditShare().set(m_auditShare->value() / 100.0);
     WorkbenchSettings::theme().set(static_cast<Theme>(m_theme->currentData().toInt()));
 }
 

@@ -51,6 +51,7 @@ private:
     QDoubleSpinBox *m_budgetFraction = nullptr;
     QComboBox *m_detectorKind = nullptr;
     QComboBox *m_strategy = nullptr;
+    QSpinBox *m_auditShare = nullptr; // percent
     QComboBox *m_theme = nullptr;
 };
 

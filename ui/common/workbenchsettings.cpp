@@ -1,6 +1,7 @@
 #include "workbenchsettings.h"
 
 #include "active/selection.h"
+#include "active/workbenchaudit.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -89,6 +90,11 @@ SettingValue<double> WorkbenchSettings::budgetFraction()
 SettingValue<QString> WorkbenchSettings::selectionStrategy()
 {
     return {QStringLiteral("model/selectionStrategy"), strategyName(defaultStrategy())};
+}
+
+SettingValue<double> WorkbenchSettings::auditShare()
+{
+    return {QStringLiteral("model/auditShare"), kDefaultAuditShare};
 }
 
 SettingValue<QString> WorkbenchSettings::detectorKind()

@@ -30,6 +30,8 @@ public:
     static SettingValue<double> budgetFraction();
     static SettingValue<QString> detectorKind(); // "mlp" or "lstm"
     static SettingValue<QString> selectionStrategy(); // a strategyName(); default: the measured winner
+    // Share of every round drawn at random as audit labels (never trained on), in [0, 0.5].
+    static SettingValue<double> auditShare();
     // The last team database URL (postgresql://user@host/db, never with a password).
     static SettingValue<QString> teamDatabase();
     // Team mode: a lease on a queue entry lapses after this long without work on it.

@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QGraphicsLayout>
 #include <QGroupBox>
 #include <QGuiApplication>
@@ -61,11 +62,12 @@ ModelPanel::ModelPanel(QWidget *parent) : QWidget(parent), m_liveTimer(new QTime
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("modelStatus"));
     m_status->setWordWrap(true); // a long reason must wrap, not widen the window
-    m_heldOut = new QLabel(this);
-    m_heldOut->setObjectName(QStringLiteral("heldOutDescription"));
-    m_heldOut->setWordWrap(true);
-    m_heldOut->setForegroundRole(QPalette::PlaceholderText);
-    m_heldOut->hide();
+    m_estimates = new QLabel(this);
+    m_estimates->setObjectName(QStringLiteral("auditEstimates"));
+    m_estimates->setWordWrap(true);
+    m_estimates->setTextFormat(Qt::RichText);
+    m_estimates->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_estimates->hide();
     m_notice = new QLabel(this);
     m_notice->setObjectName(QStringLiteral("modelNotice"));
     m_notice->setWordWrap(true);
@@ -95,9 +97,22 @@ ModelPanel::ModelPanel(QWidget *parent) : QWidget(parent), m_liveTimer(new QTime
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_status);
     layout->addWidget(m_notice);
-    layout->addWidget(m_heldOut);
+    layout->addWidget(m_estimates);
     layout->addWidget(m_table, 1);
-    layout->addWidget(buildLearningCurve(), 2);
+    QChartView *curve = buildLearningCurve();
+    m_axisChoice = new QComboBox(this);
+    m_axisChoice->setObjectName(QStringLiteral("curveAxis"));
+    m_axisChoice->addItem(tr("x: labels"), int(CurveAxis::Labels));
+    m_axisChoice->addItem(tr("x: annotator minutes"), int(CurveAxis::Minutes));
+    m_axisChoice->setToolTip(tr("Labels the detector was fine-tuned on, or the annotator time they took "
+                                "(recorded per label, else the cost model's prediction)"));
+    connect(m_axisChoice, &QComboBox::currentIndexChanged, this,
+            [this] { setCurveAxis(CurveAxis(m_axisChoice->currentData().toInt())); });
+    auto *axisRow = new QHBoxLayout;
+    axisRow->addStretch(1);
+    axisRow->addWidget(m_axisChoice);
+    layout->addLayout(axisRow);
+    layout->addWidget(curve, 2);
     layout->addWidget(buildTrainingBox());
     setTrainingRunning(false, {});
 }
@@ -105,12 +120,12 @@ ModelPanel::ModelPanel(QWidget *parent) : QWidget(parent), m_liveTimer(new QTime
 QChartView *ModelPanel::buildLearningCurve()
 {
     QChart *chart = compactChart();
-    chart->setTitle(tr("Learning curve"));
+    chart->setTitle(tr("Learning curve (dashed: the same labels in random order)"));
     m_timestampSeries = new QLineSeries(chart);
-    m_timestampSeries->setName(tr("timestamp AUROC"));
+    m_timestampSeries->setName(tr("timestamp"));
     m_timestampSeries->setPointsVisible(true);
     m_trajectorySeries = new QLineSeries(chart);
-    m_trajectorySeries->setName(tr("trajectory AUROC"));
+    m_trajectorySeries->setName(tr("trajectory"));
     m_trajectorySeries->setPointsVisible(true);
     m_randomSeries = new QLineSeries(chart);
     m_randomSeries->setName(tr("random, same labels (timestamp)"));
@@ -126,7 +141,7 @@ QChartView *ModelPanel::buildLearningCurve()
     m_curveX->setLabelFormat(QStringLiteral("%d"));
     m_curveX->setRange(0, 10);
     m_curveY = new QValueAxis(chart);
-    m_curveY->setTitleText(tr("AUROC"));
+    m_curveY->setTitleText(tr("AUROC (audit)"));
     m_curveY->setRange(0.5, 1.0);
     m_curveY->setLabelFormat(QStringLiteral("%.2f"));
     chart->addAxis(m_curveX, Qt::AlignBottom);
@@ -200,10 +215,13 @@ QWidget *ModelPanel::buildTrainingBox()
     return box;
 }
 
-void ModelPanel::setVersions(const std::vector<ModelVersion> &versions)
+void ModelPanel::setVersions(const std::vector<ModelVersion> &versions, const std::map<qint64, double> &rescored)
 {
     m_table->setRowCount(int(versions.size()));
-    QList<QPointF> timestampPoints, trajectoryPoints;
+    m_byLabels.timestamp.clear();
+    m_byLabels.trajectory.clear();
+    m_byMinutes.timestamp.clear();
+    m_byMinutes.trajectory.clear();
     for (size_t i = 0; i < versions.size(); ++i) {
         const ModelVersion &v = versions[i];
         const int row = int(i);
@@ -222,29 +240,60 @@ void ModelPanel::setVersions(const std::vector<ModelVersion> &versions)
         m_table->setItem(row, TimestampAurocColumn, item(number(timestamp), Qt::AlignRight));
         m_table->setItem(row, TrajectoryAurocColumn, item(number(trajectory), Qt::AlignRight));
 
-        // A version without a label count has no place on the x axis of the learning curve.
-        if (!labels.isDouble())
-            continue;
-        if (timestamp)
-            timestampPoints.append(QPointF(labels.toInt(), *timestamp));
-        if (trajectory)
-            trajectoryPoints.append(QPointF(labels.toInt(), *trajectory));
+        // On today's audit labels where the version could be scored again, else as recorded.
+        const auto today = rescored.find(v.id);
+        const std::optional<double> curveTimestamp = today != rescored.end() ? std::optional(today->second) : timestamp;
+        // A version without a label count (or, on the minutes axis, without its annotator time)
+        // has no place on the x axis of the learning curve.
+        const QJsonValue seconds = v.metrics.value(QStringLiteral("annotator_seconds"));
+        const std::pair<CurvePoints *, std::optional<double>> axes[] = {
+            {&m_byLabels, labels.isDouble() ? std::optional(double(labels.toInt())) : std::nullopt},
+            {&m_byMinutes, labels.isDouble() && seconds.isDouble() ? std::optional(seconds.toDouble() / 60.0) : std::nullopt}};
+        for (const auto &[points, x] : axes) {
+            if (!x)
+                continue;
+            if (curveTimestamp)
+                points->timestamp.append(QPointF(*x, *curveTimestamp));
+            if (trajectory)
+                points->trajectory.append(QPointF(*x, *trajectory));
+        }
     }
-
     const auto byX = [](const QPointF &a, const QPointF &b) { return a.x() < b.x(); };
-    std::stable_sort(timestampPoints.begin(), timestampPoints.end(), byX);
-    std::stable_sort(trajectoryPoints.begin(), trajectoryPoints.end(), byX);
-    m_timestampSeries->replace(timestampPoints);
-    m_trajectorySeries->replace(trajectoryPoints);
-    fitCurveAxes();
+    for (CurvePoints *points : {&m_byLabels, &m_byMinutes}) {
+        std::stable_sort(points->timestamp.begin(), points->timestamp.end(), byX);
+        std::stable_sort(points->trajectory.begin(), points->trajectory.end(), byX);
+    }
+    showCurve();
 }
 
-void ModelPanel::setRandomReference(const QList<QPointF> &points, const QString &source)
+void ModelPanel::setRandomReference(const QList<QPointF> &points, const QString &source, const QList<QPointF> &byMinutes)
 {
-    m_randomSeries->replace(points);
-    m_randomSeries->setName(source.isEmpty() ? tr("random, same labels (timestamp)")
-                                             : tr("random, same labels (timestamp; %1)").arg(source));
-    m_randomSeries->setVisible(!points.isEmpty());
+    m_byLabels.random = points;
+    m_byMinutes.random = byMinutes;
+    m_randomSource = source;
+    showCurve();
+}
+
+void ModelPanel::setCurveAxis(CurveAxis axis)
+{
+    m_axis = axis;
+    const int index = m_axisChoice->findData(int(axis));
+    if (m_axisChoice->currentIndex() != index)
+        m_axisChoice->setCurrentIndex(index); // comes back here once, with the same axis
+    showCurve();
+}
+
+void ModelPanel::showCurve()
+{
+    const CurvePoints &points = m_axis == CurveAxis::Labels ? m_byLabels : m_byMinutes;
+    m_timestampSeries->replace(points.timestamp);
+    m_trajectorySeries->replace(points.trajectory);
+    m_randomSeries->replace(points.random);
+    // Short: the legend shares a narrow panel. The chart's title says what random drew.
+    m_randomSeries->setName(m_randomSource.isEmpty() ? tr("random") : tr("random (%1)").arg(m_randomSource));
+    m_randomSeries->setVisible(!points.random.isEmpty());
+    m_curveX->setTitleText(m_axis == CurveAxis::Labels ? tr("labels") : tr("annotator minutes"));
+    m_curveX->setLabelFormat(m_axis == CurveAxis::Labels ? QStringLiteral("%d") : QStringLiteral("%.0f"));
     fitCurveAxes();
 }
 
@@ -265,11 +314,13 @@ void ModelPanel::fitCurveAxes()
     m_curveY->setTickCount(int(std::lround((1.0 - lowY) * 10.0)) + 1);
 }
 
-void ModelPanel::setHeldOutDescription(const QString &text)
+void ModelPanel::setEstimatesText(const QString &text)
 {
-    m_heldOut->setText(text);
-    m_heldOut->setVisible(!text.isEmpty());
+    m_estimates->setText(text);
+    m_estimates->setVisible(!text.isEmpty());
 }
+
+QString ModelPanel::estimatesText() const { return m_estimates->text(); }
 
 void ModelPanel::setStatusText(const QString &text) { m_status->setText(text); }
 
@@ -308,10 +359,14 @@ void ModelPanel::setTrainingProgress(int epoch, int epochs, double validation)
         return;
     m_progress->setRange(0, std::max(1, epochs));
     m_progress->setValue(std::clamp(epoch, 0, std::max(1, epochs)));
-    m_validation->setText(tr("validation %1").arg(validation, 0, 'f', 3));
+    // The trainer reports a validation AUROC (in [0, 1]) when it has a validation set and -loss
+    // when it has none, as the workbench's loop (audit labels are never used to pick epochs).
+    const bool loss = validation < 0.0;
+    const double shown = loss ? -validation : validation;
+    m_validation->setText(loss ? tr("training loss %1").arg(shown, 0, 'f', 4) : tr("validation %1").arg(shown, 0, 'f', 3));
     if (!m_livePoints.isEmpty() && m_livePoints.constLast().x() >= epoch)
         m_livePoints.removeIf([epoch](const QPointF &p) { return p.x() >= epoch; });
-    m_livePoints.append(QPointF(epoch, validation));
+    m_livePoints.append(QPointF(epoch, shown));
     m_liveX->setMax(std::max(1, epochs));
     m_liveX->setTickInterval(std::max(1, epochs / 5));
     if (!m_liveTimer->isActive())

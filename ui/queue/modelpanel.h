@@ -7,9 +7,11 @@
 #include <QStringList>
 #include <QWidget>
 
+#include <map>
 #include <vector>
 
 class QChartView;
+class QComboBox;
 class QLabel;
 class QLineSeries;
 class QProgressBar;
@@ -29,16 +31,27 @@ class ModelPanel : public QWidget
 public:
     enum VersionColumn { IdColumn, CreatedColumn, KindColumn, PhaseColumn, LabelsColumn,
                          TimestampAurocColumn, TrajectoryAurocColumn, VersionColumnCount };
+    // The learning curve's x axis: labels the detector was fine-tuned on, or the annotator time
+    // behind them.
+    enum class CurveAxis { Labels, Minutes };
 
     explicit ModelPanel(QWidget *parent = nullptr);
 
-    // Metrics keys: "labels" (int), "phase" (string), "timestamp_auroc" and "trajectory_auroc"
-    // (double; missing or null = not evaluated, shown as a dash and left out of the curve).
-    void setVersions(const std::vector<ModelVersion> &versions);
-    void setHeldOutDescription(const QString &text);
-    // Random's expected timestamp AUROC for the same numbers of labels (x = labels), drawn
-    // dashed beside the learning curve; `source` says where its labels came from. Empty hides it.
-    void setRandomReference(const QList<QPointF> &points, const QString &source);
+    // Metrics keys: "labels" (int), "annotator_seconds" (double, the minutes axis), "phase"
+    // (string), "timestamp_auroc" and "trajectory_auroc" (double; missing or null = not
+    // evaluated, shown as a dash and left out of the curve). `rescored` (version id -> timestamp
+    // AUROC on today's audit labels) replaces a version's recorded value on the curve, so every
+    // point is measured on the same labels; the table keeps what was recorded.
+    void setVersions(const std::vector<ModelVersion> &versions, const std::map<qint64, double> &rescored = {});
+    // The audit estimates, the stopping hint and the queue's order, as rich text.
+    void setEstimatesText(const QString &text);
+    QString estimatesText() const;
+    // Random's expected timestamp AUROC for the same numbers of labels (x = labels; `byMinutes`
+    // the same points at the drawn labels' annotator minutes), drawn dashed beside the learning
+    // curve; `source` says where its labels came from. Empty hides it.
+    void setRandomReference(const QList<QPointF> &points, const QString &source, const QList<QPointF> &byMinutes = {});
+    void setCurveAxis(CurveAxis axis);
+    CurveAxis curveAxis() const { return m_axis; }
     void setStatusText(const QString &text);
     // What the user must know about this model that is not an error: what the detector reads
     // when the file has no policy features, why no detector can be trained, a saved version
@@ -55,6 +68,7 @@ public:
     QLineSeries *trajectoryAurocSeries() const { return m_trajectorySeries; }
     QLineSeries *randomReferenceSeries() const { return m_randomSeries; }
     QLineSeries *validationSeries() const { return m_liveSeries; }
+    QComboBox *curveAxisChoice() const { return m_axisChoice; }
     QProgressBar *trainingProgressBar() const { return m_progress; }
     QPushButton *retrainButton() const { return m_retrain; }
     QPushButton *cancelButton() const { return m_cancel; }
@@ -68,9 +82,20 @@ private:
     QChartView *buildLearningCurve();
     void flushLiveCurve();
     void fitCurveAxes();
+    void showCurve();
+
+    // Both axes' points, so the toggle redraws without the versions.
+    struct CurvePoints
+    {
+        QList<QPointF> timestamp, trajectory, random;
+    };
+    CurvePoints m_byLabels, m_byMinutes;
+    CurveAxis m_axis = CurveAxis::Labels;
+    QString m_randomSource;
 
     QLabel *m_status = nullptr;
-    QLabel *m_heldOut = nullptr;
+    QLabel *m_estimates = nullptr;
+    QComboBox *m_axisChoice = nullptr;
     QLabel *m_notice = nullptr;
     QTableWidget *m_table = nullptr;
     QLineSeries *m_timestampSeries = nullptr;

@@ -83,8 +83,6 @@ bool QueueFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex &source
     if (!model || sourceParent.isValid())
         return QSortFilterProxyModel::filterAcceptsRow(sourceRow, sourceParent);
     const QueueRow &r = model->row(sourceRow);
-    if (m_mode == Mode::Queue && !r.inQueue)
-        return false;
     if (m_mode == Mode::Inspection && m_detection && r.detection != *m_detection)
         return false;
     if (m_mode == Mode::Inspection && !m_modeFilter.isEmpty() && (r.mode.isEmpty() ? r.suggestedMode : r.mode) != m_modeFilter)

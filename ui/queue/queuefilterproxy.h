@@ -10,8 +10,8 @@
 
 namespace failurespot {
 
-// Filters and sorts a QueueModel. Queue mode shows the trajectories in the labeling queue;
-// Inspection mode shows every trajectory and may filter by detection outcome. Sorting uses the
+// Filters and sorts a QueueModel. Both modes list every trajectory (all are in the queue);
+// Inspection mode may also filter by detection outcome and failure mode. Sorting uses the
 // model's SortRole: numbers as numbers, text in natural case-insensitive order, and missing
 // values (unranked, no U_i yet, no onset) after all others in either sort order.
 class QueueFilterProxy : public QSortFilterProxyModel

@@ -1,5 +1,7 @@
 #include "queuemodel.h"
 
+#include "active/queueranking.h"
+
 #include <QColor>
 
 #include <cmath>
@@ -36,7 +38,7 @@ bool QueueModel::sameRow(const QueueRow &a, const QueueRow &b)
 {
     const bool sameU = (std::isnan(a.uncertainty) && std::isnan(b.uncertainty)) || a.uncertainty == b.uncertainty;
     return sameU && a.index == b.index && a.key == b.key && a.task == b.task && a.policy == b.policy &&
-           a.success == b.success && a.length == b.length && a.rank == b.rank && a.inQueue == b.inQueue &&
+           a.success == b.success && a.length == b.length && a.rank == b.rank && a.audit == b.audit &&
            a.status == b.status && a.annotator == b.annotator && a.detection == b.detection &&
            a.detectedOnset == b.detectedOnset && a.annotatedOnset == b.annotatedOnset && a.mode == b.mode &&
            a.suggestedMode == b.suggestedMode;
@@ -125,6 +127,7 @@ QVariant QueueModel::displayValue(const QueueRow &r, int column) const
 {
     switch (Column(column)) {
     case RankColumn: return r.rank > 0 ? QString::number(r.rank) : kNone;
+    case AuditColumn: return r.audit ? tr("audit") : QString();
     case TrajectoryColumn: return r.key;
     case TaskColumn: return r.task;
     case PolicyColumn: return r.policy;
@@ -149,6 +152,7 @@ QVariant QueueModel::sortValue(const QueueRow &r, int column) const
 {
     switch (Column(column)) {
     case RankColumn: return r.rank > 0 ? QVariant(r.rank) : QVariant();
+    case AuditColumn: return r.audit ? QVariant(1) : QVariant(); // audit rows first, the rest after
     case TrajectoryColumn: return r.key;
     case TaskColumn: return r.task;
     case PolicyColumn: return r.policy;
@@ -178,6 +182,8 @@ QVariant QueueModel::data(const QModelIndex &index, int role) const
         // Why the row is where it is, on the columns that show its place and its uncertainty.
         if ((column == RankColumn || column == UncertaintyColumn) && !r.rankingWhy.isEmpty())
             return r.rankingWhy;
+        if (column == AuditColumn && r.audit)
+            return auditExplanation();
         return r.task;
     case Qt::TextAlignmentRole:
         switch (column) {
@@ -193,7 +199,7 @@ QVariant QueueModel::data(const QModelIndex &index, int role) const
     case IndexRole: return r.index;
     case KeyRole: return r.key;
     case StatusRole: return int(r.status);
-    case InQueueRole: return r.inQueue;
+    case AuditRole: return r.audit;
     case DetectionRole: return int(r.detection);
     case UncertaintyRole: return r.uncertainty;
     default: return {};
@@ -212,6 +218,7 @@ QVariant QueueModel::headerData(int section, Qt::Orientation orientation, int ro
     if (role == Qt::ToolTipRole) {
         switch (Column(section)) {
         case RankColumn: return tr("Place in the queue under the selection strategy (hover a row for why)");
+        case AuditColumn: return tr("Audit trajectories: drawn at random, never trained on, they measure the detector");
         case UncertaintyColumn: return tr("Detector uncertainty U_i (mean binary entropy of p_t) under the current model");
         case DetectedOnsetColumn: return tr("First alarm \u03c4_\u03b1 of the detector");
         case AnnotatedOnsetColumn: return tr("Annotated onset t_dev");
@@ -222,6 +229,7 @@ QVariant QueueModel::headerData(int section, Qt::Orientation orientation, int ro
         return {};
     switch (Column(section)) {
     case RankColumn: return tr("Rank");
+    case AuditColumn: return tr("Audit");
     case TrajectoryColumn: return tr("Trajectory");
     case TaskColumn: return tr("Task");
     case PolicyColumn: return tr("Policy");

@@ -21,6 +21,7 @@ class QueueModel : public QAbstractTableModel
 public:
     enum Column {
         RankColumn,
+        AuditColumn,
         TrajectoryColumn,
         TaskColumn,
         PolicyColumn,
@@ -35,7 +36,7 @@ public:
         ModeColumn,
         ColumnCount
     };
-    enum Role { SortRole = Qt::UserRole + 1, IndexRole, KeyRole, StatusRole, InQueueRole, DetectionRole, UncertaintyRole };
+    enum Role { SortRole = Qt::UserRole + 1, IndexRole, KeyRole, StatusRole, AuditRole, DetectionRole, UncertaintyRole };
 
     explicit QueueModel(QObject *parent = nullptr);
 

@@ -195,7 +195,7 @@ void QueuePanel::applyColumnWidths()
         return;
     m_columnsSized = true;
     const int ch = fontMetrics().horizontalAdvance(QLatin1Char('0'));
-    const int widths[QueueModel::ColumnCount] = {4, 9, 20, 7, 5, 5, 6, 11, 8, 15, 6, 6, 22};
+    const int widths[QueueModel::ColumnCount] = {4, 5, 9, 20, 7, 5, 5, 6, 11, 8, 15, 6, 6, 22};
     for (int c = 0; c < QueueModel::ColumnCount; ++c)
         header->resizeSection(c, widths[c] * ch + 16);
     // Instructions are long: they elide, with the whole text in the tooltip, so the status and

@@ -23,7 +23,7 @@ struct QueueRow
     double uncertainty = std::nan(""); // U_i under the current model; NaN before any model
     int rank = 0;                      // 1-based position under the queue's strategy; 0 = unranked
     QString rankingWhy;                // the strategy's score and its parts, for the tooltip
-    bool inQueue = true;               // false: held out for calibration and evaluation
+    bool audit = false;                // drawn at random for the audit: never trained on, measures the detector
     AnnotationStatus status = AnnotationStatus::Unlabeled;
     QString annotator;
     DetectionOutcome detection = DetectionOutcome::Unknown;

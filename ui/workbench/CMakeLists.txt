@@ -2,6 +2,7 @@
 # the panels of the other ui libraries.
 add_library(ui STATIC
   workbenchsession.cpp
+  modelversionrecord.cpp
   annotationcontroller.cpp
   pendingedits.cpp
   editconflictdialog.cpp

@@ -6,6 +6,9 @@
 #include "data/rolloutdataset.h"
 #include "store/storeerror.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace failurespot {
 
 AnnotationController::AnnotationController(WorkbenchSession *session, QObject *parent)
@@ -30,7 +33,29 @@ void AnnotationController::setTrajectory(int index, int suggestion)
     m_index = index;
     m_suggestion = suggestion;
     m_clock.restart();
+    // A new visit counts from nothing; the playhead's next move (the first frame shown) counts.
+    m_watched.assign(index >= 0 ? size_t(std::max(0, m_session->dataset()->trajectory(index).numTimestamps)) : 0, 0);
+    m_watchedCount = 0;
     reload();
+}
+
+void AnnotationController::notePlayhead(double position)
+{
+    if (m_index < 0 || !std::isfinite(position) || position < 0.0)
+        return;
+    const double timestep = std::floor(position);
+    if (timestep >= double(m_watched.size()))
+        return;
+    char &seen = m_watched[size_t(timestep)];
+    if (!seen) {
+        seen = 1;
+        ++m_watchedCount;
+    }
+}
+
+int AnnotationController::timestepsWatched() const
+{
+    return std::max(m_draft.timestepsWatched, m_watchedCount);
 }
 
 void AnnotationController::setSuggestion(int suggestion)
@@ -110,6 +135,7 @@ bool AnnotationController::commit(Annotation next)
     if (!explicitStatus)
         next.status = isComplete(next) ? AnnotationStatus::Labeled : AnnotationStatus::Unlabeled;
     next.secondsSpent = secondsSpent();
+    next.timestepsWatched = timestepsWatched();
     next.source = AnnotationSource::Human;
     const bool wasLabeled = m_draft.status == AnnotationStatus::Labeled;
     try {

@@ -7,6 +7,7 @@
 #include <QObject>
 
 #include <optional>
+#include <vector>
 
 namespace failurespot {
 
@@ -32,6 +33,14 @@ public:
     const Annotation &current() const { return m_draft; }
     int suggestion() const { return m_suggestion; }
     double secondsSpent() const;
+    // The playhead moved (WorkbenchController::playheadMoved: in timesteps, fractional between
+    // two policy queries of a video): the timestep on screen, its integer part, counts as
+    // watched. A video frame and, without video, the score chart's cursor both arrive here.
+    void notePlayhead(double position);
+    // Distinct timesteps on screen since the trajectory was shown, or the count stored from an
+    // earlier visit when that is larger (its set is not stored, so the union is unknown and the
+    // larger count is its best lower bound). Saved with every change, like secondsSpent.
+    int timestepsWatched() const;
 
     void setOutcome(Outcome outcome);
     void markDev(int timestamp);
@@ -83,6 +92,8 @@ private:
     FailureTaxonomy m_taxonomy = FailureTaxonomy::builtIn();
     Annotation m_draft;
     QElapsedTimer m_clock; // time on the current trajectory since the last save
+    std::vector<char> m_watched; // per timestep of the current trajectory: on screen since it was shown
+    int m_watchedCount = 0;
     PendingEdits *m_pending = nullptr;
     qint64 m_baseEvent = 0; // the trajectory's newest event when the shown state was read
 };

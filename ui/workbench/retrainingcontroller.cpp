@@ -53,10 +53,10 @@ RetrainingController::~RetrainingController()
     m_thread.wait();
 }
 
-void RetrainingController::start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchSplit &split,
+void RetrainingController::start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchAudit &audit,
                                  const WorkbenchTrainingRequest &request, const QString &saveDirectory)
 {
-    Job job{std::move(dataset), split, request, saveDirectory};
+    Job job{std::move(dataset), audit, request, saveDirectory};
     if (m_running) {
         m_pending = std::move(job);
         return;
@@ -72,7 +72,7 @@ void RetrainingController::launch(Job job)
     const quint64 id = ++m_job;
     Q_EMIT started(m_scoreOnly);
     QMetaObject::invokeMethod(m_worker, [worker = m_worker, id, cancel = m_cancel, job = std::move(job)]() mutable {
-        worker->run(id, std::move(cancel), std::move(job.dataset), std::move(job.split), std::move(job.request),
+        worker->run(id, std::move(cancel), std::move(job.dataset), std::move(job.audit), std::move(job.request),
                     std::move(job.saveDirectory));
     }, Qt::QueuedConnection);
 }

@@ -26,7 +26,7 @@ public:
     ~RetrainingController() override;
 
     // Trained models are saved into `saveDirectory` on the worker thread.
-    void start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchSplit &split,
+    void start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchAudit &audit,
                const WorkbenchTrainingRequest &request, const QString &saveDirectory);
     void cancel();
     // Forget the current run (another dataset was opened): its result will not be reported.
@@ -44,7 +44,7 @@ private:
     struct Job
     {
         std::shared_ptr<const RolloutDataset> dataset;
-        WorkbenchSplit split;
+        WorkbenchAudit audit;
         WorkbenchTrainingRequest request;
         QString saveDirectory;
     };

@@ -21,7 +21,7 @@ RetrainingWorker::RetrainingWorker() = default;
 RetrainingWorker::~RetrainingWorker() = default;
 
 void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>> cancel,
-                           std::shared_ptr<const RolloutDataset> dataset, WorkbenchSplit split,
+                           std::shared_ptr<const RolloutDataset> dataset, WorkbenchAudit audit,
                            WorkbenchTrainingRequest request, QString saveDirectory)
 {
     // Leave a core to the GUI thread: the annotator keeps stepping frames while this trains.
@@ -34,23 +34,27 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
                 *dataset, [&](long long done, long long total, const QString &) {
                     Q_EMIT progress(job, QStringLiteral("loading"), int(done), int(total), std::nan(""));
                     return !cancel->load();
-                }));
+                },
+                // Without chunks or signals the loop starts from the trajectory labels instead.
+                /*requireActionSignals=*/false));
             m_data = std::move(data);
             m_loadedFor = dataset;
         }
         if (!request.scoreOnly && !request.pretrained && !request.labels.empty()) {
-            // With labels but no pretrained model yet, the weak-only model is a version of its
-            // own: the learning curve then starts at zero labels.
+            // With labels but no start model yet, the start model is a version of its own: the
+            // learning curve then starts at zero labels.
             WorkbenchTrainingRequest weakOnly = request;
             weakOnly.fineTune = false;
-            std::shared_ptr<WorkbenchModel> weak = train(job, *cancel, split, weakOnly, saveDirectory);
+            weakOnly.intermediate = true;
+            weakOnly.randomReference = false;
+            std::shared_ptr<WorkbenchModel> weak = train(job, *cancel, audit, weakOnly, saveDirectory);
             if (weak->cancelled)
                 return Q_EMIT cancelled(job);
             Q_EMIT intermediate(job, weak);
             request.pretrained = weak->pretrained;
             request.pretrainedFile = weak->pretrainedFile;
         }
-        std::shared_ptr<WorkbenchModel> model = train(job, *cancel, split, request, saveDirectory);
+        std::shared_ptr<WorkbenchModel> model = train(job, *cancel, audit, request, saveDirectory);
         if (model->cancelled)
             Q_EMIT cancelled(job);
         else
@@ -64,11 +68,11 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
     }
 }
 
-std::shared_ptr<WorkbenchModel> RetrainingWorker::train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchSplit &split,
+std::shared_ptr<WorkbenchModel> RetrainingWorker::train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchAudit &audit,
                                                         const WorkbenchTrainingRequest &request, const QString &saveDirectory)
 {
     auto model = std::make_shared<WorkbenchModel>(trainWorkbenchModel(
-        *m_data, split, request,
+        *m_data, audit, request,
         [&](const QString &phase, const TrainingProgress &p) {
             Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);
             return !cancel.load();

@@ -27,7 +27,7 @@ public:
     // `cancel` belongs to this job alone, so a cancelled job never un-cancels by a later start.
     // With `saveDirectory`, a trained model's files are written there before it is reported.
     void run(quint64 job, std::shared_ptr<const std::atomic<bool>> cancel, std::shared_ptr<const RolloutDataset> dataset,
-             WorkbenchSplit split, WorkbenchTrainingRequest request, QString saveDirectory);
+             WorkbenchAudit audit, WorkbenchTrainingRequest request, QString saveDirectory);
 
 Q_SIGNALS:
     void progress(quint64 job, const QString &phase, int epoch, int epochs, double validation);
@@ -39,7 +39,7 @@ Q_SIGNALS:
 
 private:
     // Trains (or scores) one request and saves a trained model's files.
-    std::shared_ptr<WorkbenchModel> train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchSplit &split,
+    std::shared_ptr<WorkbenchModel> train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchAudit &audit,
                                           const WorkbenchTrainingRequest &request, const QString &saveDirectory);
 
     std::shared_ptr<const RolloutDataset> m_loadedFor;

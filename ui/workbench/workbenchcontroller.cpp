@@ -65,6 +65,7 @@ void WorkbenchController::reloadSettings()
     if (m_session) {
         m_session->setBudgetFraction(WorkbenchSettings::budgetFraction().get());
         m_session->setAlpha(WorkbenchSettings::alpha().get());
+        m_session->setAuditShare(WorkbenchSettings::auditShare().get());
         m_session->setLeaseSeconds(60 * WorkbenchSettings::leaseMinutes().get());
     }
 }
@@ -90,6 +91,8 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     m_session = std::move(session);
     reloadSettings();
     m_annotation = std::make_unique<AnnotationController>(m_session.get());
+    // Every frame, seek and score-cursor move passes through the playhead: the timesteps watched.
+    connect(this, &WorkbenchController::playheadMoved, m_annotation.get(), &AnnotationController::notePlayhead);
     m_pending = std::make_unique<PendingEdits>(m_session.get());
     m_annotation->setPendingEdits(m_pending.get());
     connect(m_pending.get(), &PendingEdits::conflicted, this, &WorkbenchController::editConflicted);
@@ -276,14 +279,12 @@ void WorkbenchController::setCurrentTrajectory(int index)
     m_playback->setFrameCount(m_axis.frameCount());
     m_playback->seek(0);
     m_curves = m_session->curves(index);
-    if (m_session->inQueue(index)) {
-        try {
-            const QString holder = m_session->claim(index);
-            if (!holder.isEmpty())
-                Q_EMIT statusMessage(tr("%1 is being labeled by %2.").arg(info.key, holder));
-        } catch (const StoreError &e) {
-            Q_EMIT statusMessage(e.text());
-        }
+    try {
+        const QString holder = m_session->claim(index);
+        if (!holder.isEmpty())
+            Q_EMIT statusMessage(tr("%1 is being labeled by %2.").arg(info.key, holder));
+    } catch (const StoreError &e) {
+        Q_EMIT statusMessage(e.text());
     }
     if (m_session->reviewMode())
         if (const QString labels = m_session->labelsOfEveryone(index); !labels.isEmpty())
@@ -367,13 +368,13 @@ void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> 
             request.pretrained = m_session->model()->pretrained;
             request.pretrainedFile = m_session->pretrainedPath();
         }
-        request.labels = m_session->humanLabels();
         m_labelsSinceTraining = 0;
     }
+    m_session->prepareRequest(request);
     request.alpha = m_session->alpha();
     request.strategy = parseStrategy(WorkbenchSettings::selectionStrategy().get()).value_or(defaultStrategy());
     request.budgetFraction = WorkbenchSettings::budgetFraction().get();
-    m_retraining->start(m_session->dataset(), m_session->split(), request, m_session->modelDirectory());
+    m_retraining->start(m_session->dataset(), m_session->audit(), request, m_session->modelDirectory());
 }
 
 void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly)
@@ -383,6 +384,13 @@ void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, boo
         notices.removeAll(std::exchange(m_unavailableReason, QString()));
         setNotices(notices);
         Q_EMIT trainingUnavailableChanged(QString());
+    }
+    // What the detector starts from when the file has no weak labels belongs with the other
+    // notices about what it reads.
+    if (!model->startNote.isEmpty() && !m_notices.contains(model->startNote)) {
+        QStringList notices = m_notices;
+        notices << model->startNote;
+        setNotices(notices);
     }
     try {
         m_session->adoptModel(std::move(model), !scoreOnly);

@@ -1,12 +1,16 @@
 #include "workbenchsession.h"
 
+#include "modelversionrecord.h"
+
 #include "active/selection.h"
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "data/lowdimfeatures.h"
 #include "data/rolloutdataset.h"
+#include "store/countinglabel.h"
 #include "store/datasetregistration.h"
 #include "store/labelstore.h"
+#include "store/labeltime.h"
 #include "store/storeerror.h"
 #include "store/projectlocations.h"
 #include "store/workassignment.h"
@@ -25,27 +29,16 @@ namespace {
 constexpr int kOnsetTolerance = 5;
 constexpr int kGuiBusyTimeoutMs = 1500;
 
-// A finished label trains the detector (the store's rule, so leases and training agree: one
-// flagged for review still counts until a reviewer changes it).
-bool finished(const Annotation &a)
-{
-    return isFinished(a.status) && a.outcome.has_value();
-}
-
-HumanLabel toHumanLabel(int index, const Annotation &a)
+HumanLabel toHumanLabel(int index, const Annotation &a, const AnnotationCostModel &cost, int length)
 {
     HumanLabel l;
+    l.seconds = a.secondsSpent > 0.0 ? a.secondsSpent : cost.seconds(length);
     l.trajectory = index;
     l.failed = *a.outcome == Outcome::Failure;
     l.tDev = *a.outcome == Outcome::CleanSuccess ? -1 : a.tDev;
     l.tRec = *a.outcome == Outcome::Recovered ? a.tRec : -1;
     l.mode = a.failureMode;
     return l;
-}
-
-QJsonValue number(double v)
-{
-    return std::isnan(v) ? QJsonValue() : QJsonValue(v);
 }
 
 } // namespace
@@ -65,19 +58,19 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
         m_locationNotice = tr("The folder of this file is read-only, so its labels are kept in %1.").arg(location);
     m_store = std::make_unique<LabelStore>(location, kGuiBusyTimeoutMs);
     m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
-    m_split = makeWorkbenchSplit(*m_dataset);
-    m_inQueue.assign(size_t(m_dataset->size()), 0);
-    for (int i : m_split.pool)
-        m_inQueue[size_t(i)] = 1;
+    m_audit = makeWorkbenchAudit(*m_dataset, m_fingerprint, kDefaultAuditShare);
     loadAnnotations();
     loadLatestRound();
 }
 
 WorkbenchSession::~WorkbenchSession() = default;
 
-bool WorkbenchSession::inQueue(int index) const
+void WorkbenchSession::setAuditShare(double share)
 {
-    return index >= 0 && index < int(m_inQueue.size()) && m_inQueue[size_t(index)];
+    // Takes effect at the next retrain: every retrain starts from the start model with all
+    // counting non-audit labels, so nothing trained on a former audit label lingers.
+    if (std::abs(share - m_audit.share) > 1e-12)
+        m_audit = makeWorkbenchAudit(*m_dataset, m_fingerprint, share);
 }
 
 int WorkbenchSession::indexOfKey(const QString &key) const
@@ -89,18 +82,38 @@ void WorkbenchSession::loadAnnotations()
 {
     m_mine.clear();
     m_others.clear();
-    for (Annotation &a : m_store->annotations(m_fingerprint)) {
+    const std::vector<Annotation> all = m_store->annotations(m_fingerprint);
+    std::vector<Annotation> others;
+    for (const Annotation &a : all) {
         const int index = indexOfKey(a.trajectory);
         if (index < 0)
             continue;
-        if (a.annotator == m_annotator) {
+        if (a.annotator == m_annotator)
             m_mine[index] = a;
-        } else if (finished(a)) {
-            auto it = m_others.find(index);
-            if (it == m_others.end() || it->second.updated < a.updated)
-                m_others[index] = a;
-        }
+        else
+            others.push_back(a);
     }
+    for (auto &[key, a] : countingLabels(others))
+        m_others[indexOfKey(key)] = a;
+    std::vector<RecordedCost> records;
+    for (const LabelTime &t : labelTimes(all))
+        records.push_back({t.seconds, t.timestepsWatched});
+    m_cost = fitCostModel(records);
+}
+
+std::optional<Annotation> WorkbenchSession::countingLabel(int index) const
+{
+    // Own labels change on every save while others' are read with the rest: the rule decides
+    // between this annotator's current label and the others' counting one.
+    std::vector<Annotation> candidates;
+    if (const auto mine = m_mine.find(index); mine != m_mine.end())
+        candidates.push_back(mine->second);
+    if (const auto other = m_others.find(index); other != m_others.end())
+        candidates.push_back(other->second);
+    const std::map<QString, Annotation> counting = countingLabels(candidates, m_annotator);
+    if (counting.empty())
+        return std::nullopt;
+    return counting.begin()->second;
 }
 
 void WorkbenchSession::loadLatestRound()
@@ -136,14 +149,7 @@ void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, b
                     {QStringLiteral("hidden"), m_model->detector.config.kind == DetectorKind::Lstm
                                                    ? m_model->detector.config.lstmHidden
                                                    : m_model->detector.config.hiddenLayers.front()}};
-        v.metrics = {{QStringLiteral("phase"), m_model->phase},
-                     {QStringLiteral("labels"), m_model->labels},
-                     {QStringLiteral("timestamp_auroc"), number(m_model->timestampAuroc)},
-                     {QStringLiteral("trajectory_auroc"), number(m_model->trajectoryAuroc)},
-                     {QStringLiteral("evaluated"), m_model->evaluated},
-                     {QStringLiteral("evaluation_source"), m_model->evaluationSource},
-                     {QStringLiteral("band"), m_model->bandNote},
-                     {QStringLiteral("alpha"), m_model->band ? m_model->band->alpha : m_alpha}};
+        v.metrics = versionMetrics(*m_model, m_alpha);
         m_modelVersion = m_store->addModelVersion(v);
         startRound();
     } else {
@@ -155,11 +161,11 @@ void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, b
 
 void WorkbenchSession::startRound()
 {
-    // The round asks for the pool trajectories nobody has finished yet, in the strategy's order.
+    // The round asks for the trajectories without a counting label, in the queue's order: its
+    // audit places and the strategy's picks mixed as rankQueue laid them out.
     std::vector<std::pair<double, int>> open;
     for (int i : m_model->ranking.order) {
-        const auto mine = m_mine.find(i);
-        if ((mine != m_mine.end() && finished(mine->second)) || m_others.count(i))
+        if (countingLabel(i))
             continue;
         const double score = m_model->ranking.score[size_t(i)];
         open.emplace_back(std::isfinite(score) ? score : m_model->uncertainty[size_t(i)], i);
@@ -167,7 +173,7 @@ void WorkbenchSession::startRound()
     SelectionRound r;
     r.dataset = m_fingerprint;
     r.strategy = strategyName(m_model->ranking.strategy);
-    r.budget = std::min(int(open.size()), selectionBudget(m_budgetFraction, int(m_split.pool.size())));
+    r.budget = std::min(int(open.size()), m_model->ranking.budget);
     r.modelVersion = m_modelVersion;
     for (const auto &[u, i] : open)
         r.queue.emplace_back(m_dataset->trajectory(i).key, u);
@@ -217,7 +223,6 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
         r.current = Detector::load(v.filePath);
         r.pretrained = Detector::load(v.config.value(QStringLiteral("pretrained")).toString());
         r.kind = r.current->config.kind;
-        r.labels = humanLabels();
         r.alpha = m_alpha;
         m_pretrainedPath = v.config.value(QStringLiteral("pretrained")).toString();
         return r;
@@ -228,6 +233,14 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
                            .arg(QString::fromUtf8(e.what()));
         return std::nullopt;
     }
+}
+
+void WorkbenchSession::prepareRequest(WorkbenchTrainingRequest &request) const
+{
+    request.labels = humanLabels();
+    request.cost = m_cost;
+    request.versions = workbenchVersions(m_store->modelVersions(m_fingerprint));
+    request.fingerprint = m_fingerprint;
 }
 
 QString WorkbenchSession::representationNotice() const
@@ -381,19 +394,15 @@ int WorkbenchSession::claimNext(const QStringList &rankedKeys)
 std::vector<HumanLabel> WorkbenchSession::humanLabels() const
 {
     std::vector<HumanLabel> labels;
-    for (int i = 0; i < m_dataset->size(); ++i) {
-        const auto mine = m_mine.find(i);
-        if (mine != m_mine.end() && finished(mine->second))
-            labels.push_back(toHumanLabel(i, mine->second));
-        else if (const auto other = m_others.find(i); other != m_others.end())
-            labels.push_back(toHumanLabel(i, other->second));
-    }
+    for (int i = 0; i < m_dataset->size(); ++i)
+        if (const std::optional<Annotation> label = countingLabel(i))
+            labels.push_back(toHumanLabel(i, *label, m_cost, m_dataset->trajectory(i).numTimestamps));
     return labels;
 }
 
 int WorkbenchSession::labeledCount() const
 {
-    return int(std::count_if(m_mine.begin(), m_mine.end(), [](const auto &e) { return finished(e.second); }));
+    return int(std::count_if(m_mine.begin(), m_mine.end(), [](const auto &e) { return labelCounts(e.second); }));
 }
 
 QueueRow WorkbenchSession::queueRow(int index) const
@@ -407,7 +416,7 @@ QueueRow WorkbenchSession::queueRow(int index) const
     if (t.hasSuccess)
         row.success = t.success;
     row.length = t.numTimestamps;
-    row.inQueue = inQueue(index);
+    row.audit = isAudit(index);
     std::optional<bool> deviated;
     if (const auto mine = m_mine.find(index); mine != m_mine.end()) {
         row.status = mine->second.status;
@@ -416,11 +425,7 @@ QueueRow WorkbenchSession::queueRow(int index) const
         row.status = other->second.status;
         row.annotator = other->second.annotator;
     }
-    const Annotation *label = nullptr;
-    if (const auto mine = m_mine.find(index); mine != m_mine.end() && finished(mine->second))
-        label = &mine->second;
-    else if (const auto other = m_others.find(index); other != m_others.end())
-        label = &other->second;
+    const std::optional<Annotation> label = countingLabel(index);
     if (label) {
         deviated = *label->outcome != Outcome::CleanSuccess;
         row.annotatedOnset = *label->outcome == Outcome::CleanSuccess ? -1 : label->tDev;
@@ -456,7 +461,7 @@ std::vector<QueueRow> WorkbenchSession::queueRows() const
         for (size_t k = 0; k < m_reviewOrder.size(); ++k)
             rows[size_t(m_reviewOrder[k])].rank = int(k) + 1;
     } else if (m_model) {
-        // Rank 1 is asked first under the strategy; held-out ones stay unranked.
+        // Rank 1 is asked first: the strategy's picks with the audit places among them.
         for (size_t k = 0; k < m_model->ranking.order.size(); ++k)
             rows[size_t(m_model->ranking.order[k])].rank = int(k) + 1;
     }
@@ -488,10 +493,8 @@ TrajectoryCurves WorkbenchSession::curves(int index) const
 std::pair<int, int> WorkbenchSession::budgetProgress() const
 {
     int done = 0;
-    for (int i : m_roundBudget) {
-        const auto mine = m_mine.find(i);
-        done += (mine != m_mine.end() && finished(mine->second)) || m_others.count(i);
-    }
+    for (int i : m_roundBudget)
+        done += countingLabel(i).has_value();
     return {done, int(m_roundBudget.size())};
 }
 

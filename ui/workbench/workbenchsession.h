@@ -39,8 +39,14 @@ public:
     const QString &datasetPath() const { return m_datasetPath; }
     const QString &fingerprint() const { return m_fingerprint; }
     const QString &annotator() const { return m_annotator; }
-    const WorkbenchSplit &split() const { return m_split; }
-    bool inQueue(int index) const;
+    // Every trajectory is in the queue; the audit set (a share drawn by hash of the fingerprint
+    // and key) is asked like the rest but never trained on.
+    const WorkbenchAudit &audit() const { return m_audit; }
+    bool isAudit(int index) const { return m_audit.contains(index); }
+    void setAuditShare(double share);
+    // The cost of labeling a trajectory, fitted on the store's recorded times of the counting
+    // labels (every annotator's) when there are enough, else the default.
+    const AnnotationCostModel &costModel() const { return m_cost; }
 
     // The current model (null before the first one) and its version in the store.
     std::shared_ptr<const WorkbenchModel> model() const { return m_model; }
@@ -53,6 +59,9 @@ public:
     void adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record);
     // A request that re-scores the newest saved version, when its files are still there.
     std::optional<WorkbenchTrainingRequest> savedModelRequest(QString *problem = nullptr);
+    // Fills what the session knows into a request: the counting labels with their annotator
+    // time, the cost model, the recorded versions and the fingerprint.
+    void prepareRequest(WorkbenchTrainingRequest &request) const;
     // Non-empty when the file has no policy features: what the detector reads instead.
     QString representationNotice() const;
     // Non-empty when the labels could not go next to a read-only dataset: where they went.
@@ -75,8 +84,9 @@ public:
     std::optional<int> undo();
     std::optional<int> redo();
 
-    // Labels the detector trains on: per trajectory this annotator's finished label, else the
-    // newest finished label of another annotator.
+    // The counting labels (core/store/countinglabel.h): per trajectory this annotator's counting
+    // label, else the newest counting label of another annotator; `seconds` is the recorded
+    // time, else the cost model's prediction for the trajectory's length.
     std::vector<HumanLabel> humanLabels() const;
     // Re-reads every label (another annotator saved); emits labelsReloaded.
     void reloadLabels();
@@ -111,6 +121,8 @@ Q_SIGNALS:
 
 private:
     void loadAnnotations();
+    // The label that counts for trajectory `index`, if any (the one rule, with this annotator as viewer).
+    std::optional<Annotation> countingLabel(int index) const;
     std::optional<int> applyReverted(const std::optional<UndoResult> &result);
     void loadLatestRound();
     void startRound();
@@ -122,10 +134,10 @@ private:
     std::shared_ptr<const RolloutDataset> m_dataset;
     std::unique_ptr<LabelStore> m_store;
     QString m_fingerprint;
-    WorkbenchSplit m_split;
-    std::vector<char> m_inQueue;
+    WorkbenchAudit m_audit;
+    AnnotationCostModel m_cost = defaultCostModel();
     std::map<int, Annotation> m_mine;   // this annotator's annotations by dataset index
-    std::map<int, Annotation> m_others; // the newest finished label of anyone else
+    std::map<int, Annotation> m_others; // the counting label among everyone else's
     std::shared_ptr<const WorkbenchModel> m_model;
     qint64 m_modelVersion = 0;
     QString m_pretrainedPath;

@@ -53,6 +53,8 @@
 #include <QTabWidget>
 #include <QTimer>
 
+#include <map>
+
 namespace failurespot {
 
 WorkbenchWindow::WorkbenchWindow(QWidget *parent)
@@ -318,17 +320,21 @@ void WorkbenchWindow::refreshModelPanel()
     WorkbenchSession *s = m_controller->session();
     if (!s)
         return;
-    m_model->setVersions(s->store().modelVersions(s->fingerprint()));
-    m_model->setHeldOutDescription(heldOutDescription(*s));
     const auto model = s->model();
+    const std::vector<ModelVersion> versions = s->store().modelVersions(s->fingerprint());
+    // The curve's points on today's audit labels, where the worker could score the version again.
+    m_model->setVersions(versions, model ? model->versionAuroc : std::map<qint64, double>());
+    m_model->setEstimatesText(estimatesDescription(*s));
     if (model)
         m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model, m_controller->taxonomy()));
     // Random's curve belongs to the model that computed it; a loaded version has none.
-    QList<QPointF> reference;
+    QList<QPointF> reference, byMinutes;
     if (model)
-        for (const RandomReferencePoint &p : model->randomReference.points)
+        for (const RandomReferencePoint &p : model->randomReference.points) {
             reference.append(QPointF(p.labels, p.timestampAuroc));
-    m_model->setRandomReference(reference, model ? model->randomReference.source : QString());
+            byMinutes.append(QPointF(p.seconds / 60.0, p.timestampAuroc));
+        }
+    m_model->setRandomReference(reference, model ? model->randomReference.source : QString(), byMinutes);
     m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
                                  : tr("No model yet: pretraining on weak labels from the policy's actions…"));
 }
@@ -476,8 +482,6 @@ bool WorkbenchWindow::showTrajectory(const QString &key)
     const int index = s ? s->dataset()->indexOf(key) : -1;
     if (index < 0)
         return false;
-    if (!s->inQueue(index))
-        m_actions->action(actions::viewInspection)->setChecked(true); // held out: only inspection lists it
     m_queue->selectTrajectory(index);
     return true;
 }

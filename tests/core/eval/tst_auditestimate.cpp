@@ -62,16 +62,29 @@ private Q_SLOTS:
         QVERIFY(!auditTimestampAuroc({s[1]}, {y[1]}).defined());
     }
 
+    void intervalCoversTheTruth_data()
+    {
+        QTest::addColumn<int>("size");
+        QTest::addColumn<int>("failEvery");
+        QTest::addColumn<double>("atLeast");
+        QTest::newRow("12 audits, a third failing") << 12 << 3 << 0.85;
+        QTest::newRow("7 audits, a fifth failing") << 7 << 5 << 0.7;
+        QTest::newRow("30 audits, a fifth failing") << 30 << 5 << 0.8;
+    }
+
     void intervalCoversTheTruth()
     {
+        QFETCH(int, size);
+        QFETCH(int, failEvery);
+        QFETCH(double, atLeast);
         // Trajectories whose failing steps score a little higher; the population AUROC is
-        // measured on 4,000 of them; 200 audits of 12 trajectories each: the 95 % bootstrap
-        // interval covers it in most (percentile bootstrap intervals of small samples are a
-        // little narrow, so at least 85 %, not exactly 95 %).
+        // measured on 4,000 of them; 200 audits: the 95 % interval covers it in most (measured:
+        // 87 % of 192 with 12 audits, 82 % of 79 with 7, 86 % of 199 with 30; a bootstrap of a
+        // few trajectories stays a little narrow, docs/method.md says so).
         std::mt19937 rng(5);
         std::normal_distribution<float> noise;
         auto trajectory = [&](Eigen::VectorXf &score, Eigen::VectorXf &label) {
-            const bool failed = rng() % 3 == 0;
+            const bool failed = rng() % unsigned(failEvery) == 0;
             score.resize(20);
             label.setZero(20);
             for (int t = 0; t < 20; ++t) {
@@ -85,8 +98,8 @@ private Q_SLOTS:
         const double truth = auditTimestampAuroc(allS, allY, 0, 0).value;
         int covered = 0, defined = 0;
         for (int audit = 0; audit < 200; ++audit) {
-            std::vector<Eigen::VectorXf> s(12), y(12);
-            for (int k = 0; k < 12; ++k)
+            std::vector<Eigen::VectorXf> s(static_cast<size_t>(size)), y(static_cast<size_t>(size));
+            for (int k = 0; k < size; ++k)
                 trajectory(s[size_t(k)], y[size_t(k)]);
             const Estimate e = auditTimestampAuroc(s, y, unsigned(audit), 500);
             if (!std::isfinite(e.low))
@@ -94,8 +107,9 @@ private Q_SLOTS:
             ++defined;
             covered += truth >= e.low && truth <= e.high;
         }
-        QVERIFY(defined > 150);
-        QVERIFY2(covered >= 0.85 * defined, qPrintable(QStringLiteral("%1 of %2").arg(covered).arg(defined)));
+        qInfo("%d audits: interval in %d of 200, covering in %d", size, defined, covered);
+        QVERIFY(defined > 20);
+        QVERIFY2(covered >= atLeast * defined, qPrintable(QStringLiteral("%1 of %2").arg(covered).arg(defined)));
     }
 };
 

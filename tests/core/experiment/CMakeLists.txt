@@ -7,5 +7,6 @@ fs_add_test(NAME tst_experimentfeatures SOURCES tst_experimentfeatures.cpp stati
 fs_add_test(NAME tst_realismstatistics SOURCES tst_realismstatistics.cpp LIBS core)
 fs_add_test(NAME tst_realism SOURCES tst_realism.cpp LIBS core)
 fs_add_test(NAME tst_realismcomparison SOURCES tst_realismcomparison.cpp LIBS core)
+fs_add_test(NAME tst_realisminterval SOURCES tst_realisminterval.cpp LIBS core)
 fs_add_test(NAME tst_learningcurve SOURCES tst_learningcurve.cpp LIBS core TIMEOUT 600)
 fs_add_test(NAME tst_experimentshards SOURCES tst_experimentshards.cpp LIBS core TIMEOUT 600)

@@ -55,6 +55,23 @@ private:
             .value(QStringLiteral("mean")).toDouble(std::nan(""));
     }
 
+    // A file without ground truth: a copy of the simulated one with outcomes only.
+    QString outcomesOnlyFile() const
+    {
+        const QString noTruth = m_dir.filePath(QStringLiteral("no-truth.h5"));
+        if (QFile::exists(noTruth))
+            return noTruth;
+        auto source = openRolloutDataset(m_file);
+        RolloutWriter writer(noTruth, source->info());
+        for (int i = 0; i < source->size(); ++i) {
+            TrajectoryInfo info = source->trajectory(i);
+            info.hasGroundTruth = false;
+            writer.writeTrajectory(info, source->loadTrajectory(i));
+        }
+        writer.finish();
+        return noTruth;
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
@@ -181,6 +198,27 @@ private Q_SLOTS:
         QCOMPARE(seen(QStringLiteral("x")).value(QStringLiteral("labels_to_95")).toObject().value(QStringLiteral("ratio_to_random")).toDouble(), 0.5);
     }
 
+    void outcomesRevealedWithoutTimestamps()
+    {
+        // Data without timestamps: the rounds reveal outcomes, the trajectory AUROC is measured.
+        LearningCurvePlan p = plan(QStringLiteral("outcomes"));
+        p.datasets = {outcomesOnlyFile()};
+        p.revealOutcomes = true;
+        p.seeds = 1;
+        const QJsonObject results = runLearningCurves(p).results;
+        QCOMPARE(results.value(QStringLiteral("reveal")).toString(), QStringLiteral("outcomes"));
+        const QJsonObject entry = results.value(QStringLiteral("datasets")).toObject().value(QStringLiteral("no-truth")).toObject();
+        QVERIFY2(entry.value(QStringLiteral("labels")).toString().contains(QLatin1String("outcomes")), qPrintable(entry.value(QStringLiteral("labels")).toString()));
+        const QJsonArray points = entry.value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                      .value(QStringLiteral("curves")).toObject().value(QStringLiteral("random")).toObject()
+                                      .value(QStringLiteral("0")).toObject().value(QStringLiteral("points")).toArray();
+        QVERIFY(points.last().toObject().value(QStringLiteral("seen")).toObject().value(QStringLiteral("trajectory_auroc")).isDouble());
+        // Outcomes and a label database at once are refused.
+        p.labelDatabase = m_dir.filePath(QStringLiteral("none.db"));
+        p.outputDir = m_dir.filePath(QStringLiteral("outcomes-and-db"));
+        QVERIFY_THROWS_EXCEPTION(DataError, runLearningCurves(p));
+    }
+
     void holmAndTTestByHand()
     {
         // Holm on 0.01, 0.04, 0.03, NaN (m = 3): sorted 0.01 x 3 = 0.03, 0.03 x 2 = 0.06, 0.04 x 1 -> max 0.06.
@@ -213,7 +251,7 @@ private Q_SLOTS:
         }
         LearningCurvePlan p = plan(QStringLiteral("one-task"));
         p.datasets = {oneTask};
-        p.strategies = {QStringLiteral("random"), QStringLiteral("entropy")};
+        p.strategies = {QStringLiteral("random"), QStringLiteral("entropy"), QStringLiteral("auto")};
         p.seeds = 2;
         p.maxFraction = 0.5;
         p.roundFraction = 0.1;
@@ -234,6 +272,17 @@ private Q_SLOTS:
         const QByteArray text = md.readAll();
         QVERIFY2(text.contains("n/a (one task)"), text.constData());
         QCOMPARE(results.value(QStringLiteral("default_strategy")).toString(), strategyName(defaultStrategy()));
+        // Auto's rounds are the bandit's arms, counted in the summary.
+        const QJsonObject arms = entry.value(QStringLiteral("starts")).toObject().value(QStringLiteral("weak")).toObject()
+                                     .value(QStringLiteral("summary")).toObject().value(QStringLiteral("auto")).toObject()
+                                     .value(QStringLiteral("arms")).toObject();
+        double share = 0.0;
+        for (auto a = arms.begin(); a != arms.end(); ++a) {
+            QVERIFY2(parseStrategy(a.key()) && *parseStrategy(a.key()) != SelectionStrategy::Auto, qPrintable(a.key()));
+            share += a.value().toObject().value(QStringLiteral("share")).toDouble();
+        }
+        QVERIFY(arms.size() >= 2);
+        QVERIFY(std::abs(share - 1.0) < 1e-9);
     }
 
     void statisticsByHand()
@@ -273,18 +322,7 @@ private Q_SLOTS:
         blindAuto.auditShare = 0.0;
         refuses(blindAuto, "audit share above 0");
 
-        // A file without ground truth: a copy of the simulated one with outcomes only.
-        const QString noTruth = m_dir.filePath(QStringLiteral("no-truth.h5"));
-        {
-            auto source = openRolloutDataset(m_file);
-            RolloutWriter writer(noTruth, source->info());
-            for (int i = 0; i < source->size(); ++i) {
-                TrajectoryInfo info = source->trajectory(i);
-                info.hasGroundTruth = false;
-                writer.writeTrajectory(info, source->loadTrajectory(i));
-            }
-            writer.finish();
-        }
+        const QString noTruth = outcomesOnlyFile();
         LearningCurvePlan blind = plan(QStringLiteral("bad3"));
         blind.datasets = {noTruth};
         refuses(blind, "gt_t_dev");

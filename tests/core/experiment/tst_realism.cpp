@@ -2,17 +2,22 @@
 
 #include "data/dataerror.h"
 #include "eval/metrics.h"
+#include "experiment/experimentsplit.h"
 #include "experiment/realism.h"
+#include "experiment/realismentries.h"
+#include "experiment/realismunits.h"
 
 #include <QTest>
 
 #include <cmath>
+#include <numeric>
 #include <random>
 
 using namespace failurespot;
 
 // The detection side of the realism report (1 early predictability, 5 the seen/unseen gap,
-// 6 the action side), its input checks, and the whole report on in-memory files.
+// 6 the action side), its input checks, the bootstrap behind the intervals (units, resamples)
+// and the whole report on in-memory files.
 class TestRealism : public QObject
 {
     Q_OBJECT
@@ -54,6 +59,30 @@ private:
                     mse[t] = failed ? 2.0f : 1.0f;
                 }
                 dataset.add(task, failed, x, withSignals ? mse : Eigen::VectorXf());
+            }
+        }
+    }
+
+    // Tasks that differ in size, outcome mix, offset and length, so no statistic of a resample
+    // equals the file's by accident: task k has 3 + k trajectories, features [k + noise, a
+    // random walk, noise], chunk_mse higher on failures late in the rollout.
+    static void fillUneven(MemoryDataset &dataset, int tasks)
+    {
+        std::mt19937 rng(29);
+        std::normal_distribution<float> noise;
+        for (int task = 0; task < tasks; ++task) {
+            for (int k = 0; k < (tasks == 1 ? 12 : 3 + task); ++k) {
+                const bool failed = (k + task) % 3 == 0;
+                const int T = 6 + (k * 5 + task * 3) % 11;
+                RowMatrixXf x(T, 3);
+                Eigen::VectorXf mse(T);
+                float walk = 0.0f;
+                for (int t = 0; t < T; ++t) {
+                    walk += noise(rng);
+                    x.row(t) << float(task) + 0.3f * noise(rng), walk, noise(rng);
+                    mse[t] = 1.0f + (failed ? float(t) / float(T) : 0.1f) + 0.2f * std::abs(noise(rng));
+                }
+                dataset.add(task, failed, x, mse);
             }
         }
     }
@@ -206,6 +235,9 @@ private Q_SLOTS:
         QVERIFY(r.action.applicable);
         QCOMPARE(r.action.stacAuroc, 1.0);
         QCOMPARE(r.action.meanRatio, 2.0);
+        QCOMPARE(r.resamples.unit, QStringLiteral("tasks"));
+        QCOMPARE(r.resamples.units, 10);
+        QCOMPARE(int(r.resamples.values.size()), kRealismResamples);
     }
 
     void invisibleOutcomeIsNotPredictable()
@@ -218,19 +250,110 @@ private Q_SLOTS:
         QVERIFY2(std::abs(r.early.unseen[3].mean() - 0.5) < 0.2, qPrintable(QString::number(r.early.unseen[3].mean())));
     }
 
-    void tooFewTasksLeavesTheRest()
+    void oneTaskSplitsItsRollouts()
     {
-        // One task: the protocol needs some tasks seen and some unseen.
+        // One task: SAFE-MLP trains on 60 % of its rollouts and is evaluated on the other 40 %
+        // (the seen rows); there is no unseen set, so unseen and the gap are n/a (one task).
         MemoryDataset dataset;
         fill(dataset, 2.0f, 1, false);
         const RealismReport r = computeRealism(dataset, seeds());
-        QVERIFY(!r.early.applicable);
-        QVERIFY2(r.early.reason.contains(QLatin1String("tasks")), qPrintable(r.early.reason));
+        QVERIFY(r.early.applicable);
+        QVERIFY(r.early.singleTask);
+        QCOMPARE(r.early.seen[3].defined(), 2); // 2 of the 5 held-out rollouts failed: defined on both seeds
+        QVERIFY(r.early.unseen[3].perSeed.empty() && r.early.gap.perSeed.empty());
+        for (const RealismEntry &e : realismEntries(r))
+            if (e.key.startsWith(QLatin1String("early.unseen")) || e.key == QLatin1String("gap"))
+                QCOMPARE(e.reason, QString::fromLatin1(kNotApplicableUnseen));
         QVERIFY(!r.action.applicable); // no chunks, no chunk_mse
         // One task has no variance between tasks; what varies is the separation and t / 10.
         QCOMPARE(r.taskShare, 0.0);
         QCOMPARE(r.effectiveDimension, 2);
         QCOMPARE(r.smoothness.trajectories, 12);
+        // The bootstrap draws trajectories.
+        QCOMPARE(r.resamples.unit, QStringLiteral("trajectories"));
+        QCOMPARE(r.resamples.units, 12);
+        QCOMPARE(int(r.resamples.values.size()), kRealismResamples);
+    }
+
+    void unitsGiveTheFileStatistics_data()
+    {
+        QTest::addColumn<int>("tasks");
+        QTest::addColumn<long long>("maxScatterDoubles");
+        QTest::addColumn<int>("units");
+        QTest::addColumn<bool>("grouped");
+        QTest::newRow("ten tasks") << 10 << kMaxScatterDoubles << 10 << false;
+        QTest::newRow("one task: trajectories") << 1 << kMaxScatterDoubles << 12 << false;
+        // Room for 4 scatter matrices of 3 x 3: ten tasks pooled into 4 groups.
+        QTest::newRow("tasks pooled into groups") << 10 << 36LL << 4 << true;
+        QTest::newRow("trajectories pooled into groups") << 1 << 27LL << 3 << true;
+    }
+
+    void unitsGiveTheFileStatistics()
+    {
+        // Every unit drawn once is the file itself: the unit formulas must give its statistics.
+        QFETCH(int, tasks);
+        QFETCH(long long, maxScatterDoubles);
+        QFETCH(int, units);
+        QFETCH(bool, grouped);
+        MemoryDataset dataset;
+        fillUneven(dataset, tasks);
+        const ExperimentData data = loadExperimentData(dataset, {}, false);
+        const RealismUnits u(data, 0, maxScatterDoubles);
+        QCOMPARE(u.count(), units);
+        QCOMPARE(u.grouped(), grouped);
+        const RealismResample all = u.statistics(std::vector<int>(size_t(units), 1));
+        QVERIFY2(std::abs(all.taskShare - taskVarianceShare(data.features, data.task)) < 1e-9, qPrintable(QString::number(all.taskShare)));
+        QCOMPARE(all.effectiveDimension, double(effectiveDimension(data.features.rows)));
+        QCOMPARE(all.smoothness, temporalSmoothness(data.features).median);
+        const ActionSide a = actionSide(data);
+        QVERIFY(std::abs(all.stacAuroc - a.stacAuroc) < 1e-12);
+        QVERIFY(std::abs(all.meanRatio - a.meanRatio) < 1e-12);
+    }
+
+    void aResampleIsTheFileItDraws()
+    {
+        // Task 0 drawn twice, task 1 once, the rest never: the statistics of the file that holds
+        // exactly those trajectories (task 0's twice).
+        MemoryDataset dataset, drawn;
+        fillUneven(dataset, 4);
+        for (int copy : {0, 1, 2})
+            for (int i = 0; i < dataset.size(); ++i) {
+                const int task = dataset.trajectories()[size_t(i)].taskId;
+                if ((copy < 2 && task == 0) || (copy == 2 && task == 1)) {
+                    const TrajectoryData d = dataset.loadTrajectory(i);
+                    drawn.add(task, !dataset.trajectories()[size_t(i)].success, d.features, d.signals.at(QStringLiteral("chunk_mse")));
+                }
+            }
+        const ExperimentData data = loadExperimentData(dataset, {}, false), expected = loadExperimentData(drawn, {}, false);
+        const RealismResample r = RealismUnits(data).statistics({2, 1, 0, 0});
+        QVERIFY(std::abs(r.taskShare - taskVarianceShare(expected.features, expected.task)) < 1e-9);
+        QCOMPARE(r.effectiveDimension, double(effectiveDimension(expected.features.rows)));
+        QCOMPARE(r.smoothness, temporalSmoothness(expected.features).median);
+        QVERIFY(std::abs(r.stacAuroc - actionSide(expected).stacAuroc) < 1e-12);
+        QVERIFY(std::abs(r.meanRatio - actionSide(expected).meanRatio) < 1e-12);
+        // One task drawn alone has no variance between tasks.
+        QCOMPARE(RealismUnits(data).statistics({0, 0, 4, 0}).taskShare, 0.0);
+    }
+
+    void resamplingIsSeeded()
+    {
+        MemoryDataset dataset;
+        fillUneven(dataset, 5);
+        const ExperimentData data = loadExperimentData(dataset, {}, false);
+        const RealismResamples a = resampleRealism(data, 30, 4), b = resampleRealism(data, 30, 4), c = resampleRealism(data, 30, 5);
+        QCOMPARE(a.units, 5);
+        QCOMPARE(a.unit, QStringLiteral("tasks"));
+        bool differs = false;
+        for (size_t k = 0; k < a.values.size(); ++k) {
+            QCOMPARE(a.values[k].taskShare, b.values[k].taskShare);
+            QCOMPARE(a.values[k].stacAuroc, b.values[k].stacAuroc);
+            differs = differs || a.values[k].taskShare != c.values[k].taskShare;
+        }
+        QVERIFY(differs);
+        std::mt19937 rng(1);
+        const std::vector<int> w = resampleWeights(7, rng);
+        QCOMPARE(int(w.size()), 7);
+        QCOMPARE(std::accumulate(w.begin(), w.end(), 0), 7); // 7 draws with replacement
     }
 
     void cancelStops()

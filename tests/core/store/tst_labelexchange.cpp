@@ -56,12 +56,14 @@ private:
         fail.note = QStringLiteral("gripper \"slips\", then\nstalls");
         fail.failureMode = QStringLiteral("stagnation");
         fail.secondsSpent = 12.25;
+        fail.timestepsWatched = 4;
         store.save(fail);
         store.save(label(QStringLiteral("demo_2"), QStringLiteral("bob"), Outcome::Failure, 3));
         store.save(label(QStringLiteral("demo1"), QStringLiteral("alice"), Outcome::CleanSuccess));
         Annotation recovered = label(QStringLiteral("demo_10"), QStringLiteral("bob"), Outcome::Recovered, 1, 4);
         recovered.failureMode = QStringLiteral("drop");
         recovered.secondsSpent = 3.1;
+        recovered.timestepsWatched = 6; // T = 6: all of it
         store.save(recovered);
         Annotation unclear = label(QStringLiteral("demo_10"), QStringLiteral("alice"), Outcome::Recovered);
         unclear.outcome.reset();
@@ -119,10 +121,12 @@ private Q_SLOTS:
     {
         roundTrip(LabelFormat::Csv, QStringLiteral(".csv"));
         const QByteArray csv = readAll(m_dir.filePath(QStringLiteral("a.csv")));
-        QVERIFY(csv.startsWith("trajectory,dataset,outcome,status,t_dev,t_rec,annotator,note,failure_mode,failure_mode_name,seconds_spent,source,created,updated\n"));
+        QVERIFY(csv.startsWith("trajectory,dataset,outcome,status,t_dev,t_rec,annotator,note,failure_mode,failure_mode_name,seconds_spent,"
+                               "timesteps_watched,source,created,updated\n"));
         QVERIFY(!csv.contains(",-1,"));
-        // demo1, alice, clean success: no t_dev, t_rec, failure mode -> empty fields.
-        QVERIFY(csv.contains("demo1," + m_fingerprint.toUtf8() + ",clean success,labeled,,,alice,,,,0,human,"));
+        // demo1, alice, clean success: no t_dev, t_rec, failure mode -> empty fields; no time recorded.
+        QVERIFY(csv.contains("demo1," + m_fingerprint.toUtf8() + ",clean success,labeled,,,alice,,,,0,0,human,"));
+        QVERIFY(csv.contains(",recovered,labeled,1,4,bob,,drop,missed or dropped object,3.1,6,human,"));
         QVERIFY(csv.contains("\"gripper \"\"slips\"\", then\nstalls\""));
     }
 
@@ -137,6 +141,100 @@ private Q_SLOTS:
         QCOMPARE(clean[QStringLiteral("trajectory")].toString(), QStringLiteral("demo1"));
         QVERIFY(clean[QStringLiteral("t_dev")].isNull());
         QVERIFY(clean[QStringLiteral("t_rec")].isNull());
+        const QJsonObject failed = rows[1].toObject(); // demo_2, alice
+        QCOMPARE(failed[QStringLiteral("seconds_spent")].toDouble(), 12.25);
+        QCOMPARE(failed[QStringLiteral("timesteps_watched")].toInt(), 4);
+    }
+
+    // What a label cost survives export -> import in both lossless formats.
+    void recordedCostRoundTrips_data()
+    {
+        QTest::addColumn<int>("format");
+        QTest::newRow("csv") << int(LabelFormat::Csv);
+        QTest::newRow("json") << int(LabelFormat::Json);
+    }
+    void recordedCostRoundTrips()
+    {
+        QFETCH(int, format);
+        LabelStore first(newDatabase());
+        fill(first);
+        const QString file = m_dir.filePath(format == int(LabelFormat::Csv) ? QStringLiteral("cost.csv") : QStringLiteral("cost.json"));
+        writeLabelFile(collectLabels(first), LabelFormat(format), file);
+        LabelStore second(newDatabase());
+        std::vector<ImportProblem> problems;
+        LabelImportOptions options;
+        options.dataset = m_fingerprint;
+        options.rollouts = m_dataset.get();
+        const std::vector<ImportRow> rows = readLabelFile(file, LabelFormat(format), problems);
+        QVERIFY(problems.empty());
+        QVERIFY(importLabels(second, rows, options).ok());
+        for (const Annotation &a : first.annotations(m_fingerprint)) {
+            const auto copied = second.find(m_fingerprint, a.trajectory, a.annotator);
+            QVERIFY(copied);
+            QCOMPARE(copied->secondsSpent, a.secondsSpent);
+            QCOMPARE(copied->timestepsWatched, a.timestepsWatched);
+        }
+        QCOMPARE(second.find(m_fingerprint, QStringLiteral("demo_10"), QStringLiteral("bob"))->timestepsWatched, 6);
+    }
+
+    // Files from before the column (or other tools) import with 0 timesteps watched: not measured.
+    void filesWithoutTimestepsWatchedImport()
+    {
+        const QString file = m_dir.filePath(QStringLiteral("older.csv"));
+        testfiles::writeBytes(file, QStringLiteral("trajectory,dataset,outcome,status,t_dev,t_rec,annotator,seconds_spent\n"
+                                                   "demo_2,%1,failure,labeled,2,,carol,7.5\n")
+                                        .arg(m_fingerprint)
+                                        .toUtf8());
+        LabelStore store(newDatabase());
+        registerRolloutDataset(store, *m_dataset);
+        std::vector<ImportProblem> problems;
+        const std::vector<ImportRow> rows = readLabelFile(file, LabelFormat::Csv, problems);
+        QVERIFY(problems.empty());
+        QVERIFY(importLabels(store, rows, LabelImportOptions{}).ok());
+        const auto a = store.find(m_fingerprint, QStringLiteral("demo_2"), QStringLiteral("carol"));
+        QVERIFY(a);
+        QCOMPARE(a->secondsSpent, 7.5);
+        QCOMPARE(a->timestepsWatched, 0);
+    }
+
+    // A bad timesteps_watched is refused per row, naming the field.
+    void badTimestepsWatchedIsRefused_data()
+    {
+        QTest::addColumn<QString>("suffix");
+        QTest::addColumn<QByteArray>("row");
+        QTest::addColumn<QString>("words");
+        QTest::newRow("csv: not a number") << ".csv" << QByteArray("many") << "'many' is not a number";
+        QTest::newRow("csv: beyond T") << ".csv" << QByteArray("6") << "outside [0, T = 5]";
+        QTest::newRow("json: a fraction") << ".json" << QByteArray("2.5") << "whole number";
+        QTest::newRow("json: negative") << ".json" << QByteArray("-1") << "whole number";
+        QTest::newRow("json: text") << ".json" << QByteArray("\"4\"") << "whole number";
+    }
+    void badTimestepsWatchedIsRefused()
+    {
+        QFETCH(QString, suffix);
+        QFETCH(QByteArray, row);
+        QFETCH(QString, words);
+        const QByteArray fp = m_fingerprint.toUtf8();
+        const QString file = m_dir.filePath(QStringLiteral("bad-watched") + suffix);
+        if (suffix == QLatin1String(".csv"))
+            testfiles::writeBytes(file, "trajectory,dataset,outcome,status,t_dev,annotator,timesteps_watched\n"
+                                        "demo_2," + fp + ",failure,labeled,2,carol," + row + "\n");
+        else
+            testfiles::writeBytes(file, "[{\"trajectory\": \"demo_2\", \"dataset\": \"" + fp +
+                                            "\", \"outcome\": \"failure\", \"t_dev\": 2, \"annotator\": \"carol\", "
+                                            "\"timesteps_watched\": " + row + "}]");
+        LabelStore store(newDatabase());
+        registerRolloutDataset(store, *m_dataset);
+        std::vector<ImportProblem> problems;
+        const auto rows = readLabelFile(file, labelFormatForFile(file), problems);
+        const LabelImportResult result = importLabels(store, rows, LabelImportOptions{}, problems);
+        QVERIFY(!result.ok());
+        QCOMPARE(int(result.problems.size()), 1);
+        QCOMPARE(result.problems[0].row, 1);
+        QCOMPARE(result.problems[0].trajectory, QStringLiteral("demo_2"));
+        QCOMPARE(result.problems[0].field, QStringLiteral("timesteps_watched"));
+        QVERIFY2(result.problems[0].message.contains(words), qPrintable(result.problems[0].text()));
+        QVERIFY(store.annotations(m_fingerprint).empty());
     }
 
     void labelStudioTasks()
@@ -151,6 +249,8 @@ private Q_SLOTS:
         const QJsonArray failed = byKey[QStringLiteral("demo_2")][QStringLiteral("annotations")].toArray();
         QCOMPARE(failed.size(), 2); // alice and bob
         QCOMPARE(failed[0][QStringLiteral("meta")][QStringLiteral("annotator")].toString(), QStringLiteral("alice"));
+        QCOMPARE(failed[0][QStringLiteral("lead_time")].toDouble(), 12.25);
+        QCOMPARE(failed[0][QStringLiteral("meta")][QStringLiteral("timesteps_watched")].toInt(), 4);
         const QJsonObject result = failed[0][QStringLiteral("result")].toArray()[0].toObject();
         QCOMPARE(result[QStringLiteral("type")].toString(), QStringLiteral("timelinelabels"));
         const QJsonObject range = result[QStringLiteral("value")][QStringLiteral("ranges")].toArray()[0].toObject();

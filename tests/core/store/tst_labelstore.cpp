@@ -1,6 +1,7 @@
 #include "bothbackendstest.h"
 #include "oldschemadatabase.h"
 #include "store/labelstore.h"
+#include "store/labeltime.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
 #include "store/storeerror.h"
@@ -20,7 +21,8 @@ Q_DECLARE_METATYPE(Edit)
 
 // The label store's contract, on both backends (every test runs once per row of
 // initTestCase_data: "sqlite" and "postgresql"): validation before any write, durable saves with
-// an event log, undo/redo across trajectories, schema migrations, the writer lock.
+// an event log, undo/redo across trajectories, schema migrations, the writer lock, the recorded
+// labeling times.
 class TestLabelStore : public BothBackendsTest
 {
     Q_OBJECT
@@ -94,6 +96,34 @@ private Q_SLOTS:
         QCOMPARE(store.save(tagged).failureMode, QStringLiteral("stagnation"));
     }
 
+    // The newest step (5, timesteps_watched): a version-4 database with a tagged label opens as
+    // the current version; the label is intact with 0 timesteps watched ("not measured"), and
+    // the new column takes values.
+    void upgradesAVersionFourDatabase()
+    {
+        const QString path = freshLocation();
+        const QString error = createOldSchemaDatabase(path, 4, QStringLiteral("drop"));
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        LabelStore store(path);
+        QCOMPARE(store.schemaVersion(), 5);
+        QCOMPARE(SchemaMigrator::latestVersion(), 5); // a newer step needs its own upgrade test
+        const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
+        QVERIFY(old);
+        QCOMPARE(old->tDev, 7);
+        QCOMPARE(old->failureMode, QStringLiteral("drop"));
+        QCOMPARE(old->status, AnnotationStatus::Labeled);
+        QCOMPARE(old->created, QDateTime::fromString(QStringLiteral("2026-01-01T00:00:00.000Z"), Qt::ISODateWithMs));
+        QCOMPARE(old->timestepsWatched, 0);
+        Annotation watched = *old;
+        watched.timestepsWatched = 20; // T = 20: every timestep
+        store.save(watched);
+        QCOMPARE(store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"))->timestepsWatched, 20);
+        // Opening it again applies nothing twice.
+        LabelStore again(path);
+        QCOMPARE(again.schemaVersion(), 5);
+        QCOMPARE(again.annotations(QStringLiteral("fp")).size(), size_t(1));
+    }
+
     void refusesANewerSchema()
     {
         const QString path = freshLocation();
@@ -121,6 +151,7 @@ private Q_SLOTS:
         Annotation a = failure();
         a.note = QStringLiteral("misses the bowl");
         a.secondsSpent = 12.5;
+        a.timestepsWatched = 9;
         a.failureMode = QStringLiteral("repeated-grasp");
         const Annotation stored = store->save(a);
         QVERIFY(stored.id > 0);
@@ -129,6 +160,7 @@ private Q_SLOTS:
         QVERIFY(back);
         QVERIFY(back->sameLabel(a));
         QCOMPARE(back->secondsSpent, 12.5);
+        QCOMPARE(back->timestepsWatched, 9);
         QCOMPARE(store->annotations(m_dataset).size(), size_t(1));
         QCOMPARE(store->events(m_dataset).size(), size_t(1));
     }
@@ -163,6 +195,10 @@ private Q_SLOTS:
         QTest::newRow("labeled without outcome") << Edit([](Annotation &a) { a.outcome.reset(); }) << "outcome" << "needs an outcome";
         QTest::newRow("unknown trajectory") << Edit([](Annotation &a) { a.trajectory = QStringLiteral("nope"); }) << "trajectory" << "unknown trajectory";
         QTest::newRow("no annotator") << Edit([](Annotation &a) { a.annotator.clear(); }) << "annotator" << "needs an annotator";
+        QTest::newRow("timesteps watched beyond T") << Edit([](Annotation &a) { a.timestepsWatched = 13; }) << "timesteps_watched"
+                                                    << "outside [0, T = 12]";
+        QTest::newRow("negative timesteps watched") << Edit([](Annotation &a) { a.timestepsWatched = -1; }) << "timesteps_watched"
+                                                    << "outside";
         QTest::newRow("unknown failure mode") << Edit([](Annotation &a) { a.failureMode = QStringLiteral("sneezing"); }) << "failure_mode" << "sneezing";
     }
     void rejectsInvalid()
@@ -186,6 +222,78 @@ private Q_SLOTS:
         QVERIFY(store->annotations(m_dataset).empty()); // nothing written
         QVERIFY(store->events(m_dataset).empty());
         QVERIFY(store->unsaved().empty()); // invalid labels are not kept for saving elsewhere
+    }
+
+    // The event log carries the time and the timesteps watched: undo brings back the earlier
+    // label's, redo the later one's.
+    void undoRestoresTheRecordedCost()
+    {
+        auto store = freshStore();
+        Annotation a = failure(4);
+        a.secondsSpent = 8.5;
+        a.timestepsWatched = 5;
+        store->save(a);
+        a.tDev = 6;
+        a.secondsSpent = 21.25;
+        a.timestepsWatched = 12;
+        store->save(a);
+        const auto undone = store->undo(QStringLiteral("ann"));
+        QCOMPARE(undone->state->timestepsWatched, 5);
+        const auto stored = store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"));
+        QCOMPARE(stored->timestepsWatched, 5);
+        QCOMPARE(stored->secondsSpent, 8.5);
+        store->redo(QStringLiteral("ann"));
+        QCOMPARE(store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"))->timestepsWatched, 12);
+    }
+
+    // What the cost model is fitted on: every annotator's counting label (labeled, or needs
+    // review, with an outcome) with its seconds and timesteps, nothing else.
+    void recordedTimesAreTheCountingLabels()
+    {
+        auto store = freshStore();
+        Annotation ann = failure(4);
+        ann.secondsSpent = 30.5;
+        ann.timestepsWatched = 12;
+        store->save(ann);
+        Annotation bob = failure(5);
+        bob.annotator = QStringLiteral("bob");
+        bob.status = AnnotationStatus::NeedsReview;
+        bob.secondsSpent = 41.0;
+        bob.timestepsWatched = 11;
+        store->save(bob);
+        Annotation clean;
+        clean.dataset = m_dataset;
+        clean.trajectory = QStringLiteral("ok");
+        clean.annotator = QStringLiteral("ann");
+        clean.outcome = Outcome::CleanSuccess;
+        clean.status = AnnotationStatus::Labeled;
+        clean.secondsSpent = 6.0;
+        clean.timestepsWatched = 3;
+        store->save(clean);
+        Annotation skipped = clean; // does not count
+        skipped.trajectory = QStringLiteral("unknown-outcome");
+        skipped.outcome.reset();
+        skipped.status = AnnotationStatus::Skipped;
+        skipped.secondsSpent = 2.0;
+        skipped.timestepsWatched = 1;
+        store->save(skipped);
+        Annotation unfinished = failure(-1); // does not count: no onset yet, still unlabeled
+        unfinished.annotator = QStringLiteral("carol");
+        unfinished.status = AnnotationStatus::Unlabeled;
+        unfinished.secondsSpent = 9.0;
+        unfinished.timestepsWatched = 4;
+        store->save(unfinished);
+
+        const std::vector<LabelTime> times = recordedLabelTimes(*store, m_dataset);
+        // Store order: trajectory ("ok" before "bad"), then annotator.
+        QCOMPARE(times.size(), size_t(3));
+        QCOMPARE(times[0].seconds, 6.0);
+        QCOMPARE(times[0].timestepsWatched, 3);
+        QCOMPARE(times[1].seconds, 30.5);
+        QCOMPARE(times[1].timestepsWatched, 12);
+        QCOMPARE(times[2].seconds, 41.0);
+        QCOMPARE(times[2].timestepsWatched, 11);
+        QVERIFY(recordedLabelTimes(*store, QStringLiteral("no-such-dataset")).empty());
     }
 
     void batchesLandWholeOrNotAtAll()

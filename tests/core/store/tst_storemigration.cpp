@@ -35,6 +35,7 @@ private:
         a.status = AnnotationStatus::Labeled;
         a.tDev = tDev;
         a.secondsSpent = 1.0 / 3.0;
+        a.timestepsWatched = tDev + 11; // T = 30
         a.note = QStringLiteral("grip slips, 'twice' \\ then drops");
         return a;
     }
@@ -126,6 +127,7 @@ private Q_SLOTS:
         const auto redone = pg.redo(QStringLiteral("ann"));
         QVERIFY(redone);
         QCOMPARE(redone->state->tDev, 9);
+        QCOMPARE(redone->state->timestepsWatched, 20); // the event log's copy carries it too
         QCOMPARE(pg.undo(QStringLiteral("bob"))->trajectory, QStringLiteral("demo_3"));
         pg.save(label(QStringLiteral("demo_1"), QStringLiteral("carol"), 7));
         QVERIFY(pg.addModelVersion(ModelVersion{0, m_dataset, QStringLiteral("mlp"), 0, {}, {}, {}, {}}) > 2);

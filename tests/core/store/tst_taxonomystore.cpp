@@ -200,15 +200,16 @@ private Q_SLOTS:
         QVERIFY(store.taxonomyEvents().empty());
     }
 
-    // A version-3 database with a labeled mode opens as version 4 with the built-in taxonomy.
+    // A version-3 database with a labeled mode opens with the built-in taxonomy (step 4) and
+    // on to the current version (tst_labelstore's upgradesAVersionFourDatabase guards the newest).
     void upgradesAVersionThreeDatabase()
     {
         const QString location = freshLocation();
         const QString error = createOldSchemaDatabase(location, 3, QStringLiteral("swinging"));
         QVERIFY2(error.isEmpty(), qPrintable(error));
         LabelStore store(location);
-        QCOMPARE(store.schemaVersion(), 4);
-        QCOMPARE(SchemaMigrator::latestVersion(), 4); // a newer step needs its own upgrade test
+        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
+        QVERIFY(SchemaMigrator::latestVersion() >= 4);
         QVERIFY(store.taxonomy().modes() == FailureTaxonomy::builtIn().modes());
         const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
         QVERIFY(old);

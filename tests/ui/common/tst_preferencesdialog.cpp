@@ -5,6 +5,8 @@
 #include "workbenchactions.h"
 #include "workbenchsettings.h"
 
+#include "active/workbenchaudit.h"
+
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -183,6 +185,14 @@ void TestPreferencesDialog::okWritesSettingsAndShortcuts()
     dialog.findChild<QSpinBox *>(QStringLiteral("reactionTimeMs"))->setValue(250);
     dialog.findChild<QDoubleSpinBox *>(QStringLiteral("alpha"))->setValue(0.05);
     dialog.findChild<QDoubleSpinBox *>(QStringLiteral("budgetFraction"))->setValue(0.2);
+    auto *audit = dialog.findChild<QSpinBox *>(QStringLiteral("auditShare"));
+    QCOMPARE(audit->value(), qRound(100 * kDefaultAuditShare)); // the default, in percent
+    QCOMPARE(audit->maximum(), 50);
+    audit->setValue(25);
+    // The queue order lists auto beside the strategies it chooses among.
+    auto *strategy = dialog.findChild<QComboBox *>(QStringLiteral("selectionStrategy"));
+    QVERIFY(strategy->findData(QStringLiteral("auto")) >= 0);
+    strategy->setCurrentIndex(strategy->findData(QStringLiteral("auto")));
     auto *kind = dialog.findChild<QComboBox *>(QStringLiteral("detectorKind"));
     kind->setCurrentIndex(kind->findData(QStringLiteral("lstm")));
     auto *theme = dialog.findChild<QComboBox *>(QStringLiteral("theme"));
@@ -201,6 +211,8 @@ void TestPreferencesDialog::okWritesSettingsAndShortcuts()
     QCOMPARE(WorkbenchSettings::reactionTimeMs().get(), 250);
     QCOMPARE(WorkbenchSettings::alpha().get(), 0.05);
     QCOMPARE(WorkbenchSettings::budgetFraction().get(), 0.2);
+    QCOMPARE(WorkbenchSettings::auditShare().get(), 0.25);
+    QCOMPARE(WorkbenchSettings::selectionStrategy().get(), QStringLiteral("auto"));
     QCOMPARE(WorkbenchSettings::detectorKind().get(), QStringLiteral("lstm"));
     QCOMPARE(WorkbenchSettings::theme().get(), Theme::Dark);
 }

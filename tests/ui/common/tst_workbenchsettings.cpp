@@ -2,6 +2,8 @@
 #include "testsettings.h"
 #include "workbenchsettings.h"
 
+#include "active/workbenchaudit.h"
+
 #include <QDir>
 #include <QFile>
 #include <QSettings>
@@ -72,6 +74,7 @@ void TestWorkbenchSettings::defaults()
     QCOMPARE(WorkbenchSettings::reactionTimeMs().get(), 300);
     QCOMPARE(WorkbenchSettings::alpha().get(), 0.1);
     QCOMPARE(WorkbenchSettings::budgetFraction().get(), 0.15);
+    QCOMPARE(WorkbenchSettings::auditShare().get(), kDefaultAuditShare);
     QCOMPARE(WorkbenchSettings::detectorKind().get(), QStringLiteral("mlp"));
     QCOMPARE(WorkbenchSettings::playbackSpeed().get(), 1.0);
     QCOMPARE(WorkbenchSettings::framesPerSecond().get(), 20.0);

@@ -1,6 +1,8 @@
 #include "modelpanel.h"
 
+#include <QComboBox>
 #include <QJsonObject>
+#include <QLabel>
 #include <QLineSeries>
 #include <QValueAxis>
 #include <QProgressBar>
@@ -53,6 +55,10 @@ private Q_SLOTS:
     void versionsFillTable();
     void versionsFillLearningCurve();
     void randomReferenceIsADashedLineBesideIt();
+    void curveShowsEitherAxis();
+    void rescoredAurocsReplaceRecordedOnesOnTheCurve();
+    void estimatesAreShownAsGiven();
+    void trainingLossWithoutAValidationSet();
     void buttonsFollowTrainingState_data();
     void buttonsFollowTrainingState();
     void buttonsEmitSignals();
@@ -115,6 +121,75 @@ void TestModelPanel::randomReferenceIsADashedLineBesideIt()
     QVERIFY(y && y->min() <= 0.40);
     panel.setRandomReference({}, {});
     QVERIFY(!random->isVisible());
+}
+
+void TestModelPanel::curveShowsEitherAxis()
+{
+    std::vector<ModelVersion> v = versions();
+    // Annotator time behind each version; version 3 was recorded before times were kept.
+    v[0].metrics.insert(QStringLiteral("annotator_seconds"), 0.0);
+    v[1].metrics.insert(QStringLiteral("annotator_seconds"), 600.0);
+    v[3].metrics.insert(QStringLiteral("annotator_seconds"), 2400.0);
+    ModelPanel panel;
+    panel.setVersions(v);
+    panel.setRandomReference({QPointF(22, 0.6)}, QStringLiteral("your labels"), {QPointF(12.5, 0.6)});
+    QCOMPARE(panel.curveAxis(), ModelPanel::CurveAxis::Labels);
+    QCOMPARE(panel.timestampAurocSeries()->at(1), QPointF(22, 0.72));
+
+    QComboBox *axis = panel.curveAxisChoice();
+    axis->setCurrentIndex(axis->findData(int(ModelPanel::CurveAxis::Minutes)));
+    QCOMPARE(panel.curveAxis(), ModelPanel::CurveAxis::Minutes);
+    QLineSeries *timestamp = panel.timestampAurocSeries();
+    QCOMPARE(timestamp->count(), 3);
+    QCOMPARE(timestamp->at(0), QPointF(0, 0.61));
+    QCOMPARE(timestamp->at(1), QPointF(10, 0.72));
+    QCOMPARE(timestamp->at(2), QPointF(40, 0.85));
+    QCOMPARE(panel.trajectoryAurocSeries()->count(), 2); // version 3 has no minutes
+    QCOMPARE(panel.randomReferenceSeries()->at(0), QPointF(12.5, 0.6));
+    QVERIFY(panel.randomReferenceSeries()->name().contains(QLatin1String("your labels")));
+    auto *x = qobject_cast<QValueAxis *>(timestamp->attachedAxes().value(0));
+    QVERIFY(x && x->titleText() == QLatin1String("annotator minutes"));
+
+    panel.setCurveAxis(ModelPanel::CurveAxis::Labels);
+    QCOMPARE(axis->currentData().toInt(), int(ModelPanel::CurveAxis::Labels));
+    QCOMPARE(timestamp->at(2), QPointF(66, 0.85));
+}
+
+void TestModelPanel::rescoredAurocsReplaceRecordedOnesOnTheCurve()
+{
+    ModelPanel panel;
+    panel.setVersions(versions(), {{2, 0.66}, {3, 0.70}});
+    QLineSeries *timestamp = panel.timestampAurocSeries();
+    QCOMPARE(timestamp->count(), 4); // version 3 had none recorded, but has one today
+    QCOMPARE(timestamp->at(1), QPointF(22, 0.66));
+    QCOMPARE(timestamp->at(2), QPointF(44, 0.70));
+    QCOMPARE(timestamp->at(3), QPointF(66, 0.85));
+    // The table keeps what each version recorded.
+    QCOMPARE(panel.versionTable()->item(1, ModelPanel::TimestampAurocColumn)->text(), QStringLiteral("0.720"));
+}
+
+void TestModelPanel::estimatesAreShownAsGiven()
+{
+    ModelPanel panel;
+    panel.show();
+    auto *label = panel.findChild<QLabel *>(QStringLiteral("auditEstimates"));
+    QVERIFY(label && !label->isVisible());
+    panel.setEstimatesText(QStringLiteral("<b>Audit estimates</b>: timestamp AUROC 0.80 [0.70, 0.88]"));
+    QVERIFY(label->isVisible());
+    QCOMPARE(panel.estimatesText(), label->text());
+    panel.setEstimatesText({});
+    QVERIFY(!label->isVisible());
+}
+
+void TestModelPanel::trainingLossWithoutAValidationSet()
+{
+    ModelPanel panel;
+    panel.setTrainingRunning(true, QStringLiteral("fine-tuning"));
+    panel.setTrainingProgress(1, 10, -0.4); // the trainer's -loss without a validation set
+    auto *metric = panel.findChild<QLabel *>(QStringLiteral("validationMetric"));
+    QCOMPARE(metric->text(), QStringLiteral("training loss 0.4000"));
+    panel.setTrainingRunning(false, QString());
+    QCOMPARE(panel.validationSeries()->at(0), QPointF(1, 0.4));
 }
 
 void TestModelPanel::buttonsFollowTrainingState_data()

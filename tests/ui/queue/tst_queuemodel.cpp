@@ -81,7 +81,28 @@ private Q_SLOTS:
     void panelTaskComboFilledOnReset();
     void panelColumnsSurviveReset();
     void modesShowTheTaxonomysNames();
+    void auditRowsAreMarked();
 };
+
+void TestQueueModel::auditRowsAreMarked()
+{
+    std::vector<QueueRow> rows = rankedRows();
+    rows[3].audit = true;
+    QueueModel model;
+    model.setRows(rows);
+    QCOMPARE(model.index(3, QueueModel::AuditColumn).data().toString(), QStringLiteral("audit"));
+    QCOMPARE(model.index(3, QueueModel::AuditColumn).data(Qt::ToolTipRole).toString(),
+             QStringLiteral("audit: drawn at random, never trained on, measures the detector"));
+    QVERIFY(model.index(3, 0).data(QueueModel::AuditRole).toBool());
+    QVERIFY(model.index(2, QueueModel::AuditColumn).data().toString().isEmpty());
+    QVERIFY(!model.index(2, 0).data(QueueModel::AuditRole).toBool());
+    // Sorting by the column brings the audit rows together, first.
+    QueueFilterProxy proxy;
+    proxy.setSourceModel(&model);
+    proxy.sort(QueueModel::AuditColumn, Qt::AscendingOrder);
+    QCOMPARE(proxy.index(0, 0).data(QueueModel::IndexRole).toInt(), 13);
+    QCOMPARE(proxy.rowCount(), 6);
+}
 
 void TestQueueModel::modelAndProxyPassTester()
 {
@@ -97,7 +118,7 @@ void TestQueueModel::modelAndProxyPassTester()
         r.rank = 7 - r.rank;
         r.uncertainty = 0.1 * r.rank;
     }
-    reranked[2].inQueue = false;
+    reranked[2].audit = true;
     model.setRows(reranked);
     std::vector<QueueRow> other = rankedRows();
     other.pop_back();
@@ -257,17 +278,18 @@ void TestQueueModel::filters_data()
     QTest::addColumn<int>("expected");
     using M = QueueFilterProxy::Mode;
     const int fa = int(DetectionOutcome::FalseAlarm);
-    // 6 rows, traj_14 and traj_15 held out; 11 and 13 labeled by ana; 10, 11 false alarms.
-    QTest::newRow("queue shows queued only") << M::Queue << -1 << QString() << QString() << -1 << 4;
+    // 6 rows, traj_14 and traj_15 audit (in the queue like the rest); 11 and 13 labeled by ana;
+    // 10, 11, 15 false alarms.
+    QTest::newRow("queue shows every trajectory") << M::Queue << -1 << QString() << QString() << -1 << 6;
     QTest::newRow("inspection shows all") << M::Inspection << -1 << QString() << QString() << -1 << 6;
     QTest::newRow("status labeled") << M::Queue << int(AnnotationStatus::Labeled) << QString() << QString() << -1 << 2;
-    QTest::newRow("status unlabeled") << M::Queue << int(AnnotationStatus::Unlabeled) << QString() << QString() << -1 << 2;
+    QTest::newRow("status unlabeled") << M::Queue << int(AnnotationStatus::Unlabeled) << QString() << QString() << -1 << 4;
     QTest::newRow("task") << M::Inspection << -1 << QStringLiteral("open the drawer") << QString() << -1 << 3;
     QTest::newRow("search key") << M::Inspection << -1 << QString() << QStringLiteral("TRAJ_12") << -1 << 1;
-    QTest::newRow("search task") << M::Queue << -1 << QString() << QStringLiteral("cube") << -1 << 2;
+    QTest::newRow("search task") << M::Queue << -1 << QString() << QStringLiteral("cube") << -1 << 3;
     QTest::newRow("search annotator") << M::Inspection << -1 << QString() << QStringLiteral("ana") << -1 << 2;
     QTest::newRow("detection in inspection") << M::Inspection << -1 << QString() << QString() << fa << 3;
-    QTest::newRow("detection ignored in queue") << M::Queue << -1 << QString() << QString() << fa << 4;
+    QTest::newRow("detection ignored in queue") << M::Queue << -1 << QString() << QString() << fa << 6;
     QTest::newRow("combined") << M::Inspection << int(AnnotationStatus::Labeled) << QString() << QString() << fa << 1;
 }
 
@@ -279,7 +301,7 @@ void TestQueueModel::filters()
     QFETCH(QString, search);
     QFETCH(int, detection);
     std::vector<QueueRow> rows = rankedRows();
-    rows[4].inQueue = rows[5].inQueue = false;
+    rows[4].audit = rows[5].audit = true;
     rows[1].status = rows[3].status = AnnotationStatus::Labeled;
     rows[1].annotator = rows[3].annotator = QStringLiteral("ana");
     rows[0].detection = rows[1].detection = rows[5].detection = DetectionOutcome::FalseAlarm;

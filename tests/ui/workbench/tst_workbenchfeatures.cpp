@@ -123,7 +123,7 @@ private Q_SLOTS:
         const auto overview = c->featureOverviews()->overview();
         const int first = c->currentTrajectory();
         int other = -1;
-        for (int i : c->session()->split().pool)
+        for (int i : c->session()->audit().others)
             if (i != first && overview->tracks[size_t(i)].length() != overview->tracks[size_t(first)].length())
                 other = i;
         QVERIFY(other >= 0);

@@ -29,7 +29,7 @@ class TestWorkbenchRetraining : public QObject
     // Labels a few queue trajectories with the simulator's ground truth, as an annotator would.
     static void labelSome(WorkbenchSession &s, int count)
     {
-        for (int i : s.split().pool) {
+        for (int i : s.audit().others) {
             if (count == 0)
                 break;
             const TrajectoryInfo &t = s.dataset()->trajectory(i);
@@ -85,6 +85,9 @@ private Q_SLOTS:
         });
         // An LSTM from scratch (weak pretraining, then fine-tuning) takes long enough to matter.
         WorkbenchSettings::detectorKind().set(QStringLiteral("lstm"));
+        // Entropy, whose order by U is checked below (the default is stratified since the
+        // label-efficiency study; its clusters do not order by U).
+        WorkbenchSettings::selectionStrategy().set(QStringLiteral("entropy"));
         c->retrainNow();
         clock.start();
         ticker.start(10);
@@ -103,9 +106,10 @@ private Q_SLOTS:
         QCOMPARE(model->detector.config.kind, DetectorKind::Lstm);
         QCOMPARE(model->labels, 8);
         QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versionsBefore + 2);
-        // The default strategy (entropy) orders the unlabeled trajectories by U; the labeled ones
-        // follow them, and every row says why it is where it is.
-        QCOMPARE(model->ranking.strategy, defaultStrategy());
+        // Entropy orders the unlabeled non-audit trajectories by U, the
+        // audit ones take their places among them; the labeled ones follow, and every row says
+        // why it is where it is.
+        QCOMPARE(model->ranking.strategy, SelectionStrategy::Entropy);
         double previous = std::numeric_limits<double>::infinity();
         bool labeledSeen = false;
         for (int row = 0; row < queue->proxy()->rowCount(); ++row) {
@@ -114,10 +118,12 @@ private Q_SLOTS:
             QCOMPARE(queue->proxy()->index(row, QueueModel::RankColumn).data(QueueModel::SortRole).toInt(), row + 1);
             const QString why = queue->proxy()->index(row, QueueModel::RankColumn).data(Qt::ToolTipRole).toString();
             const bool labeled = why.startsWith(QLatin1String("labeled"));
-            QVERIFY2(labeled || why.startsWith(strategyName(defaultStrategy())), qPrintable(why));
+            const bool audit = c->session()->isAudit(index);
+            QCOMPARE(why.contains(QLatin1String("audit: drawn at random")), audit);
+            QVERIFY2(labeled || audit || why.startsWith(QLatin1String("entropy")), qPrintable(why));
             QVERIFY2(!(labeledSeen && !labeled), "an unlabeled trajectory ranked below a labeled one");
             labeledSeen = labeledSeen || labeled;
-            if (!labeled) {
+            if (!labeled && !audit) {
                 QVERIFY(u <= previous);
                 previous = u;
             }

@@ -108,7 +108,7 @@ private Q_SLOTS:
 
         // Bob holds the first free trajectory; the window hands out another one.
         QStringList ranked;
-        for (int i : s->split().pool)
+        for (int i : s->audit().others)
             if (i != failed && i != theirs)
                 ranked << s->dataset()->trajectory(i).key;
         QVERIFY(other.claim(s->fingerprint(), ranked.first(), QStringLiteral("bob")).granted ||

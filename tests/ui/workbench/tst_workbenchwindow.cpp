@@ -78,7 +78,7 @@ private Q_SLOTS:
         QVERIFY(openAndWait(window, m_path));
         WorkbenchSession *s = window.controller()->session();
         QueueFilterProxy *proxy = window.queuePanel()->proxy();
-        QCOMPARE(proxy->rowCount(), int(s->split().pool.size()));
+        QCOMPARE(proxy->rowCount(), s->dataset()->size()); // every trajectory is in the queue
         window.actions()->action(actions::viewInspection)->setChecked(true);
         QCOMPARE(proxy->rowCount(), s->dataset()->size());
         // Filter by one detection outcome: every row shown has it, and the counts add up.
@@ -93,17 +93,22 @@ private Q_SLOTS:
         }
         QCOMPARE(total, s->dataset()->size());
         proxy->setDetectionFilter(std::nullopt);
-        // A held-out trajectory is reachable in inspection and shown with its curves.
-        const int heldOut = s->split().evaluation.front();
-        QVERIFY(window.showTrajectory(s->dataset()->trajectory(heldOut).key));
-        QCOMPARE(window.controller()->currentTrajectory(), heldOut);
+        // An audit trajectory is in the queue like any other, marked as audit.
+        QVERIFY(!s->audit().members.empty());
+        const int audit = s->audit().members.front();
+        QVERIFY(window.showTrajectory(s->dataset()->trajectory(audit).key));
+        QCOMPARE(window.controller()->currentTrajectory(), audit);
+        QueueModel *model = window.controller()->queueModel();
+        QVERIFY(model->row(model->rowOfIndex(audit)).audit);
+        QCOMPARE(model->index(model->rowOfIndex(audit), QueueModel::AuditColumn).data(Qt::ToolTipRole).toString(),
+                 QStringLiteral("audit: drawn at random, never trained on, measures the detector"));
     }
 
     void untaggedFailureShowsTheSuggestedMode()
     {
         WorkbenchWindow window;
         showActive(window);
-        // Enough held-out successes for a band, so the per-mode table has alarms to count.
+        // Enough audit successes for a band, so the per-mode table has alarms to count.
         QVERIFY(openAndWait(window, simulate(m_dir, 3, 24), m_dir.filePath(QStringLiteral("suggest.db"))));
         WorkbenchController *c = window.controller();
         const int failed = firstInQueue(*c->session(), false);
@@ -117,7 +122,7 @@ private Q_SLOTS:
         window.actions()->action(actions::labelAcceptMode)->trigger();
         const QString key = c->session()->dataset()->trajectory(failed).key;
         QCOMPARE(c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode, suggestion);
-        for (int i : c->session()->split().pool)
+        for (int i : c->session()->audit().others)
             if (c->session()->dataset()->trajectory(i).success) {
                 window.queuePanel()->selectTrajectory(i);
                 QVERIFY(c->annotation()->modeSuggestion().isEmpty());
@@ -144,7 +149,7 @@ private Q_SLOTS:
         const int current = c->currentTrajectory();
         // Another annotator, in another process as far as the window knows: a second store.
         LabelStore other(db);
-        const int theirs = firstInQueue(*s, false) == current ? s->split().pool.back() : firstInQueue(*s, false);
+        const int theirs = firstInQueue(*s, false) == current ? s->audit().others.back() : firstInQueue(*s, false);
         const TrajectoryInfo &t = s->dataset()->trajectory(theirs);
         other.save(labelBy(*s, theirs, QStringLiteral("alice"), t.success ? Outcome::CleanSuccess : Outcome::Failure,
                            t.success ? -1 : 0));
@@ -154,7 +159,7 @@ private Q_SLOTS:
         QCOMPARE(c->currentTrajectory(), current);
         // A trajectory bob holds is not handed out; the next free one is, and is leased to us.
         QStringList ranked;
-        for (int i : s->split().pool)
+        for (int i : s->audit().others)
             ranked << s->dataset()->trajectory(i).key;
         const ClaimResult held = other.claim(s->fingerprint(), ranked.first(), QStringLiteral("bob"));
         const int next = c->nextToLabel(ranked);
@@ -174,7 +179,7 @@ private Q_SLOTS:
         WorkbenchController *c = window.controller();
         WorkbenchSession *s = c->session();
         std::vector<int> failures;
-        for (int i : s->split().pool)
+        for (int i : s->audit().others)
             if (!s->dataset()->trajectory(i).success)
                 failures.push_back(i);
         QVERIFY(failures.size() >= 2);

@@ -49,10 +49,11 @@ inline void showActive(WorkbenchWindow &window)
     QVERIFY(QTest::qWaitForWindowActive(&window));
 }
 
-// The first queue trajectory recorded as a success (or as a failure), -1 when none.
+// The first non-audit trajectory (one whose label trains) recorded as a success (or as a
+// failure), -1 when none.
 inline int firstInQueue(const WorkbenchSession &session, bool success)
 {
-    for (int i : session.split().pool)
+    for (int i : session.audit().others)
         if (session.dataset()->trajectory(i).success == success)
             return i;
     return -1;
