@@ -79,7 +79,7 @@ private Q_SLOTS:
         QFETCH(double, atLeast);
         // Trajectories whose failing steps score a little higher; the population AUROC is
         // measured on 4,000 of them; 200 audits: the 95 % interval covers it in most (measured:
-        // 87 % of 192 with 12 audits, 82 % of 79 with 7, 86 % of 199 with 30; a bootstrap of a
+        // 91 % of 192 with 12 audits, 82 % of 79 with 7, 86 % of 199 with 30; a bootstrap of a
         // few trajectories stays a little narrow, docs/method.md says so).
         std::mt19937 rng(5);
         std::normal_distribution<float> noise;
