@@ -33,7 +33,7 @@ __all__ = ["open", "Dataset", "Trajectory", "RolloutWriter", "Detector", "Monito
 
 
 def labels(db, dataset=None, as_dataframe=None):
-    """The finished annotations of a label database (a SQLite file or a postgresql:// URL).
+    """The counting annotations of a label database (a SQLite file or a postgresql:// URL).
 
     Returns one row per counting annotation (status "labeled" or "needs review", with an
     outcome: the rule of docs/labels.md, "Which label counts"), with the keys of the label export

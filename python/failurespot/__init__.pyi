@@ -127,4 +127,4 @@ class Monitor:
     def band(self) -> Optional[FloatArray]: ...
 
 def labels(db: str, dataset: Optional[str] = None, as_dataframe: Optional[bool] = None) -> Union[list[dict[str, Any]], Any]:
-    """The finished annotations of a label database, as a pandas DataFrame when pandas is importable, else a list of dicts."""
+    """The counting annotations of a label database (labeled or needs review, with an outcome), as a pandas DataFrame when pandas is importable, else a list of dicts."""
