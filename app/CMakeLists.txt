@@ -4,6 +4,7 @@ target_link_libraries(failurespot PRIVATE fs_common ui)
 add_executable(failurespot-cli
   cli/main.cpp
   cli/command.cpp
+  cli/commandoptions.cpp
   cli/inspectcommand.cpp
   cli/convertcommand.cpp
   cli/simulatecommand.cpp

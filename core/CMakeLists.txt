@@ -6,138 +6,200 @@ find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 # Eigen parallelises its matrix products with OpenMP; the detectors train on both cores.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-add_library(core STATIC
-  data/dataerror.cpp
-  data/framecache.cpp
-  data/hdf5access.cpp
-  data/hdf5dataset.cpp
-  data/hdf5trajectoryscan.cpp
-  data/lowdimfeatures.cpp
-  data/hdf5camerascan.cpp
-  data/naturalorder.cpp
-  data/rolloutdataset.cpp
-  data/rolloutwriter.cpp
-  data/datasetsummary.cpp
-  data/datasetconversion.cpp
-  data/contactsheet.cpp
-  data/datasetfingerprint.cpp
-  data/timeaxis.cpp
-  data/principalcomponents.cpp
-  data/featureoverview.cpp
-  # data: more readers are added below this line
-  data/pi0jsonldataset.cpp
-  data/rolloutcollection.cpp
-  data/videoframereader.cpp
-  sim/tasklibrary.cpp
-  sim/policyprofile.cpp
-  sim/tabletopenv.cpp
-  sim/scriptedpolicy.cpp
-  sim/featuremap.cpp
-  sim/calibratedlatent.cpp
-  sim/framerenderer.cpp
-  sim/episodesimulator.cpp
-  sim/rolloutsimulator.cpp
-  signals/actionsignals.cpp
-  signals/weaksupervision.cpp
-  eval/auroc.cpp
-  eval/auditestimate.cpp
-  eval/metrics.cpp
-  eval/detectionoutcome.cpp
-  eval/clusteragreement.cpp
-  modes/modefeatures.cpp
-  modes/modeclustering.cpp
-  modes/permodemetrics.cpp
-  modes/modediscovery.cpp
-  model/experimentdata.cpp
-  model/bandfile.cpp
-  active/selection.cpp
-  active/annotationcost.cpp
-  active/strategybandit.cpp
-  active/embeddingclusters.cpp
-  active/rankingexplanation.cpp
-  active/activelearning.cpp
-  active/workbenchaudit.cpp
-  active/workbenchlabels.cpp
-  active/workbenchjobs.cpp
-  active/workbenchestimates.cpp
-  active/workbenchversions.cpp
-  active/workbenchassessment.cpp
-  active/queueranking.cpp
-  active/workbenchmodes.cpp
-  active/randomreference.cpp
-  active/workbenchtraining.cpp
-  experiment/logpzo.cpp
-  experiment/experimentsplit.cpp
-  experiment/scoretable.cpp
-  experiment/jsonfiles.cpp
-  experiment/experimentevaluation.cpp
-  experiment/curvelabels.cpp
-  experiment/learningcurve.cpp
-  experiment/learningcurverunner.cpp
-  experiment/learningcurvesummary.cpp
-  experiment/pairedstatistics.cpp
-  experiment/learningcurvereport.cpp
-  experiment/experimentmethods.cpp
-  experiment/experimenttables.cpp
-  experiment/shardspec.cpp
-  experiment/paralleljobs.cpp
-  experiment/experimentmanifest.cpp
-  experiment/experimentcells.cpp
-  experiment/experimentrunner.cpp
-  experiment/experimentmerge.cpp
-  experiment/realismstatistics.cpp
-  experiment/realismdetection.cpp
-  experiment/realismunits.cpp
-  experiment/realismresampling.cpp
-  experiment/realism.cpp
-  experiment/realisminterval.cpp
-  experiment/realismentries.cpp
-  experiment/realismcomparison.cpp
-  experiment/realismjson.cpp
-  experiment/modeanalysis.cpp
-  experiment/modeanalysisreport.cpp
-  conformal/functionalband.cpp
-  model/detectorconfig.cpp
-  model/network.cpp
-  model/mlpnetwork.cpp
-  model/lstmnetwork.cpp
-  model/loss.cpp
-  model/detector.cpp
-  model/trainer.cpp
-  model/trainingdata.cpp
-  model/onlinemonitor.cpp
-  store/annotation.cpp
-  store/countinglabel.cpp
-  store/labeltime.cpp
-  store/annotationcodec.cpp
-  store/storeerror.cpp
-  store/sqlitesupport.cpp
-  store/storebackend.cpp
-  store/projectlocations.cpp
-  store/schemamigrator.cpp
-  store/labelstorerows.cpp
-  store/labelstore.cpp
-  store/labelstoreevents.cpp
-  store/labelstorerecords.cpp
-  store/annotationvalidation.cpp
-  store/failuretaxonomy.cpp
-  store/taxonomystore.cpp
-  store/moderesolver.cpp
-  store/storemigration.cpp
-  store/datasetregistration.cpp
-  store/labelcsv.cpp
-  store/labelexport.cpp
-  store/labelstudioformat.cpp
-  store/elanformat.cpp
-  store/labelimport.cpp
-  store/agreement.cpp
-  store/workassignment.cpp
-  store/claimledger.cpp
-  store/workqueue.cpp
-  store/labelchangenotifier.cpp
+# One static library per folder, in the layer order of docs/architecture.md ("Layers of core/"):
+# each links only the layers below it and sees, through its own include folder of links, only its
+# own and lower folders' headers, so a wrong-way include fails the build (scripts/check-tree
+# stays as a backstop). `core` is every layer together, what ui/, app/, python/, tests/ and
+# bench/ link.
+set(FS_LAYER_INCLUDES "${CMAKE_CURRENT_BINARY_DIR}/layers")
+function(fs_core_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;BELOW" ${ARGN})
+  add_library(core_${name} STATIC ${ARG_SOURCES})
+  set(visible "${FS_LAYER_INCLUDES}/${name}")
+  file(MAKE_DIRECTORY "${visible}")
+  foreach(folder ${name} ${ARG_BELOW})
+    if(NOT EXISTS "${visible}/${folder}")
+      file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/${folder}" "${visible}/${folder}" SYMBOLIC)
+    endif()
+  endforeach()
+  target_include_directories(core_${name} PUBLIC "${visible}")
+  set(below "")
+  foreach(folder ${ARG_BELOW})
+    list(APPEND below core_${folder})
+  endforeach()
+  target_link_libraries(core_${name}
+    PUBLIC ${below} fs_common Qt6::Core Qt6::Sql Eigen3::Eigen OpenMP::OpenMP_CXX
+           OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
+endfunction()
+
+fs_core_layer(data
+  SOURCES
+    data/dataerror.cpp
+    data/framecache.cpp
+    data/hdf5access.cpp
+    data/hdf5dataset.cpp
+    data/hdf5trajectoryscan.cpp
+    data/lowdimfeatures.cpp
+    data/hdf5camerascan.cpp
+    data/naturalorder.cpp
+    data/rolloutdataset.cpp
+    data/rolloutwriter.cpp
+    data/datasetsummary.cpp
+    data/datasetconversion.cpp
+    data/contactsheet.cpp
+    data/datasetfingerprint.cpp
+    data/timeaxis.cpp
+    data/timesteplabels.cpp
+    data/principalcomponents.cpp
+    data/featureoverview.cpp
+    data/pi0jsonldataset.cpp
+    data/rolloutcollection.cpp
+    data/videoframereader.cpp
+)
+fs_core_layer(conformal
+  SOURCES
+    conformal/functionalband.cpp
+)
+fs_core_layer(sim
+  BELOW data conformal
+  SOURCES
+    sim/tasklibrary.cpp
+    sim/policyprofile.cpp
+    sim/tabletopenv.cpp
+    sim/scriptedpolicy.cpp
+    sim/featuremap.cpp
+    sim/calibratedlatent.cpp
+    sim/framerenderer.cpp
+    sim/episodesimulator.cpp
+    sim/rolloutsimulator.cpp
+)
+fs_core_layer(eval
+  BELOW data conformal
+  SOURCES
+    eval/auroc.cpp
+    eval/auditestimate.cpp
+    eval/metrics.cpp
+    eval/detectionoutcome.cpp
+    eval/clusteragreement.cpp
+)
+fs_core_layer(signals
+  BELOW data conformal sim eval
+  SOURCES
+    signals/actionsignals.cpp
+    signals/weaksupervision.cpp
+)
+fs_core_layer(model
+  BELOW data conformal sim eval signals
+  SOURCES
+    model/experimentdata.cpp
+    model/bandfile.cpp
+    model/detectorconfig.cpp
+    model/network.cpp
+    model/mlpnetwork.cpp
+    model/lstmnetwork.cpp
+    model/loss.cpp
+    model/detector.cpp
+    model/trainer.cpp
+    model/trainingdata.cpp
+    model/onlinemonitor.cpp
+)
+fs_core_layer(store
+  BELOW data conformal sim eval signals model
+  SOURCES
+    store/annotation.cpp
+    store/countinglabel.cpp
+    store/labeltime.cpp
+    store/annotationcodec.cpp
+    store/storeerror.cpp
+    store/sqlitesupport.cpp
+    store/storebackend.cpp
+    store/projectlocations.cpp
+    store/schemamigrator.cpp
+    store/labelstorerows.cpp
+    store/labelstore.cpp
+    store/labelstoreevents.cpp
+    store/labelstorerecords.cpp
+    store/annotationvalidation.cpp
+    store/failuretaxonomy.cpp
+    store/taxonomystore.cpp
+    store/moderesolver.cpp
+    store/storemigration.cpp
+    store/datasetregistration.cpp
+    store/labelcsv.cpp
+    store/labelexport.cpp
+    store/labelstudioformat.cpp
+    store/elanformat.cpp
+    store/labelimport.cpp
+    store/agreement.cpp
+    store/workassignment.cpp
+    store/claimledger.cpp
+    store/workqueue.cpp
+    store/labelchangenotifier.cpp
+)
+fs_core_layer(modes
+  BELOW data conformal sim eval signals model
+  SOURCES
+    modes/modefeatures.cpp
+    modes/modeclustering.cpp
+    modes/permodemetrics.cpp
+    modes/modediscovery.cpp
+)
+fs_core_layer(active
+  BELOW data conformal sim eval signals model store modes
+  SOURCES
+    active/selection.cpp
+    active/annotationcost.cpp
+    active/strategybandit.cpp
+    active/embeddingclusters.cpp
+    active/rankingexplanation.cpp
+    active/activelearning.cpp
+    active/workbenchaudit.cpp
+    active/workbenchlabels.cpp
+    active/workbenchjobs.cpp
+    active/workbenchestimates.cpp
+    active/workbenchversions.cpp
+    active/workbenchassessment.cpp
+    active/queueranking.cpp
+    active/workbenchmodes.cpp
+    active/randomreference.cpp
+    active/workbenchtraining.cpp
+)
+fs_core_layer(experiment
+  BELOW data conformal sim eval signals model store modes active
+  SOURCES
+    experiment/logpzo.cpp
+    experiment/experimentsplit.cpp
+    experiment/scoretable.cpp
+    experiment/jsonfiles.cpp
+    experiment/experimentevaluation.cpp
+    experiment/curvelabels.cpp
+    experiment/learningcurve.cpp
+    experiment/learningcurverunner.cpp
+    experiment/learningcurvesummary.cpp
+    experiment/pairedstatistics.cpp
+    experiment/learningcurvereport.cpp
+    experiment/experimentmethods.cpp
+    experiment/experimenttables.cpp
+    experiment/shardspec.cpp
+    experiment/paralleljobs.cpp
+    experiment/experimentmanifest.cpp
+    experiment/experimentcells.cpp
+    experiment/experimentrunner.cpp
+    experiment/experimentmerge.cpp
+    experiment/realismstatistics.cpp
+    experiment/realismdetection.cpp
+    experiment/realismunits.cpp
+    experiment/realismresampling.cpp
+    experiment/realism.cpp
+    experiment/realisminterval.cpp
+    experiment/realismentries.cpp
+    experiment/realismcomparison.cpp
+    experiment/realismjson.cpp
+    experiment/modeanalysis.cpp
+    experiment/modeanalysisreport.cpp
 )
 # The label store's schema steps, compiled in (one place for every backend).
-qt_add_resources(core "schema"
+qt_add_resources(core_store "schema"
   PREFIX "/failurespot"
   BASE "${PROJECT_SOURCE_DIR}/resources"
   FILES "${PROJECT_SOURCE_DIR}/resources/schema/001_initial.sql"
@@ -145,10 +207,11 @@ qt_add_resources(core "schema"
         "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/004_failure_taxonomy.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/005_timesteps_watched.sql")
-target_include_directories(core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_include_directories(core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(core PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(core
-  PUBLIC fs_common Qt6::Core Qt6::Sql Eigen3::Eigen OpenMP::OpenMP_CXX
-         OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio
-  PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+# HDF5 is data/'s alone (hdf5access wraps it).
+target_include_directories(core_data SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(core_data PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(core_data PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
+add_library(core INTERFACE)
+target_include_directories(core INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(core INTERFACE core_experiment)

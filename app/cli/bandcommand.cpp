@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "conformal/functionalband.h"
 #include "data/dataerror.h"
@@ -43,11 +44,9 @@ int runBand(const QStringList &arguments)
     bool okAlpha = false, okSeed = false;
     const double a = parser.value(alpha).toDouble(&okAlpha);
     const unsigned s = parser.value(seed).toUInt(&okSeed);
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(calibration) || !parser.isSet(explain) || !okAlpha || !okSeed ||
-        !parseBandQuantile(parser.value(quantile), q)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1) || !parser.isSet(calibration) || !parser.isSet(explain) || !okAlpha || !okSeed ||
+        !parseBandQuantile(parser.value(quantile), q))
+        return usage(parser);
     try {
         const QString scoresPath = parser.positionalArguments().first();
         const auto scores = readScoreTable(scoresPath);

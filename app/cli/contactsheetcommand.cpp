@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "data/contactsheet.h"
 #include "data/dataerror.h"
@@ -29,11 +30,9 @@ int runContactSheet(const QStringList &arguments)
     bool ok1 = false, ok2 = false;
     options.columns = parser.value(columns).toInt(&ok1);
     options.scale = parser.value(scale).toInt(&ok2);
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(output) || !ok1 || !ok2 || options.columns < 1 ||
-        options.scale < 1 || parser.isSet(keys) == parser.isSet(perMode)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1) || !parser.isSet(output) || !ok1 || !ok2 || options.columns < 1 ||
+        options.scale < 1 || parser.isSet(keys) == parser.isSet(perMode))
+        return usage(parser);
     try {
         auto dataset = openRolloutDataset(parser.positionalArguments().first());
         std::vector<int> picks;

@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -23,10 +24,8 @@ int runConvert(const QStringList &arguments)
     const QCommandLineOption noFrames(QStringLiteral("no-frames"), QStringLiteral("leave frames out"));
     parser.addOptions({output, limit, noFrames});
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(output)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1) || !parser.isSet(output))
+        return usage(parser);
     ConversionOptions options;
     options.frames = !parser.isSet(noFrames);
     if (parser.isSet(limit)) {

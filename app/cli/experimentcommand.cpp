@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "experimentrunreport.h"
 #include "experimentfigures.h"
@@ -112,10 +113,8 @@ int runExperiment(const QStringList &arguments)
         plan.features = {ExperimentFeatures::Policy, ExperimentFeatures::Signals};
     const bool okFeatures = featureChoice == QLatin1String("vla") || featureChoice == QLatin1String("signals") ||
                             featureChoice == QLatin1String("both");
-    if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0 || !okFeatures) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0 || !okFeatures)
+        return usage(parser);
     bool okJobs = true, okThreads = false;
     plan.jobs.jobs = parser.isSet(jobs) ? parser.value(jobs).toInt(&okJobs) : defaultJobOptions().jobs;
     plan.jobs.threadsPerJob = parser.value(threads).toInt(&okThreads);
@@ -128,12 +127,8 @@ int runExperiment(const QStringList &arguments)
             return fail(QStringLiteral("experiment"), e.text());
         }
     }
-    auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
-    plan.options.mlpEpochs = scaled(plan.options.mlpEpochs);
-    plan.options.safeMlpEpochs = scaled(plan.options.safeMlpEpochs);
-    plan.options.lstmEpochs = scaled(plan.options.lstmEpochs);
-    plan.options.fineTuneEpochs = scaled(plan.options.fineTuneEpochs);
-    static std::atomic<bool> cancel{false};
+    scaleEpochs(plan.options, scale);
+    std::atomic<bool> &cancel = cancelFlag();
     plan.options.cancel = &cancel;
     if (plan.table == QLatin1String("learning-curve")) {
         LearningCurvePlan curves;
@@ -159,10 +154,8 @@ int runExperiment(const QStringList &arguments)
             curves.starts = {FineTuneStart::Weak, FineTuneStart::TrajectoryLabels};
         else if (startChoice != QLatin1String("weak"))
             okRound = false;
-        if (!okRound || !okMax || !okAudit || !okReveal || featureChoice != QLatin1String("vla")) {
-            err() << parser.helpText();
-            return Usage;
-        }
+        if (!okRound || !okMax || !okAudit || !okReveal || featureChoice != QLatin1String("vla"))
+            return usage(parser);
         return runLearningCurveTable(curves, !parser.isSet(noFigures), cancel);
     }
     return runExperimentWork(cancel, QStringLiteral("cells"), [&](const ProgressCallback &progress, const std::function<void()> &finish) {

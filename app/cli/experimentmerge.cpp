@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "data/dataerror.h"
 #include "experimentfigures.h"
@@ -25,10 +26,8 @@ int runExperimentMerge(const QStringList &arguments)
     const QCommandLineOption noFigures(QStringLiteral("no-figures"), QStringLiteral("skip the PNG figures"));
     parser.addOptions({output, noFigures});
     parser.process(arguments);
-    if (parser.positionalArguments().isEmpty() || !parser.isSet(output)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (parser.positionalArguments().isEmpty() || !parser.isSet(output))
+        return usage(parser);
     const QString outDir = parser.value(output);
     MergeReport report;
     try {

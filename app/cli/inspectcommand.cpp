@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "data/dataerror.h"
 #include "data/datasetsummary.h"
@@ -21,10 +22,8 @@ int runInspect(const QStringList &arguments)
     const QCommandLineOption all(QStringLiteral("all"), QStringLiteral("list every trajectory in the text output"));
     parser.addOptions({json, all});
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 1) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1))
+        return usage(parser);
     const QString path = parser.positionalArguments().first();
     try {
         auto dataset = openRolloutDataset(path);

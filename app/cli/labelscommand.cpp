@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 #include "labelsmigrate.h"
 #include "labelsmodes.h"
 #include "labelsoverlap.h"
@@ -24,7 +25,7 @@ namespace {
 
 const QString kCommand = QStringLiteral("labels");
 
-QString usage()
+QString labelsUsage()
 {
     return QStringLiteral(
         "Usage: failurespot-cli labels <export|import|modes|agreement|migrate|overlap> ...\n"
@@ -38,14 +39,6 @@ QString usage()
         "  labels overlap DB [FRACTION] [--dataset FINGERPRINT]   (team mode's double-labeled share)\n"
         "DB is a SQLite file or postgresql://user@host:port/dbname (password: PGPASSWORD or ~/.pgpass).\n"
         "Run 'failurespot-cli labels <subcommand> --help' for details; formats in docs/labels.md.\n");
-}
-
-// Export and agreement read an existing database; opening a missing path would create an
-// empty one and report "no labels" instead of the typo. A server database's existence is the
-// server's to report (connecting to a missing one fails with its name).
-bool databaseExists(const QString &path)
-{
-    return StoreBackend::isServerLocation(path) || QFileInfo::exists(path);
 }
 
 // Removes a SQLite database that did not exist before unless keep() was called, also when an
@@ -88,10 +81,8 @@ int runExport(const QStringList &arguments)
                                      QStringLiteral("FINGERPRINT"));
     parser.addOptions({format, output, dataset});
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(output) || !parser.isSet(format)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1) || !parser.isSet(output) || !parser.isSet(format))
+        return usage(parser);
     const auto chosen = parseLabelFormat(parser.value(format));
     if (!chosen)
         return fail(kCommand, QStringLiteral("--format must be csv, json, label-studio or elan, not '%1'").arg(parser.value(format)));
@@ -139,10 +130,8 @@ int runImport(const QStringList &arguments)
     parser.process(arguments);
     const QStringList positional = parser.positionalArguments();
     const bool fromTruth = parser.isSet(groundTruth);
-    if (positional.size() != (fromTruth ? 1 : 2) || (fromTruth && (parser.isSet(dataset) || parser.isSet(format)))) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (positional.size() != (fromTruth ? 1 : 2) || (fromTruth && (parser.isSet(dataset) || parser.isSet(format))))
+        return usage(parser);
     // A refused import must not leave a new, empty database behind (a typo in DB would
     // otherwise look like a database next time).
     const QString db = positional.first();
@@ -222,10 +211,8 @@ int runAgreement(const QStringList &arguments)
     const QCommandLineOption dataset(QStringLiteral("dataset"), QStringLiteral("only this dataset (fingerprint)"), QStringLiteral("FINGERPRINT"));
     parser.addOptions({json, dataset});
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 1) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1))
+        return usage(parser);
     const QString db = parser.positionalArguments().first();
     if (!databaseExists(db))
         return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
@@ -253,7 +240,7 @@ int runLabels(const QStringList &arguments)
     // arguments[0] is "failurespot-cli labels"; each subcommand's parser sees
     // "failurespot-cli labels SUB" as its program name.
     if (arguments.size() < 2 || arguments.at(1) == QLatin1String("--help") || arguments.at(1) == QLatin1String("-h")) {
-        (arguments.size() < 2 ? err() : out()) << usage();
+        (arguments.size() < 2 ? err() : out()) << labelsUsage();
         return arguments.size() < 2 ? Usage : Ok;
     }
     const QString sub = arguments.at(1);
@@ -276,7 +263,7 @@ int runLabels(const QStringList &arguments)
     } catch (const DataError &e) {
         return fail(kCommand, e.text());
     }
-    err() << usage();
+    err() << labelsUsage();
     return Usage;
 }
 

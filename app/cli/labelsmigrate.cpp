@@ -2,6 +2,7 @@
 
 #include "cliprogress.h"
 #include "command.h"
+#include "commandoptions.h"
 #include "store/labelstore.h"
 #include "store/storebackend.h"
 #include "store/storemigration.h"
@@ -28,13 +29,11 @@ int runLabelsMigrate(const QStringList &arguments)
     const QCommandLineOption force(QStringLiteral("force"), QStringLiteral("replace the contents of a non-empty target"));
     parser.addOptions({from, to, force});
     parser.process(arguments);
-    if (!parser.isSet(from) || !parser.isSet(to) || !parser.positionalArguments().isEmpty()) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!parser.isSet(from) || !parser.isSet(to) || !parser.positionalArguments().isEmpty())
+        return usage(parser);
     const QString source = parser.value(from), target = parser.value(to);
     // Opening a missing file would create an empty database and copy nothing.
-    if (!StoreBackend::isServerLocation(source) && !QFileInfo::exists(source))
+    if (!databaseExists(source))
         return fail(command, QStringLiteral("%1: no such label database").arg(source));
     LabelStore in(source);
     LabelStore out(target);

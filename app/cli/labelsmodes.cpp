@@ -1,6 +1,7 @@
 #include "labelsmodes.h"
 
 #include "command.h"
+#include "commandoptions.h"
 
 #include "store/labelstore.h"
 #include "store/storebackend.h"
@@ -66,13 +67,11 @@ int runLabelsModes(const QStringList &arguments)
     const QStringList positional = parser.positionalArguments();
     const int edits = int(parser.isSet(add)) + int(parser.isSet(rename)) + int(parser.isSet(retire)) + int(parser.isSet(restore));
     const bool named = parser.isSet(add) || parser.isSet(rename);
-    if (positional.size() != (named ? 2 : 1) || edits > 1 || (parser.isSet(description) && !parser.isSet(add))) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (positional.size() != (named ? 2 : 1) || edits > 1 || (parser.isSet(description) && !parser.isSet(add)))
+        return usage(parser);
     const QString db = positional.first();
     // Listing a typo must not create an empty database; an edit may start a new one.
-    if (edits == 0 && !StoreBackend::isServerLocation(db) && !QFileInfo::exists(db))
+    if (edits == 0 && !databaseExists(db))
         return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
     LabelStore store(db);
     const QString who = parser.isSet(author) ? parser.value(author) : qEnvironmentVariable("USER", QStringLiteral("cli"));

@@ -1,6 +1,7 @@
 #include "labelsoverlap.h"
 
 #include "command.h"
+#include "commandoptions.h"
 
 #include "store/labelstore.h"
 #include "store/storebackend.h"
@@ -24,12 +25,10 @@ int runLabelsOverlap(const QStringList &arguments)
     parser.addOption(dataset);
     parser.process(arguments);
     const QStringList positional = parser.positionalArguments();
-    if (positional.isEmpty() || positional.size() > 2) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (positional.isEmpty() || positional.size() > 2)
+        return usage(parser);
     const QString db = positional.first();
-    if (!StoreBackend::isServerLocation(db) && !QFileInfo::exists(db))
+    if (!databaseExists(db))
         return fail(QStringLiteral("labels overlap"), QStringLiteral("%1: no such label database").arg(db));
     bool ok = true;
     const double fraction = positional.size() == 2 ? positional.at(1).toDouble(&ok) : -1.0;

@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "conformal/functionalband.h"
 #include "data/dataerror.h"
@@ -28,10 +29,8 @@ int runMetrics(const QStringList &arguments)
     parser.addOptions({json, calibration, quantile, seed});
     parser.process(arguments);
     BandQuantile q{};
-    if (parser.positionalArguments().size() != 2 || !parseBandQuantile(parser.value(quantile), q)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 2) || !parseBandQuantile(parser.value(quantile), q))
+        return usage(parser);
     try {
         const QString scoresPath = parser.positionalArguments()[0];
         const auto scores = readScoreTable(scoresPath);

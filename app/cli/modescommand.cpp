@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "figures.h"
@@ -201,10 +202,8 @@ int runModes(const QStringList &arguments)
     options.alpha = parser.value(alpha).toDouble(&okAlpha);
     options.seed = parser.value(seed).toUInt(&okSeed);
     const double scale = parser.value(epochs).toDouble(&okEpochs);
-    if (files.isEmpty() || !parser.isSet(output) || !okAlpha || options.alpha <= 0 || options.alpha >= 1 || !okSeed || !okEpochs || scale <= 0) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (files.isEmpty() || !parser.isSet(output) || !okAlpha || options.alpha <= 0 || options.alpha >= 1 || !okSeed || !okEpochs || scale <= 0)
+        return usage(parser);
     for (const QString &f : files)
         if (!QFileInfo::exists(f))
             return fail(kCommand, QStringLiteral("%1: no such file").arg(f));
@@ -217,12 +216,8 @@ int runModes(const QStringList &arguments)
     } else if (parser.isSet(methods) || !parser.isSet(model)) {
         options.methods = overallMethods();
     }
-    auto scaled = [&](int e) { return std::max(1, int(e * scale + 0.5)); };
-    options.experiment.mlpEpochs = scaled(options.experiment.mlpEpochs);
-    options.experiment.safeMlpEpochs = scaled(options.experiment.safeMlpEpochs);
-    options.experiment.lstmEpochs = scaled(options.experiment.lstmEpochs);
-    options.experiment.fineTuneEpochs = scaled(options.experiment.fineTuneEpochs);
-    static std::atomic<bool> cancel{false};
+    scaleEpochs(options.experiment, scale);
+    std::atomic<bool> &cancel = cancelFlag();
     options.experiment.cancel = &cancel;
     try {
         if (parser.isSet(model)) {
@@ -232,7 +227,7 @@ int runModes(const QStringList &arguments)
         std::unique_ptr<LabelStore> store;
         if (parser.isSet(labels)) {
             const QString db = parser.value(labels);
-            if (!StoreBackend::isServerLocation(db) && !QFileInfo::exists(db))
+            if (!databaseExists(db))
                 return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
             store = std::make_unique<LabelStore>(db);
         }

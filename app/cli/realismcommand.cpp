@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "realismtable.h"
@@ -86,11 +87,9 @@ int runRealism(const QStringList &arguments)
     for (const QString &path : parser.values(against))
         columns.push_back({path});
     const bool emptyGroup = std::any_of(columns.begin(), columns.end(), [](const QStringList &c) { return c.isEmpty(); });
-    if (fileColumns == 0 || emptyGroup || !okSeeds || options.seeds < 1 || (parser.isSet(json) && parser.isSet(markdown))) {
-        err() << parser.helpText();
-        return Usage;
-    }
-    static std::atomic<bool> cancel{false};
+    if (fileColumns == 0 || emptyGroup || !okSeeds || options.seeds < 1 || (parser.isSet(json) && parser.isSet(markdown)))
+        return usage(parser);
+    std::atomic<bool> &cancel = cancelFlag();
     options.training.cancel = &cancel;
     const QString command = QStringLiteral("realism");
     try {

@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -20,10 +21,8 @@ int runScore(const QStringList &arguments)
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("CSV to write (trajectory,t,score,p)"), QStringLiteral("scores.csv"));
     parser.addOption(output);
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 2 || !parser.isSet(output)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 2) || !parser.isSet(output))
+        return usage(parser);
     try {
         const Detector detector = Detector::load(parser.positionalArguments()[0]);
         auto dataset = openRolloutDataset(parser.positionalArguments()[1]);

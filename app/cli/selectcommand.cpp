@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "active/annotationcost.h"
@@ -42,10 +43,8 @@ int runSelect(const QStringList &arguments)
     bool okBudget = false;
     const double fraction = parser.value(budget).toDouble(&okBudget);
     const auto chosen = parseStrategy(parser.value(strategy));
-    if (parser.positionalArguments().size() != 2 || !okBudget || fraction < 0 || fraction > 1 || !chosen) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 2) || !okBudget || fraction < 0 || fraction > 1 || !chosen)
+        return usage(parser);
     try {
         const Detector detector = Detector::load(parser.positionalArguments()[0]);
         auto dataset = openRolloutDataset(parser.positionalArguments()[1]);

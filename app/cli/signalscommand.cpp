@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -38,10 +39,8 @@ int runSignals(const QStringList &arguments)
     const QCommandLineOption beta(QStringLiteral("beta"), QStringLiteral("EMA smoothing (default 0.8)"), QStringLiteral("B"));
     parser.addOptions({output, eta1, eta2, beta});
     parser.process(arguments);
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(output)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!positionals(parser, 1) || !parser.isSet(output))
+        return usage(parser);
     bool ok = true;
     WeakSupervisionOptions options;
     options.eta1 = floatOption(parser, eta1, ok);

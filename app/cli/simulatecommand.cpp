@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -51,10 +52,8 @@ int runSimulate(const QStringList &arguments)
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("the file to write"), QStringLiteral("FILE.h5"));
     parser.addOptions({policy, tasks, rollouts, seed, featureDim, featureModel, frameSize, threads, noFrames, cameras, output});
     parser.process(arguments);
-    if (!parser.positionalArguments().isEmpty() || !parser.isSet(output) || !parser.isSet(policy)) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!parser.positionalArguments().isEmpty() || !parser.isSet(output) || !parser.isSet(policy))
+        return usage(parser);
     SimulationOptions options;
     options.policy = parser.value(policy);
     options.threads = 0;

@@ -1,4 +1,5 @@
 #include "command.h"
+#include "commandoptions.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -73,7 +74,7 @@ int runTrain(const QStringList &arguments)
     parser.process(arguments);
     DetectorConfig config;
     LabelSource source{};
-    bool ok = parser.positionalArguments().size() == 1 && parser.isSet(output) &&
+    bool ok = positionals(parser, 1) && parser.isSet(output) &&
               parseDetectorKind(parser.value(model), config.kind) && parseLabelSource(parser.value(labels), source);
     TrainingOptions options;
     bool n1 = false, n2 = false, n3 = false, n4 = false, n5 = false, n6 = false;
@@ -83,10 +84,8 @@ int runTrain(const QStringList &arguments)
     options.l2 = parser.value(l2).toFloat(&n4);
     options.seed = parser.value(seed).toUInt(&n5);
     const double held = parser.value(validation).toDouble(&n6);
-    if (!ok || !(n1 && n2 && n3 && n4 && n5 && n6) || width < 1 || held < 0 || held >= 1) {
-        err() << parser.helpText();
-        return Usage;
-    }
+    if (!ok || !(n1 && n2 && n3 && n4 && n5 && n6) || width < 1 || held < 0 || held >= 1)
+        return usage(parser);
     config.hiddenLayers = {width};
     config.lstmHidden = width;
     try {

@@ -31,17 +31,6 @@ StackedFeatures stackFeatures(const RolloutDataset &dataset, const std::vector<i
     return s;
 }
 
-Eigen::VectorXf timestepLabels(int T, bool failed, int tDev, int tRec)
-{
-    Eigen::VectorXf y = Eigen::VectorXf::Zero(T);
-    if (tDev < 0)
-        return y;
-    const int end = failed ? T : std::min(tRec < 0 ? T : tRec, T);
-    for (int t = std::max(tDev, 0); t < end; ++t)
-        y[t] = 1.0f;
-    return y;
-}
-
 TrainingSet makeTrainingSet(const StackedFeatures &stacked, const RolloutDataset &dataset)
 {
     TrainingSet set;

@@ -4,6 +4,7 @@
 
 #include "data/progress.h"
 #include "data/rolloutdataset.h"
+#include "data/timesteplabels.h" // timestepLabels, which moved down a layer
 
 #include <vector>
 
@@ -25,10 +26,6 @@ struct StackedFeatures
 
 StackedFeatures stackFeatures(const RolloutDataset &dataset, const std::vector<int> &indices,
                               const ProgressCallback &progress = {});
-
-// The method's per-timestep labels: a failed trajectory is 1 for t >= t_dev; a recovered
-// success 1 for t_dev <= t < t_rec; a clean success 0 everywhere. t_dev = -1 means no onset.
-Eigen::VectorXf timestepLabels(int T, bool failed, int tDev, int tRec);
 
 // A TrainingSet over `stacked` with every trajectory labeled and targets zero; callers fill
 // targets for their label source.

@@ -1,6 +1,6 @@
 #include "agreement.h"
 
-#include "model/trainingdata.h"
+#include "data/timesteplabels.h"
 
 #include <QJsonArray>
 
