@@ -19,3 +19,15 @@ target_compile_definitions(fs_common INTERFACE
 if(FS_NATIVE_ARCH)
   target_compile_options(fs_common INTERFACE -march=native)
 endif()
+# LLVM's lld (Debian's lld, installed by scripts/setup) links the hundred-odd test executables
+# in a third of GNU ld's time: a one-file change rebuilds in 15 s instead of 40 s
+# (docs/performance.md). GNU ld stays the fallback where lld is absent. Executables only: the
+# Python module is built with GCC's link-time optimisation, whose objects lld cannot read.
+option(FS_USE_LLD "Link with lld when it is installed" ON)
+if(FS_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" FS_HAVE_LLD)
+  if(FS_HAVE_LLD)
+    target_link_options(fs_common INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-fuse-ld=lld>)
+  endif()
+endif()
