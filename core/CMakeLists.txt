@@ -78,6 +78,7 @@ fs_core_layer(eval
   SOURCES
     eval/auroc.cpp
     eval/auditestimate.cpp
+    eval/studentt.cpp
     eval/metrics.cpp
     eval/detectionoutcome.cpp
     eval/clusteragreement.cpp

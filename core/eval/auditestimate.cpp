@@ -1,6 +1,7 @@
 #include "auditestimate.h"
 
 #include "eval/auroc.h"
+#include "eval/studentt.h"
 
 #include <algorithm>
 #include <random>
@@ -29,11 +30,8 @@ double pooledAuroc(const std::vector<Eigen::VectorXf> &scores, const std::vector
 // 1.1 % for 12, 1.9 % for 30.
 double expandedTail(int n)
 {
-    static const double t975[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
     const int df = std::max(1, n - 1);
-    const double t = df <= 30 ? t975[df - 1] : 1.96;
+    const double t = studentT975(df);
     const double z = std::sqrt(double(n) / double(df)) * t;
     return 0.5 * std::erfc(z / std::sqrt(2.0));
 }

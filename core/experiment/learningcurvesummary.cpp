@@ -5,6 +5,8 @@
 #include "experiment/learningcurvereport.h"
 #include "experiment/pairedstatistics.h"
 
+#include "eval/studentt.h"
+
 #include <QJsonArray>
 
 #include <algorithm>
@@ -394,10 +396,6 @@ PairedDifference pairedDifference(const std::vector<double> &a, const std::vecto
 
 double confidenceHalfWidth(const std::vector<double> &values)
 {
-    // Two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom, then the normal's.
-    static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                               2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                               2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
     std::vector<double> v;
     for (double x : values)
         if (std::isfinite(x))
@@ -409,7 +407,7 @@ double confidenceHalfWidth(const std::vector<double> &values)
     for (double x : v)
         ss += (x - m) * (x - m);
     const size_t df = v.size() - 1;
-    return (df <= 30 ? t[df - 1] : 1.96) * std::sqrt(ss / double(df)) / std::sqrt(double(v.size()));
+    return studentT975(int(df)) * std::sqrt(ss / double(df)) / std::sqrt(double(v.size()));
 }
 
 void summariseLearningCurves(QJsonObject &results)

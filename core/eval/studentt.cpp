@@ -1,0 +1,16 @@
+#include "studentt.h"
+
+#include <algorithm>
+
+namespace failurespot {
+
+double studentT975(int degreesOfFreedom)
+{
+    static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                               2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                               2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+    const int df = std::max(1, degreesOfFreedom);
+    return df <= 30 ? t[df - 1] : 1.96;
+}
+
+} // namespace failurespot
