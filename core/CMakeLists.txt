@@ -5,6 +5,9 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 # Eigen parallelises its matrix products with OpenMP; the detectors train on both cores.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# The parquet decoder (core/data/parquet) inflates pages with Debian's snappy, zstd and zlib.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FS_PARQUET_CODECS REQUIRED IMPORTED_TARGET GLOBAL snappy libzstd zlib)
 
 # One static library per folder, in the layer order of docs/architecture.md ("Layers of core/"):
 # each links only the layers below it and sees, through its own include folder of links, only its
@@ -55,7 +58,17 @@ fs_core_layer(data
     data/pi0jsonldataset.cpp
     data/rolloutcollection.cpp
     data/videoframereader.cpp
+    data/parquet/compactreader.cpp
+    data/parquet/parquetmetadata.cpp
+    data/parquet/parquetcodec.cpp
+    data/parquet/rlehybrid.cpp
+    data/parquet/columnvalues.cpp
+    data/parquet/plaindecoding.cpp
+    data/parquet/columnchunkdecoder.cpp
+    data/parquet/parquetfile.cpp
+    data/parquet/columnarfile.cpp
 )
+target_link_libraries(core_data PRIVATE PkgConfig::FS_PARQUET_CODECS)
 fs_core_layer(conformal
   SOURCES
     conformal/functionalband.cpp
@@ -92,7 +105,7 @@ fs_core_layer(signals
 fs_core_layer(model
   BELOW data conformal sim eval signals
   SOURCES
-    model/experimentdata.cpp
+    model/datasetarrays.cpp
     model/bandfile.cpp
     model/detectorconfig.cpp
     model/network.cpp
@@ -154,16 +167,16 @@ fs_core_layer(active
     active/embeddingclusters.cpp
     active/rankingexplanation.cpp
     active/activelearning.cpp
-    active/workbenchaudit.cpp
-    active/workbenchlabels.cpp
-    active/workbenchjobs.cpp
-    active/workbenchestimates.cpp
-    active/workbenchversions.cpp
-    active/workbenchassessment.cpp
+    active/auditset.cpp
+    active/knownlabels.cpp
+    active/roundjobs.cpp
+    active/auditestimates.cpp
+    active/recordedversions.cpp
+    active/roundassessment.cpp
     active/queueranking.cpp
-    active/workbenchmodes.cpp
+    active/roundmodes.cpp
     active/randomreference.cpp
-    active/workbenchtraining.cpp
+    active/roundmodel.cpp
 )
 fs_core_layer(experiment
   BELOW data conformal sim eval signals model store modes active

@@ -108,9 +108,9 @@ int runExperiment(const QStringList &arguments)
     const double scale = parser.value(epochs).toDouble(&okEpochs);
     const QString featureChoice = parser.value(features);
     if (featureChoice == QLatin1String("signals"))
-        plan.features = {ExperimentFeatures::Signals};
+        plan.features = {FeatureSource::Signals};
     else if (featureChoice == QLatin1String("both"))
-        plan.features = {ExperimentFeatures::Policy, ExperimentFeatures::Signals};
+        plan.features = {FeatureSource::Policy, FeatureSource::Signals};
     const bool okFeatures = featureChoice == QLatin1String("vla") || featureChoice == QLatin1String("signals") ||
                             featureChoice == QLatin1String("both");
     if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0 || !okFeatures)

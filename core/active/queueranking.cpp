@@ -1,7 +1,7 @@
 #include "queueranking.h"
 
 #include "active/rankingexplanation.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@ QString auditExplanation()
     return QStringLiteral("audit: drawn at random, never trained on, measures the detector");
 }
 
-QueueRanking rankQueue(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+QueueRanking rankQueue(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                        const std::vector<Eigen::VectorXf> &probabilities, const QueueRankingOptions &options)
 {
     const size_t n = probabilities.size();

@@ -2,8 +2,8 @@
 
 #include "active/annotationcost.h"
 #include "active/selection.h"
-#include "active/workbenchaudit.h"
-#include "active/workbenchlabels.h"
+#include "active/auditset.h"
+#include "active/knownlabels.h"
 
 #include <QString>
 
@@ -38,7 +38,7 @@ struct QueueRanking
     std::vector<double> score;         // per dataset index
     std::vector<QString> explanation;  // per dataset index
 };
-QueueRanking rankQueue(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+QueueRanking rankQueue(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                        const std::vector<Eigen::VectorXf> &probabilities, const QueueRankingOptions &options);
 
 // The tooltip of an audit row: why it is asked and what its label does.

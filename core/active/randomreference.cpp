@@ -1,7 +1,7 @@
 #include "randomreference.h"
 
-#include "active/workbenchestimates.h"
-#include "active/workbenchjobs.h"
+#include "active/auditestimates.h"
+#include "active/roundjobs.h"
 #include "data/rolloutdataset.h"
 
 #include <cmath>
@@ -10,7 +10,7 @@
 
 namespace failurespot {
 
-RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+RandomReference randomReferenceCurve(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                      const Detector &start, int labelsSoFar, const TrainingOptions &options, int draws,
                                      unsigned seed, const AnnotationCostModel &cost, const std::atomic<bool> *cancel)
 {
@@ -52,7 +52,7 @@ RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchAud
             for (size_t i = pick.size(); i > 1; --i)
                 std::swap(pick[i - 1], pick[size_t(rng() % unsigned(i))]);
             pick.resize(size_t(count));
-            WorkbenchLabels drawn;
+            KnownLabels drawn;
             double drawSeconds = 0.0;
             for (int i : pick) {
                 const auto human = labels.human.find(i);

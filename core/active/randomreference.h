@@ -1,8 +1,8 @@
 #pragma once
 
 #include "active/annotationcost.h"
-#include "active/workbenchaudit.h"
-#include "active/workbenchlabels.h"
+#include "active/auditset.h"
+#include "active/knownlabels.h"
 #include "model/detector.h"
 
 #include <atomic>
@@ -32,7 +32,7 @@ struct RandomReference
 // Up to five label counts evenly spaced up to `labelsSoFar`, `draws` random draws each (seeded).
 // Empty when there are no labels, no labels to draw from, or the audit labels give no AUROC.
 // Returns what it has when `cancel` is set.
-RandomReference randomReferenceCurve(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+RandomReference randomReferenceCurve(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                      const Detector &start, int labelsSoFar, const TrainingOptions &options, int draws,
                                      unsigned seed, const AnnotationCostModel &cost, const std::atomic<bool> *cancel = nullptr);
 

@@ -14,7 +14,7 @@
 
 namespace failurespot {
 
-CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data, const QString &database)
+CurveLabels applyCurveLabels(const RolloutDataset &dataset, DatasetArrays &data, const QString &database)
 {
     CurveLabels c;
     const int n = dataset.size();
@@ -77,7 +77,7 @@ CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data
     return c;
 }
 
-CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, ExperimentData &data)
+CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, DatasetArrays &data)
 {
     CurveLabels c;
     const int n = dataset.size();

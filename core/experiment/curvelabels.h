@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QString>
 
@@ -23,7 +23,7 @@ struct CurveLabels
 // labeled annotation of the dataset is applied to `data` (outcome, t_dev, per-step labels).
 // Throws DataError naming the file when the database does not exist or cannot be read, and
 // when no trajectory ends up with labels.
-CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data, const QString &database);
+CurveLabels applyCurveLabels(const RolloutDataset &dataset, DatasetArrays &data, const QString &database);
 
 // Trajectory outcomes as the revealed labels (`--reveal outcomes`, for data without timestamps
 // such as the real pi0.5 RoboCasa rollouts): every step of a trajectory is labeled with its
@@ -32,6 +32,6 @@ CurveLabels applyCurveLabels(const RolloutDataset &dataset, ExperimentData &data
 // false, so the evaluation's timestamp numbers are per-step AUROCs against the outcome and the
 // trajectory AUROC is the one that means what it says. Throws DataError when no trajectory has an
 // outcome.
-CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, ExperimentData &data);
+CurveLabels outcomeCurveLabels(const RolloutDataset &dataset, DatasetArrays &data);
 
 } // namespace failurespot

@@ -31,7 +31,7 @@ bool parseScaling(const QString &method, double &pretrain, double &budget)
     return true;
 }
 
-QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &split, const MethodOutput &out, double seconds)
+QJsonObject evaluateCell(const DatasetArrays &data, const ExperimentSplit &split, const MethodOutput &out, double seconds)
 {
     QJsonObject cell{{QStringLiteral("applicable"), out.applicable}, {QStringLiteral("note"), out.note},
                      {QStringLiteral("seconds"), seconds}, {QStringLiteral("annotated"), int(out.annotated.size())}};
@@ -67,7 +67,7 @@ QJsonObject evaluateCell(const ExperimentData &data, const ExperimentSplit &spli
     return cell;
 }
 
-void writeScores(const QString &path, const ExperimentData &data, const ExperimentSplit &split, const MethodOutput &out)
+void writeScores(const QString &path, const DatasetArrays &data, const ExperimentSplit &split, const MethodOutput &out)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Text))
@@ -138,7 +138,7 @@ StoredCell readTableCell(const QString &path)
     return stored;
 }
 
-QJsonObject computeTableCell(const TableCell &cell, const ExperimentData &data, const RolloutDataset &dataset,
+QJsonObject computeTableCell(const TableCell &cell, const DatasetArrays &data, const RolloutDataset &dataset,
                              const ExperimentOptions &plan, const QDir &out)
 {
     ExperimentOptions options = plan;

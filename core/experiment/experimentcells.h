@@ -42,7 +42,7 @@ StoredCell readTableCell(const QString &path);
 // own split), evaluates it with the seen-success band, writes its scores CSV and the cell file
 // (both through temporary files renamed into place). Returns the cell. Throws DataError,
 // Cancelled.
-QJsonObject computeTableCell(const TableCell &cell, const ExperimentData &data, const RolloutDataset &dataset,
+QJsonObject computeTableCell(const TableCell &cell, const DatasetArrays &data, const RolloutDataset &dataset,
                              const ExperimentOptions &options, const QDir &out);
 
 } // namespace failurespot

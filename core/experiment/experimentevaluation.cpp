@@ -4,7 +4,7 @@
 
 namespace failurespot {
 
-std::vector<EvaluatedTrajectory> evaluatedTrajectories(const ExperimentData &data, const std::vector<int> &ids,
+std::vector<EvaluatedTrajectory> evaluatedTrajectories(const DatasetArrays &data, const std::vector<int> &ids,
                                                        const std::map<int, Eigen::VectorXf> &scores)
 {
     std::vector<EvaluatedTrajectory> v;
@@ -22,7 +22,7 @@ std::vector<EvaluatedTrajectory> evaluatedTrajectories(const ExperimentData &dat
     return v;
 }
 
-std::vector<ConformalBand> seenSuccessBands(const ExperimentData &data, const ExperimentSplit &split,
+std::vector<ConformalBand> seenSuccessBands(const DatasetArrays &data, const ExperimentSplit &split,
                                             const std::map<int, Eigen::VectorXf> &scores, const std::vector<double> &alphas)
 {
     std::vector<Eigen::VectorXf> calibration;

@@ -52,7 +52,7 @@ TrainingOptions methodTrainingOptions(DetectorKind kind, int epochs, unsigned sa
 class MethodRunner
 {
 public:
-    MethodRunner(const ExperimentData &d, const ExperimentSplit &s, const ExperimentOptions &o) : m_d(d), m_s(s), m_o(o) {}
+    MethodRunner(const DatasetArrays &d, const ExperimentSplit &s, const ExperimentOptions &o) : m_d(d), m_s(s), m_o(o) {}
 
     MethodOutput run(const QString &method)
     {
@@ -282,7 +282,7 @@ private:
         return out;
     }
 
-    const ExperimentData &m_d;
+    const DatasetArrays &m_d;
     const ExperimentSplit &m_s;
     const ExperimentOptions &m_o;
 };
@@ -294,7 +294,7 @@ QString fineTuneStartName(FineTuneStart start)
     return start == FineTuneStart::Weak ? QStringLiteral("weak") : QStringLiteral("trajectory-labels");
 }
 
-Detector startingDetector(FineTuneStart start, DetectorKind kind, const ExperimentData &data, const ExperimentSplit &split,
+Detector startingDetector(FineTuneStart start, DetectorKind kind, const DatasetArrays &data, const ExperimentSplit &split,
                           const ExperimentOptions &options)
 {
     return MethodRunner(data, split, options).startModel(start, kind);
@@ -305,7 +305,7 @@ TrainingOptions fineTuneOptions(DetectorKind kind, const ExperimentOptions &opti
     return methodTrainingOptions(kind, options.fineTuneEpochs, 21, options);
 }
 
-MethodOutput runMethod(const QString &method, const ExperimentData &data, const ExperimentSplit &split, const ExperimentOptions &options)
+MethodOutput runMethod(const QString &method, const DatasetArrays &data, const ExperimentSplit &split, const ExperimentOptions &options)
 {
     if (!overallMethods().contains(method) && !ablationMethods().contains(method))
         throw DataError(data.dataset->info().path, QString(), QStringLiteral("method"), QStringLiteral("unknown method '%1'").arg(method));

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "experiment/experimentsplit.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QStringList>
 
@@ -46,14 +46,14 @@ bool needsTimestampLabels(const QString &method);
 // ..." rows (a detector trained on the outcomes) are.
 enum class FineTuneStart { Weak, TrajectoryLabels };
 QString fineTuneStartName(FineTuneStart start); // "weak", "trajectory-labels"
-Detector startingDetector(FineTuneStart start, DetectorKind kind, const ExperimentData &data, const ExperimentSplit &split,
+Detector startingDetector(FineTuneStart start, DetectorKind kind, const DatasetArrays &data, const ExperimentSplit &split,
                           const ExperimentOptions &options);
 // The options runMethod fine-tunes with (epochs, learning rate, seed, cancel flag).
 TrainingOptions fineTuneOptions(DetectorKind kind, const ExperimentOptions &options);
 
 // Trains (when the method trains) on the split's training trajectories and scores every
 // seen- and unseen-evaluation trajectory. Throws DataError for unknown methods.
-MethodOutput runMethod(const QString &method, const ExperimentData &data, const ExperimentSplit &split,
+MethodOutput runMethod(const QString &method, const DatasetArrays &data, const ExperimentSplit &split,
                        const ExperimentOptions &options);
 
 } // namespace failurespot

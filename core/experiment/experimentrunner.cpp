@@ -35,13 +35,13 @@ struct PlannedCell
 struct DataSource
 {
     const RolloutDataset *dataset = nullptr;
-    ExperimentFeatures features = ExperimentFeatures::Policy;
+    FeatureSource features = FeatureSource::Policy;
     QString name;
 };
 
-QString featuresName(ExperimentFeatures f)
+QString featuresName(FeatureSource f)
 {
-    return f == ExperimentFeatures::Signals ? QStringLiteral("signals") : QStringLiteral("vla");
+    return f == FeatureSource::Signals ? QStringLiteral("signals") : QStringLiteral("vla");
 }
 
 QJsonObject planManifest(const ExperimentPlan &plan, const QStringList &methods, const std::vector<DataSource> &sources)
@@ -52,7 +52,7 @@ QJsonObject planManifest(const ExperimentPlan &plan, const QStringList &methods,
                                     {QStringLiteral("fingerprint"), datasetFingerprint(*s.dataset)},
                                     {QStringLiteral("trajectories"), s.dataset->size()},
                                     {QStringLiteral("path"), s.dataset->info().path}});
-    for (ExperimentFeatures f : plan.features)
+    for (FeatureSource f : plan.features)
         features.append(featuresName(f));
     return QJsonObject{{QStringLiteral("kind"), QStringLiteral("tables")},
                        {QStringLiteral("table"), plan.table},
@@ -86,10 +86,10 @@ QString datasetShortName(const RolloutDataset &dataset)
     return name.isEmpty() ? policy : name;
 }
 
-QString experimentDatasetName(const RolloutDataset &dataset, ExperimentFeatures features)
+QString experimentDatasetName(const RolloutDataset &dataset, FeatureSource features)
 {
     const QString name = datasetShortName(dataset);
-    return features == ExperimentFeatures::Signals ? name + QStringLiteral(" (signals)") : name;
+    return features == FeatureSource::Signals ? name + QStringLiteral(" (signals)") : name;
 }
 
 QStringList methodsForTable(const QString &table)
@@ -130,7 +130,7 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
     QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
     for (const QString &path : plan.datasets) {
         datasets.push_back(openRolloutDataset(path));
-        for (const ExperimentFeatures features : plan.features) {
+        for (const FeatureSource features : plan.features) {
             sources.push_back({datasets.back().get(), features, experimentDatasetName(*datasets.back(), features)});
             order.append(sources.back().name);
         }
@@ -169,7 +169,7 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
     CellProgress cellProgress(progress, run.kept, (long long)(run.kept) + (long long)(toCompute.size()));
     if (run.kept > 0)
         cellProgress.report(QStringLiteral("%1 finished cells kept").arg(run.kept), false);
-    LoadOnce<ExperimentData> loaded(sources.size());
+    LoadOnce<DatasetArrays> loaded(sources.size());
     std::mutex loadingMutex;
     ExperimentOptions options = plan.options;
     runParallel(plan.jobs, int(toCompute.size()), [&](int k) {
@@ -179,10 +179,10 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
         if (!cellProgress.report(label, false) || (options.cancel && options.cancel->load()))
             throw Cancelled{};
         const DataSource &source = sources[planned.source];
-        const ExperimentData &data = loaded.get(planned.source, [&] {
+        const DatasetArrays &data = loaded.get(planned.source, [&] {
             QElapsedTimer clock;
             clock.start();
-            ExperimentData d = loadExperimentData(*source.dataset, {}, true, source.features);
+            DatasetArrays d = loadDatasetArrays(*source.dataset, {}, true, source.features);
             std::lock_guard lock(loadingMutex);
             run.loading << QStringLiteral("%1: %2 s").arg(source.name).arg(clock.elapsed() / 1000.0, 0, 'f', 1);
             return d;

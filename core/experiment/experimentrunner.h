@@ -20,7 +20,7 @@ struct ExperimentPlan
     QStringList datasets;
     // What the feature-based methods read; each choice runs every dataset once, the signals
     // under the name "<dataset> (signals)", so both sit side by side in the tables.
-    std::vector<ExperimentFeatures> features{ExperimentFeatures::Policy};
+    std::vector<FeatureSource> features{FeatureSource::Policy};
     QString table = QStringLiteral("overall"); // overall, ablation, scaling or all
     QStringList methods;           // when not empty: only these of the table's methods
     int seeds = 3;
@@ -66,6 +66,6 @@ QJsonObject writeExperimentResults(const QDir &out, const QJsonObject &cellsByDa
 QString datasetShortName(const RolloutDataset &dataset);
 // The name of a dataset's cells and table columns: the short name, with " (signals)" appended
 // when the methods read the signals (so cells of the two never mix in one output folder).
-QString experimentDatasetName(const RolloutDataset &dataset, ExperimentFeatures features);
+QString experimentDatasetName(const RolloutDataset &dataset, FeatureSource features);
 
 } // namespace failurespot

@@ -13,7 +13,7 @@ QStringList defaultCurveStrategies()
     return strategyNames() << kOracleStrategy;
 }
 
-CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels,
+CurvePoint evaluateCurvePoint(const DatasetArrays &data, const ExperimentSplit &split, const Detector &detector, int labels,
                               const std::vector<int> &audit, unsigned seed)
 {
     std::map<int, Eigen::VectorXf> scores;
@@ -43,7 +43,7 @@ CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit 
     return p;
 }
 
-std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const ExperimentSplit &split, const Detector &start,
+std::vector<CurvePoint> runLearningCurve(const DatasetArrays &data, const ExperimentSplit &split, const Detector &start,
                                          const CurvePoint &startPoint, const QString &strategy, const std::vector<int> &schedule,
                                          const LearningCurvePlan &plan, unsigned seed)
 {

@@ -5,7 +5,7 @@
 #include "experiment/shardspec.h"
 
 #include "active/annotationcost.h"
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 #include "eval/auditestimate.h"
 
 #include "data/progress.h"
@@ -84,12 +84,12 @@ QStringList defaultCurveStrategies();
 
 // Scores the seen- and unseen-evaluation trajectories with `detector` and measures them; with
 // `audit` trajectories, also the audit estimate of the timestamp AUROC (their ground truth).
-CurvePoint evaluateCurvePoint(const ExperimentData &data, const ExperimentSplit &split, const Detector &detector, int labels,
+CurvePoint evaluateCurvePoint(const DatasetArrays &data, const ExperimentSplit &split, const Detector &detector, int labels,
                               const std::vector<int> &audit = {}, unsigned seed = 0);
 
 // One curve from `start` (its point, 0 labels, is `startPoint`): the rounds of the schedule
 // over the split's training trajectories, revealing ground-truth timestamp labels.
-std::vector<CurvePoint> runLearningCurve(const ExperimentData &data, const ExperimentSplit &split, const Detector &start,
+std::vector<CurvePoint> runLearningCurve(const DatasetArrays &data, const ExperimentSplit &split, const Detector &start,
                                          const CurvePoint &startPoint, const QString &strategy, const std::vector<int> &schedule,
                                          const LearningCurvePlan &plan, unsigned seed);
 

@@ -100,7 +100,7 @@ struct CurveSource
 {
     std::unique_ptr<RolloutDataset> dataset;
     QString name;
-    ExperimentData data;
+    DatasetArrays data;
     CurveLabels labels;
     std::vector<FineTuneStart> starts; // the plan's, weak replaced where the file has no weak inputs
     QString note;
@@ -191,8 +191,8 @@ std::vector<CurveSource> loadSources(const LearningCurvePlan &plan, QStringList 
     for (CurveSource &s : sources) {
         QElapsedTimer clock;
         clock.start();
-        s.name = experimentDatasetName(*s.dataset, ExperimentFeatures::Policy);
-        s.data = loadExperimentData(*s.dataset, {}, false);
+        s.name = experimentDatasetName(*s.dataset, FeatureSource::Policy);
+        s.data = loadDatasetArrays(*s.dataset, {}, false);
         s.labels = plan.revealOutcomes ? outcomeCurveLabels(*s.dataset, s.data) : applyCurveLabels(*s.dataset, s.data, plan.labelDatabase);
         s.singleTask = makeExperimentSplit(*s.dataset, 0).singleTask;
         for (FineTuneStart wanted : plan.starts) {

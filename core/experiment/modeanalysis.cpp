@@ -75,7 +75,7 @@ ModeRepresentative pickRepresentative(const RolloutDataset &dataset, const std::
 }
 
 // The scores of a detector file for every evaluated trajectory.
-MethodOutput scoreModel(const QString &path, const ExperimentData &data, const ExperimentSplit &split)
+MethodOutput scoreModel(const QString &path, const DatasetArrays &data, const ExperimentSplit &split)
 {
     const Detector detector = Detector::load(path);
     if (detector.config.inputDim != data.features.rows.cols())
@@ -92,7 +92,7 @@ MethodOutput scoreModel(const QString &path, const ExperimentData &data, const E
     return out;
 }
 
-MethodModeResult evaluateMethod(const QString &name, const MethodOutput &out, const ExperimentData &data,
+MethodModeResult evaluateMethod(const QString &name, const MethodOutput &out, const DatasetArrays &data,
                                 const ExperimentSplit &split, const ModeAnalysis &a)
 {
     MethodModeResult r;
@@ -211,7 +211,7 @@ ModeAnalysis analyseModes(const RolloutDataset &dataset, const ModeAnalysisOptio
             throw Cancelled{};
     };
     step(QStringLiteral("loading"));
-    const ExperimentData data = loadExperimentData(dataset);
+    const DatasetArrays data = loadDatasetArrays(dataset);
 
     step(QStringLiteral("discovering modes"));
     ModeDiscoveryInput in;

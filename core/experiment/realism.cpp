@@ -53,11 +53,11 @@ RealismReport computeRealism(const RolloutDataset &dataset, const RealismOptions
 {
     checkRealismInput(dataset);
     // Files without any action signal still get statistics 1 to 5; only 6 is then n/a.
-    const ExperimentData data = loadExperimentData(dataset, progress, false);
+    const DatasetArrays data = loadDatasetArrays(dataset, progress, false);
     return computeRealism(data, options, progress);
 }
 
-RealismReport computeRealism(const ExperimentData &data, const RealismOptions &options, const ProgressCallback &progress)
+RealismReport computeRealism(const DatasetArrays &data, const RealismOptions &options, const ProgressCallback &progress)
 {
     RealismReport r;
     r.path = data.dataset->info().path;

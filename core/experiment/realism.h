@@ -47,8 +47,8 @@ void checkRealismReplicates(const std::vector<const RolloutDataset *> &replicate
 RealismReport computeRealism(const RolloutDataset &dataset, const RealismOptions &options,
                              const ProgressCallback &progress = {});
 
-// The same from data already loaded (tests build ExperimentData in memory).
-RealismReport computeRealism(const ExperimentData &data, const RealismOptions &options,
+// The same from data already loaded (tests build DatasetArrays in memory).
+RealismReport computeRealism(const DatasetArrays &data, const RealismOptions &options,
                              const ProgressCallback &progress = {});
 
 } // namespace failurespot

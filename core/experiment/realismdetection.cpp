@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int taskMinStep(const ExperimentData &data, int trajectory)
+int taskMinStep(const DatasetArrays &data, int trajectory)
 {
     const auto it = data.taskMinSteps.find(data.task[size_t(trajectory)]);
     return it == data.taskMinSteps.end() ? data.rows(trajectory) : it->second;
@@ -54,7 +54,7 @@ int earlyWindow(double q, int taskMinStep)
 }
 
 double earlyTrajectoryAuroc(const std::map<int, Eigen::VectorXf> &scores, const std::vector<int> &evaluated,
-                            const ExperimentData &data, double q)
+                            const DatasetArrays &data, double q)
 {
     std::vector<double> s;
     std::vector<int> y;
@@ -65,7 +65,7 @@ double earlyTrajectoryAuroc(const std::map<int, Eigen::VectorXf> &scores, const 
     return auroc(s, y);
 }
 
-EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, const ExperimentOptions &options,
+EarlyPredictability earlyPredictability(const DatasetArrays &data, int seeds, const ExperimentOptions &options,
                                         const ProgressCallback &progress)
 {
     EarlyPredictability e;
@@ -98,7 +98,7 @@ EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, c
     return e;
 }
 
-QString actionSideNotApplicable(const ExperimentData &data)
+QString actionSideNotApplicable(const DatasetArrays &data)
 {
     if (!data.hasActionSignals)
         return QStringLiteral("no action chunks and no chunk_mse/action_norm signals");
@@ -107,7 +107,7 @@ QString actionSideNotApplicable(const ExperimentData &data)
     return {};
 }
 
-std::vector<TrajectoryActionSide> trajectoryActionSides(const ExperimentData &data)
+std::vector<TrajectoryActionSide> trajectoryActionSides(const DatasetArrays &data)
 {
     std::vector<TrajectoryActionSide> parts;
     for (size_t i = 0; i < data.signals.size(); ++i) {
@@ -166,7 +166,7 @@ ActionSide summariseActionSide(const std::vector<TrajectoryActionSide> &parts, c
     return a;
 }
 
-ActionSide actionSide(const ExperimentData &data)
+ActionSide actionSide(const DatasetArrays &data)
 {
     ActionSide a;
     a.reason = actionSideNotApplicable(data);

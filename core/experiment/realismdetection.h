@@ -38,7 +38,7 @@ int earlyWindow(double q, int taskMinStep);
 // max_{t < min(T, earlyWindow(q, m))} scores_t, m the task's shortest rollout in the whole
 // dataset. NaN when the evaluated trajectories lack a class.
 double earlyTrajectoryAuroc(const std::map<int, Eigen::VectorXf> &scores, const std::vector<int> &evaluated,
-                            const ExperimentData &data, double q);
+                            const DatasetArrays &data, double q);
 
 struct EarlyPredictability
 {
@@ -57,7 +57,7 @@ struct EarlyPredictability
 // Not applicable (with the reason) when seeds < 1 (statistics 1 and 5 are then left out, as when
 // only the cheap statistics are wanted). Throws Cancelled when progress returns false or
 // options.cancel is set.
-EarlyPredictability earlyPredictability(const ExperimentData &data, int seeds, const ExperimentOptions &options,
+EarlyPredictability earlyPredictability(const DatasetArrays &data, int seeds, const ExperimentOptions &options,
                                         const ProgressCallback &progress = {});
 
 // Statistic 6, the action side.
@@ -81,17 +81,17 @@ struct TrajectoryActionSide
 
 // Why statistic 6 does not apply to the file; empty when it does. Without action signals, or
 // with chunks that do not overlap (H = K) and no chunk_mse signal, as STAC in the experiments.
-QString actionSideNotApplicable(const ExperimentData &data);
+QString actionSideNotApplicable(const DatasetArrays &data);
 
 // Per trajectory in dataset order, from data.signals[i].consistency (c_t from overlapping
 // chunks, or the file's chunk_mse).
-std::vector<TrajectoryActionSide> trajectoryActionSides(const ExperimentData &data);
+std::vector<TrajectoryActionSide> trajectoryActionSides(const DatasetArrays &data);
 
 // Statistic 6 over `trajectories` (indices into `parts`, repeats allowed: each counts as often
 // as it appears).
 ActionSide summariseActionSide(const std::vector<TrajectoryActionSide> &parts, const std::vector<int> &trajectories);
 
 // Statistic 6 over every trajectory of the file (n/a with the reason where it does not apply).
-ActionSide actionSide(const ExperimentData &data);
+ActionSide actionSide(const DatasetArrays &data);
 
 } // namespace failurespot

@@ -14,7 +14,7 @@ std::vector<int> resampleWeights(int units, std::mt19937 &rng)
     return weights;
 }
 
-RealismResamples resampleRealism(const ExperimentData &data, int resamples, unsigned seed, const ProgressCallback &progress)
+RealismResamples resampleRealism(const DatasetArrays &data, int resamples, unsigned seed, const ProgressCallback &progress)
 {
     const QString label = QStringLiteral("resampling");
     if (!reportProgress(progress, 0, resamples, label))

@@ -33,7 +33,7 @@ std::vector<int> resampleWeights(int units, std::mt19937 &rng);
 // the number of worker threads (the weights are drawn before any statistic is computed). The
 // statistics run on one worker thread per core, in batches between progress reports. Throws
 // Cancelled when progress returns false.
-RealismResamples resampleRealism(const ExperimentData &data, int resamples = kRealismResamples, unsigned seed = 0,
+RealismResamples resampleRealism(const DatasetArrays &data, int resamples = kRealismResamples, unsigned seed = 0,
                                  const ProgressCallback &progress = {});
 
 } // namespace failurespot

@@ -20,7 +20,7 @@ constexpr Eigen::Index kBlockRows = 2048;
 
 // Trajectory lists of the units before any pooling: one per task (ascending task id), or one per
 // trajectory when the file has a single task.
-std::vector<std::vector<int>> baseUnits(const ExperimentData &data, bool &byTask)
+std::vector<std::vector<int>> baseUnits(const DatasetArrays &data, bool &byTask)
 {
     std::map<int, std::vector<int>> byTaskId;
     for (size_t i = 0; i < data.task.size(); ++i)
@@ -57,14 +57,14 @@ std::vector<std::vector<int>> pooledUnits(const std::vector<std::vector<int>> &u
     return pooled;
 }
 
-Eigen::MatrixXd centredRows(const ExperimentData &data, int trajectory, const Eigen::RowVectorXd &mean)
+Eigen::MatrixXd centredRows(const DatasetArrays &data, int trajectory, const Eigen::RowVectorXd &mean)
 {
     return data.features.trajectory(trajectory).cast<double>().rowwise() - mean;
 }
 
 } // namespace
 
-RealismUnits::RealismUnits(const ExperimentData &data, unsigned seed, long long maxScatterDoubles)
+RealismUnits::RealismUnits(const DatasetArrays &data, unsigned seed, long long maxScatterDoubles)
 {
     const RowMatrixXf &x = data.features.rows;
     const Eigen::Index F = x.cols();

@@ -27,7 +27,7 @@ inline constexpr long long kMaxScatterDoubles = 1LL << 25;
 class RealismUnits
 {
 public:
-    RealismUnits(const ExperimentData &data, unsigned seed = 0, long long maxScatterDoubles = kMaxScatterDoubles);
+    RealismUnits(const DatasetArrays &data, unsigned seed = 0, long long maxScatterDoubles = kMaxScatterDoubles);
 
     int count() const { return int(m_units.size()); }
     bool byTask() const { return m_byTask; }

@@ -20,7 +20,7 @@ struct ModeDiscoveryInput
     std::vector<int> onset;          // the onset to look after (annotated, else detected), -1 unknown
     std::vector<QString> tag;        // the annotator's (or simulator's) mode, "" untagged
     std::vector<ActionSignals> const *signals = nullptr; // c, r, r_exec per trajectory
-    // The trajectories' chunks and actions when the caller holds them (ExperimentData::actions);
+    // The trajectories' chunks and actions when the caller holds them (DatasetArrays::actions);
     // without, each deviating trajectory is read from the dataset.
     std::vector<TrajectoryData> const *actions = nullptr;
     unsigned seed = 0;

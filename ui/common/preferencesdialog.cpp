@@ -1,7 +1,7 @@
 #include "preferencesdialog.h"
 
 #include "active/selection.h"
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 
 #include "shortcutseditor.h"
 #include "workbenchsettings.h"

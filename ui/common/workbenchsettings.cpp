@@ -1,7 +1,7 @@
 #include "workbenchsettings.h"
 
 #include "active/selection.h"
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 
 #include <QCryptographicHash>
 #include <QDir>

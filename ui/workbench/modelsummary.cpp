@@ -46,7 +46,7 @@ QString share(const Estimate &e, const QString &of)
 
 QString estimatesDescription(const WorkbenchSession &session)
 {
-    const WorkbenchAudit &audit = session.audit();
+    const AuditSet &audit = session.audit();
     QStringList lines;
     lines << tr("Audit: %1 of the %2 trajectories (share %3 %), drawn at random, never trained on.")
                  .arg(audit.members.size())
@@ -92,7 +92,7 @@ QString estimatesDescription(const WorkbenchSession &session)
     return lines.join(QStringLiteral("<br>"));
 }
 
-QString modeDiscoverySummary(const WorkbenchModel &model, const FailureTaxonomy &taxonomy)
+QString modeDiscoverySummary(const RoundModel &model, const FailureTaxonomy &taxonomy)
 {
     const ModeDiscovery &d = model.modes;
     QStringList clusters;

@@ -13,7 +13,7 @@ QJsonValue number(double v)
 
 } // namespace
 
-QJsonObject versionMetrics(const WorkbenchModel &m, double alpha)
+QJsonObject versionMetrics(const RoundModel &m, double alpha)
 {
     const AuditEstimates &e = m.estimates;
     QJsonObject metrics{{QStringLiteral("phase"), m.phase},
@@ -42,11 +42,11 @@ QJsonObject versionMetrics(const WorkbenchModel &m, double alpha)
     return metrics;
 }
 
-std::vector<WorkbenchVersion> workbenchVersions(const std::vector<ModelVersion> &versions)
+std::vector<RecordedVersion> recordedVersions(const std::vector<ModelVersion> &versions)
 {
-    std::vector<WorkbenchVersion> out;
+    std::vector<RecordedVersion> out;
     for (const ModelVersion &v : versions) {
-        WorkbenchVersion w;
+        RecordedVersion w;
         w.id = v.id;
         w.detectorFile = v.filePath;
         w.labels = v.metrics.value(QStringLiteral("labels")).toInt();

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 #include "store/labelstore.h"
 
 #include <QJsonObject>
@@ -12,7 +12,7 @@ namespace failurespot {
 // How a model version's metrics JSON is written and read back (docs/method.md, "The workbench's
 // loop", lists the keys): what the Model tab's table and curve show, and what the loop needs again on the next
 // retrain (the annotator time behind the version, auto's arm and reward).
-QJsonObject versionMetrics(const WorkbenchModel &model, double alpha);
-std::vector<WorkbenchVersion> workbenchVersions(const std::vector<ModelVersion> &versions);
+QJsonObject versionMetrics(const RoundModel &model, double alpha);
+std::vector<RecordedVersion> recordedVersions(const std::vector<ModelVersion> &versions);
 
 } // namespace failurespot

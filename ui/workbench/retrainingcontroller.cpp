@@ -15,14 +15,14 @@ RetrainingController::RetrainingController(QObject *parent) : QObject(parent), m
         if (job == m_job)
             Q_EMIT progress(phase, epoch, epochs, validation);
     });
-    connect(m_worker, &RetrainingWorker::finished, this, [this](quint64 job, std::shared_ptr<const WorkbenchModel> model) {
+    connect(m_worker, &RetrainingWorker::finished, this, [this](quint64 job, std::shared_ptr<const RoundModel> model) {
         if (job != m_job)
             return;
         m_running = false;
         Q_EMIT finished(std::move(model), m_scoreOnly);
         launchPending();
     });
-    connect(m_worker, &RetrainingWorker::intermediate, this, [this](quint64 job, std::shared_ptr<const WorkbenchModel> model) {
+    connect(m_worker, &RetrainingWorker::intermediate, this, [this](quint64 job, std::shared_ptr<const RoundModel> model) {
         if (job == m_job)
             Q_EMIT finished(std::move(model), false);
     });
@@ -53,8 +53,8 @@ RetrainingController::~RetrainingController()
     m_thread.wait();
 }
 
-void RetrainingController::start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchAudit &audit,
-                                 const WorkbenchTrainingRequest &request, const QString &saveDirectory)
+void RetrainingController::start(std::shared_ptr<const RolloutDataset> dataset, const AuditSet &audit,
+                                 const RoundRequest &request, const QString &saveDirectory)
 {
     Job job{std::move(dataset), audit, request, saveDirectory};
     if (m_running) {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 
 #include <QObject>
 #include <QThread>
@@ -26,8 +26,8 @@ public:
     ~RetrainingController() override;
 
     // Trained models are saved into `saveDirectory` on the worker thread.
-    void start(std::shared_ptr<const RolloutDataset> dataset, const WorkbenchAudit &audit,
-               const WorkbenchTrainingRequest &request, const QString &saveDirectory);
+    void start(std::shared_ptr<const RolloutDataset> dataset, const AuditSet &audit,
+               const RoundRequest &request, const QString &saveDirectory);
     void cancel();
     // Forget the current run (another dataset was opened): its result will not be reported.
     void abandon();
@@ -36,7 +36,7 @@ public:
 Q_SIGNALS:
     void started(bool scoreOnly);
     void progress(const QString &phase, int epoch, int epochs, double validation);
-    void finished(std::shared_ptr<const failurespot::WorkbenchModel> model, bool scoreOnly);
+    void finished(std::shared_ptr<const failurespot::RoundModel> model, bool scoreOnly);
     void failed(const QString &message);
     void cancelled();
 
@@ -44,8 +44,8 @@ private:
     struct Job
     {
         std::shared_ptr<const RolloutDataset> dataset;
-        WorkbenchAudit audit;
-        WorkbenchTrainingRequest request;
+        AuditSet audit;
+        RoundRequest request;
         QString saveDirectory;
     };
     void launch(Job job);

@@ -3,7 +3,7 @@
 #include "data/dataerror.h"
 #include "data/progress.h"
 #include "data/rolloutdataset.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -21,8 +21,8 @@ RetrainingWorker::RetrainingWorker() = default;
 RetrainingWorker::~RetrainingWorker() = default;
 
 void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>> cancel,
-                           std::shared_ptr<const RolloutDataset> dataset, WorkbenchAudit audit,
-                           WorkbenchTrainingRequest request, QString saveDirectory)
+                           std::shared_ptr<const RolloutDataset> dataset, AuditSet audit,
+                           RoundRequest request, QString saveDirectory)
 {
     // Leave a core to the GUI thread: the annotator keeps stepping frames while this trains.
     omp_set_num_threads(std::max(1, QThread::idealThreadCount() - 1));
@@ -30,7 +30,7 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
         if (m_loadedFor != dataset) {
             m_data.reset();
             m_loadedFor.reset();
-            auto data = std::make_unique<ExperimentData>(loadExperimentData(
+            auto data = std::make_unique<DatasetArrays>(loadDatasetArrays(
                 *dataset, [&](long long done, long long total, const QString &) {
                     Q_EMIT progress(job, QStringLiteral("loading"), int(done), int(total), std::nan(""));
                     return !cancel->load();
@@ -43,18 +43,18 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
         if (!request.scoreOnly && !request.pretrained && !request.labels.empty()) {
             // With labels but no start model yet, the start model is a version of its own: the
             // learning curve then starts at zero labels.
-            WorkbenchTrainingRequest weakOnly = request;
+            RoundRequest weakOnly = request;
             weakOnly.fineTune = false;
             weakOnly.intermediate = true;
             weakOnly.randomReference = false;
-            std::shared_ptr<WorkbenchModel> weak = train(job, *cancel, audit, weakOnly, saveDirectory);
+            std::shared_ptr<RoundModel> weak = train(job, *cancel, audit, weakOnly, saveDirectory);
             if (weak->cancelled)
                 return Q_EMIT cancelled(job);
             Q_EMIT intermediate(job, weak);
             request.pretrained = weak->pretrained;
             request.pretrainedFile = weak->pretrainedFile;
         }
-        std::shared_ptr<WorkbenchModel> model = train(job, *cancel, audit, request, saveDirectory);
+        std::shared_ptr<RoundModel> model = train(job, *cancel, audit, request, saveDirectory);
         if (model->cancelled)
             Q_EMIT cancelled(job);
         else
@@ -68,10 +68,10 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
     }
 }
 
-std::shared_ptr<WorkbenchModel> RetrainingWorker::train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchAudit &audit,
-                                                        const WorkbenchTrainingRequest &request, const QString &saveDirectory)
+std::shared_ptr<RoundModel> RetrainingWorker::train(quint64 job, const std::atomic<bool> &cancel, const AuditSet &audit,
+                                                        const RoundRequest &request, const QString &saveDirectory)
 {
-    auto model = std::make_shared<WorkbenchModel>(trainWorkbenchModel(
+    auto model = std::make_shared<RoundModel>(trainRoundModel(
         *m_data, audit, request,
         [&](const QString &phase, const TrainingProgress &p) {
             Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 
 #include <QObject>
 
@@ -9,7 +9,7 @@
 
 namespace failurespot {
 
-struct ExperimentData;
+struct DatasetArrays;
 class RolloutDataset;
 
 // Trains and scores on its own thread (moved there by RetrainingController). Keeps the stacked
@@ -27,23 +27,23 @@ public:
     // `cancel` belongs to this job alone, so a cancelled job never un-cancels by a later start.
     // With `saveDirectory`, a trained model's files are written there before it is reported.
     void run(quint64 job, std::shared_ptr<const std::atomic<bool>> cancel, std::shared_ptr<const RolloutDataset> dataset,
-             WorkbenchAudit audit, WorkbenchTrainingRequest request, QString saveDirectory);
+             AuditSet audit, RoundRequest request, QString saveDirectory);
 
 Q_SIGNALS:
     void progress(quint64 job, const QString &phase, int epoch, int epochs, double validation);
     // A model on the way (the weak-pretrained one before fine-tuning): the job goes on.
-    void intermediate(quint64 job, std::shared_ptr<const failurespot::WorkbenchModel> model);
-    void finished(quint64 job, std::shared_ptr<const failurespot::WorkbenchModel> model);
+    void intermediate(quint64 job, std::shared_ptr<const failurespot::RoundModel> model);
+    void finished(quint64 job, std::shared_ptr<const failurespot::RoundModel> model);
     void failed(quint64 job, const QString &message);
     void cancelled(quint64 job);
 
 private:
     // Trains (or scores) one request and saves a trained model's files.
-    std::shared_ptr<WorkbenchModel> train(quint64 job, const std::atomic<bool> &cancel, const WorkbenchAudit &audit,
-                                          const WorkbenchTrainingRequest &request, const QString &saveDirectory);
+    std::shared_ptr<RoundModel> train(quint64 job, const std::atomic<bool> &cancel, const AuditSet &audit,
+                                          const RoundRequest &request, const QString &saveDirectory);
 
     std::shared_ptr<const RolloutDataset> m_loadedFor;
-    std::unique_ptr<ExperimentData> m_data;
+    std::unique_ptr<DatasetArrays> m_data;
 };
 
 } // namespace failurespot

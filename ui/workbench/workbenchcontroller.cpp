@@ -120,7 +120,7 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     if (const QString representation = m_session->representationNotice(); !representation.isEmpty())
         notices << representation;
     QString problem;
-    std::optional<WorkbenchTrainingRequest> saved = m_session->savedModelRequest(&problem);
+    std::optional<RoundRequest> saved = m_session->savedModelRequest(&problem);
     if (!saved && !problem.isEmpty()) {
         notices << problem;
         Q_EMIT statusMessage(problem);
@@ -355,9 +355,9 @@ void WorkbenchController::cancelTraining()
     m_retraining->cancel();
 }
 
-void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> saved)
+void WorkbenchController::startTraining(std::optional<RoundRequest> saved)
 {
-    WorkbenchTrainingRequest request;
+    RoundRequest request;
     if (saved) {
         request = std::move(*saved);
     } else {
@@ -377,7 +377,7 @@ void WorkbenchController::startTraining(std::optional<WorkbenchTrainingRequest> 
     m_retraining->start(m_session->dataset(), m_session->audit(), request, m_session->modelDirectory());
 }
 
-void WorkbenchController::adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly)
+void WorkbenchController::adopt(std::shared_ptr<const RoundModel> model, bool scoreOnly)
 {
     if (!m_unavailableReason.isEmpty()) {
         QStringList notices = m_notices;

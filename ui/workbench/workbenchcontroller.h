@@ -2,7 +2,7 @@
 
 #include "trajectorycurves.h"
 
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 #include "store/annotation.h"
 #include "data/timeaxis.h"
 #include "modesdialog.h"
@@ -25,7 +25,7 @@ class PlaybackController;
 class QueueModel;
 class RetrainingController;
 class WorkbenchSession;
-struct WorkbenchModel;
+struct RoundModel;
 
 // The active-learning loop behind the window: opens a project, follows the current trajectory
 // (its time axis, frames, curves and label), retrains in the background after every N new
@@ -119,8 +119,8 @@ Q_SIGNALS:
 
 private:
     // With a saved model's request, re-scores it; otherwise trains from the labels so far.
-    void startTraining(std::optional<WorkbenchTrainingRequest> saved = std::nullopt);
-    void adopt(std::shared_ptr<const WorkbenchModel> model, bool scoreOnly);
+    void startTraining(std::optional<RoundRequest> saved = std::nullopt);
+    void adopt(std::shared_ptr<const RoundModel> model, bool scoreOnly);
     void refreshQueue();
     void watchOtherAnnotators();
     void refreshTaxonomy();

@@ -58,7 +58,7 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
         m_locationNotice = tr("The folder of this file is read-only, so its labels are kept in %1.").arg(location);
     m_store = std::make_unique<LabelStore>(location, kGuiBusyTimeoutMs);
     m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
-    m_audit = makeWorkbenchAudit(*m_dataset, m_fingerprint, kDefaultAuditShare);
+    m_audit = makeAuditSet(*m_dataset, m_fingerprint, kDefaultAuditShare);
     loadAnnotations();
     loadLatestRound();
 }
@@ -70,7 +70,7 @@ void WorkbenchSession::setAuditShare(double share)
     // Takes effect at the next retrain: every retrain starts from the start model with all
     // counting non-audit labels, so nothing trained on a former audit label lingers.
     if (std::abs(share - m_audit.share) > 1e-12)
-        m_audit = makeWorkbenchAudit(*m_dataset, m_fingerprint, share);
+        m_audit = makeAuditSet(*m_dataset, m_fingerprint, share);
 }
 
 int WorkbenchSession::indexOfKey(const QString &key) const
@@ -133,7 +133,7 @@ QString WorkbenchSession::modelDirectory() const
     return modelDirectoryFor(m_store->path(), m_fingerprint);
 }
 
-void WorkbenchSession::adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record)
+void WorkbenchSession::adoptModel(std::shared_ptr<const RoundModel> model, bool record)
 {
     m_model = std::move(model);
     if (record) {
@@ -196,7 +196,7 @@ QString WorkbenchSession::modelDescription() const
     return tr("%1 on %2 labels (not recorded)").arg(m_model->phase).arg(m_model->labels);
 }
 
-std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QString *problem)
+std::optional<RoundRequest> WorkbenchSession::savedModelRequest(QString *problem)
 {
     const std::vector<ModelVersion> versions = m_store->modelVersions(m_fingerprint);
     if (versions.empty())
@@ -218,7 +218,7 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
         return std::nullopt;
     }
     try {
-        WorkbenchTrainingRequest r;
+        RoundRequest r;
         r.scoreOnly = true;
         r.current = Detector::load(v.filePath);
         r.pretrained = Detector::load(v.config.value(QStringLiteral("pretrained")).toString());
@@ -235,11 +235,11 @@ std::optional<WorkbenchTrainingRequest> WorkbenchSession::savedModelRequest(QStr
     }
 }
 
-void WorkbenchSession::prepareRequest(WorkbenchTrainingRequest &request) const
+void WorkbenchSession::prepareRequest(RoundRequest &request) const
 {
     request.labels = humanLabels();
     request.cost = m_cost;
-    request.versions = workbenchVersions(m_store->modelVersions(m_fingerprint));
+    request.versions = recordedVersions(m_store->modelVersions(m_fingerprint));
     request.fingerprint = m_fingerprint;
 }
 

@@ -3,7 +3,7 @@
 #include "queuerow.h"
 #include "trajectorycurves.h"
 
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 #include "store/annotation.h"
 
 #include <QObject>
@@ -41,7 +41,7 @@ public:
     const QString &annotator() const { return m_annotator; }
     // Every trajectory is in the queue; the audit set (a share drawn by hash of the fingerprint
     // and key) is asked like the rest but never trained on.
-    const WorkbenchAudit &audit() const { return m_audit; }
+    const AuditSet &audit() const { return m_audit; }
     bool isAudit(int index) const { return m_audit.contains(index); }
     void setAuditShare(double share);
     // The cost of labeling a trajectory, fitted on the store's recorded times of the counting
@@ -49,19 +49,19 @@ public:
     const AnnotationCostModel &costModel() const { return m_cost; }
 
     // The current model (null before the first one) and its version in the store.
-    std::shared_ptr<const WorkbenchModel> model() const { return m_model; }
+    std::shared_ptr<const RoundModel> model() const { return m_model; }
     qint64 modelVersion() const { return m_modelVersion; }
     const QString &pretrainedPath() const { return m_pretrainedPath; }
     // "version 3: fine-tuning on 12 labels", from the store's record of the current version.
     QString modelDescription() const;
     // With `record`, writes the detector files next to the dataset, adds a model version and
     // starts a selection round; otherwise (a saved version re-scored on opening) only shows it.
-    void adoptModel(std::shared_ptr<const WorkbenchModel> model, bool record);
+    void adoptModel(std::shared_ptr<const RoundModel> model, bool record);
     // A request that re-scores the newest saved version, when its files are still there.
-    std::optional<WorkbenchTrainingRequest> savedModelRequest(QString *problem = nullptr);
+    std::optional<RoundRequest> savedModelRequest(QString *problem = nullptr);
     // Fills what the session knows into a request: the counting labels with their annotator
     // time, the cost model, the recorded versions and the fingerprint.
-    void prepareRequest(WorkbenchTrainingRequest &request) const;
+    void prepareRequest(RoundRequest &request) const;
     // Non-empty when the file has no policy features: what the detector reads instead.
     QString representationNotice() const;
     // Non-empty when the labels could not go next to a read-only dataset: where they went.
@@ -134,11 +134,11 @@ private:
     std::shared_ptr<const RolloutDataset> m_dataset;
     std::unique_ptr<LabelStore> m_store;
     QString m_fingerprint;
-    WorkbenchAudit m_audit;
+    AuditSet m_audit;
     AnnotationCostModel m_cost = defaultCostModel();
     std::map<int, Annotation> m_mine;   // this annotator's annotations by dataset index
     std::map<int, Annotation> m_others; // the counting label among everyone else's
-    std::shared_ptr<const WorkbenchModel> m_model;
+    std::shared_ptr<const RoundModel> m_model;
     qint64 m_modelVersion = 0;
     QString m_pretrainedPath;
     std::vector<int> m_roundBudget;     // dataset indices this round asks for

@@ -31,8 +31,8 @@ private Q_SLOTS:
     {
         const auto dataset = openRolloutDataset(m_path);
         QCOMPARE(dataset->info().signalNames.size(), int(std::size(statisticsrollouts::kSignals)));
-        const ExperimentData policy = loadExperimentData(*dataset);
-        const ExperimentData signals = loadExperimentData(*dataset, {}, true, ExperimentFeatures::Signals);
+        const DatasetArrays policy = loadDatasetArrays(*dataset);
+        const DatasetArrays signals = loadDatasetArrays(*dataset, {}, true, FeatureSource::Signals);
         QCOMPARE(policy.features.rows.cols(), Eigen::Index(6));
         QCOMPARE(signals.features.rows.cols(), Eigen::Index(dataset->info().signalNames.size()));
         QCOMPARE(signals.features.offsets, policy.features.offsets);
@@ -54,7 +54,7 @@ private Q_SLOTS:
         const auto dataset = openRolloutDataset(path);
         QVERIFY(dataset->info().signalNames.isEmpty());
         try {
-            loadExperimentData(*dataset, {}, true, ExperimentFeatures::Signals);
+            loadDatasetArrays(*dataset, {}, true, FeatureSource::Signals);
             QFAIL("features from signals of a file without signals");
         } catch (const DataError &e) {
             QVERIFY2(e.text().contains(QStringLiteral("field 'vla/signals'")), qPrintable(e.text()));
@@ -64,7 +64,7 @@ private Q_SLOTS:
     void bothRunSideBySide()
     {
         ExperimentPlan plan = statisticsrollouts::quickPlan({m_path}, m_dir.filePath(QStringLiteral("out")), 1);
-        plan.features = {ExperimentFeatures::Policy, ExperimentFeatures::Signals};
+        plan.features = {FeatureSource::Policy, FeatureSource::Signals};
         const QJsonObject results = runExperiments(plan).results;
         QCOMPARE(results.value(QStringLiteral("dataset_order")).toArray(), (QJsonArray{QStringLiteral("stats"), QStringLiteral("stats (signals)")}));
         const QJsonObject datasets = results.value(QStringLiteral("datasets")).toObject();

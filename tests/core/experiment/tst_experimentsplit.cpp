@@ -1,6 +1,6 @@
 #include "data/dataerror.h"
 #include "experiment/experimentsplit.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QTest>
 

@@ -24,9 +24,9 @@ class TestRealism : public QObject
 
 private:
     // Scores and outcomes of handmade trajectories, with the task minima computed from them.
-    static ExperimentData handmade(const std::vector<std::pair<bool, std::vector<float>>> &trajectories)
+    static DatasetArrays handmade(const std::vector<std::pair<bool, std::vector<float>>> &trajectories)
     {
-        ExperimentData d;
+        DatasetArrays d;
         std::vector<std::pair<int, int>> lengths;
         d.features.offsets.push_back(0);
         for (const auto &[failed, c] : trajectories) {
@@ -113,7 +113,7 @@ private Q_SLOTS:
         // Shortest rollout 4. The failure's score rises at t = 2, so a window of 1 (q = 0.25)
         // sees a tie, one of 2 (q = 0.5) still does, 4 (q = 1) separates; the success's late
         // spike at t = 5 lies beyond every window and must not count.
-        const ExperimentData d = handmade({{false, {0.2f, 0.2f, 0.2f, 0.2f, 0.2f, 0.9f}}, {true, {0.2f, 0.2f, 0.5f, 0.5f, 0.5f, 0.5f}},
+        const DatasetArrays d = handmade({{false, {0.2f, 0.2f, 0.2f, 0.2f, 0.2f, 0.9f}}, {true, {0.2f, 0.2f, 0.5f, 0.5f, 0.5f, 0.5f}},
                                            {false, {0.2f, 0.2f, 0.2f, 0.2f}}});
         std::map<int, Eigen::VectorXf> scores;
         for (int i = 0; i < 3; ++i)
@@ -143,7 +143,7 @@ private Q_SLOTS:
     void failureOnlySignalGivesStac100()
     {
         MemoryDataset dataset;
-        ExperimentData d = handmade({{false, {0, 0, 0, 0}}, {true, {0, 0, 1, 1, 1, 1, 1, 1}}, {false, {0, 0, 0}}, {true, {1, 1, 1, 1, 1}}});
+        DatasetArrays d = handmade({{false, {0, 0, 0, 0}}, {true, {0, 0, 1, 1, 1, 1, 1, 1}}, {false, {0, 0, 0}}, {true, {1, 1, 1, 1, 1}}});
         d.dataset = &dataset;
         d.hasOverlappingChunks = true;
         const ActionSide a = actionSide(d);
@@ -157,7 +157,7 @@ private Q_SLOTS:
     {
         // Success c_t = 1; failure c_t = 1 in the first half of its time, 3 in the second.
         MemoryDataset dataset;
-        ExperimentData d = handmade({{false, std::vector<float>(10, 1.0f)}, {true, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3}}});
+        DatasetArrays d = handmade({{false, std::vector<float>(10, 1.0f)}, {true, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3}}});
         d.dataset = &dataset;
         d.hasOverlappingChunks = true;
         const ActionSide a = actionSide(d);
@@ -169,7 +169,7 @@ private Q_SLOTS:
     void actionSideNeedsOverlappingChunks()
     {
         MemoryDataset dataset;
-        ExperimentData d = handmade({{false, {0, 0}}, {true, {1, 1}}});
+        DatasetArrays d = handmade({{false, {0, 0}}, {true, {1, 1}}});
         d.dataset = &dataset;
         d.hasOverlappingChunks = false; // H = K and no chunk_mse signal
         QVERIFY(!actionSide(d).applicable);
@@ -297,7 +297,7 @@ private Q_SLOTS:
         QFETCH(bool, grouped);
         MemoryDataset dataset;
         fillUneven(dataset, tasks);
-        const ExperimentData data = loadExperimentData(dataset, {}, false);
+        const DatasetArrays data = loadDatasetArrays(dataset, {}, false);
         const RealismUnits u(data, 0, maxScatterDoubles);
         QCOMPARE(u.count(), units);
         QCOMPARE(u.grouped(), grouped);
@@ -324,7 +324,7 @@ private Q_SLOTS:
                     drawn.add(task, !dataset.trajectories()[size_t(i)].success, d.features, d.signals.at(QStringLiteral("chunk_mse")));
                 }
             }
-        const ExperimentData data = loadExperimentData(dataset, {}, false), expected = loadExperimentData(drawn, {}, false);
+        const DatasetArrays data = loadDatasetArrays(dataset, {}, false), expected = loadDatasetArrays(drawn, {}, false);
         const RealismResample r = RealismUnits(data).statistics({2, 1, 0, 0});
         QVERIFY(std::abs(r.taskShare - taskVarianceShare(expected.features, expected.task)) < 1e-9);
         QCOMPARE(r.effectiveDimension, double(effectiveDimension(expected.features.rows)));
@@ -339,7 +339,7 @@ private Q_SLOTS:
     {
         MemoryDataset dataset;
         fillUneven(dataset, 5);
-        const ExperimentData data = loadExperimentData(dataset, {}, false);
+        const DatasetArrays data = loadDatasetArrays(dataset, {}, false);
         const RealismResamples a = resampleRealism(data, 30, 4), b = resampleRealism(data, 30, 4), c = resampleRealism(data, 30, 5);
         QCOMPARE(a.units, 5);
         QCOMPARE(a.unit, QStringLiteral("tasks"));

@@ -5,7 +5,7 @@
 #include "workbenchactions.h"
 #include "workbenchsettings.h"
 
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 
 #include <QAction>
 #include <QCheckBox>

@@ -2,7 +2,7 @@
 #include "testsettings.h"
 #include "workbenchsettings.h"
 
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 
 #include <QDir>
 #include <QFile>

@@ -2,12 +2,12 @@
 #include "testfiles.h"
 
 #include "active/selection.h"
-#include "active/workbenchtraining.h"
+#include "active/roundmodel.h"
 #include "store/annotation.h"
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
 #include "data/rolloutdataset.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 #include "sim/rolloutsimulator.h"
 
 #include <QTemporaryDir>
@@ -21,18 +21,18 @@ using namespace failurespot;
 // The workbench's loop on a small simulated dataset: weak pretraining, fine-tuning on the
 // non-audit human labels, the band from audit successes, the queue with its audit places, the
 // trajectory-label start where weak supervision has nothing to read, cancel and re-scoring.
-class TestWorkbenchTraining : public QObject
+class TestRoundModel : public QObject
 {
     Q_OBJECT
 
     QTemporaryDir m_dir;
     std::unique_ptr<RolloutDataset> m_dataset;
-    std::unique_ptr<ExperimentData> m_data;
-    WorkbenchAudit m_audit;
+    std::unique_ptr<DatasetArrays> m_data;
+    AuditSet m_audit;
 
-    WorkbenchTrainingRequest quick() const
+    RoundRequest quick() const
     {
-        WorkbenchTrainingRequest r;
+        RoundRequest r;
         r.hidden = 16;
         r.pretrainEpochs = 4;
         r.fineTuneEpochs = 4;
@@ -66,9 +66,9 @@ private Q_SLOTS:
         const QString path = m_dir.filePath(QStringLiteral("sim.h5"));
         RolloutSimulator(o).write(path);
         m_dataset = openRolloutDataset(path);
-        m_data = std::make_unique<ExperimentData>(loadExperimentData(*m_dataset));
+        m_data = std::make_unique<DatasetArrays>(loadDatasetArrays(*m_dataset));
         // A third of 72, so the audit set has successes enough for a band and failures to measure.
-        m_audit = makeWorkbenchAudit(*m_dataset, datasetFingerprint(*m_dataset), 0.3);
+        m_audit = makeAuditSet(*m_dataset, datasetFingerprint(*m_dataset), 0.3);
         int successes = 0;
         for (int i : m_audit.members)
             successes += m_dataset->trajectory(i).success;
@@ -78,7 +78,7 @@ private Q_SLOTS:
 
     void weakPretrainingScoresEveryTrajectory()
     {
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, quick());
+        const RoundModel m = trainRoundModel(*m_data, m_audit, quick());
         QVERIFY(!m.cancelled);
         QCOMPARE(m.phase, QStringLiteral("weak pretraining"));
         QCOMPARE(m.start, QStringLiteral("weak pretraining"));
@@ -108,7 +108,7 @@ private Q_SLOTS:
 
     void failuresGetModeSuggestionsAndAPerModeTable()
     {
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, quick());
+        const RoundModel m = trainRoundModel(*m_data, m_audit, quick());
         QCOMPARE(int(m.suggestedMode.size()), m_dataset->size());
         for (int i = 0; i < m_dataset->size(); ++i) {
             const bool failed = !m_dataset->trajectory(i).success;
@@ -125,25 +125,25 @@ private Q_SLOTS:
             deviating += t.gtTDev >= 0;
         QCOMPARE(counted, deviating);
         // A tag on a failure wins over the cluster's name for the members of its cluster.
-        WorkbenchTrainingRequest r = quick();
+        RoundRequest r = quick();
         r.pretrained = m.pretrained;
         r.fineTune = false;
         const int failed = m.modes.trajectories.front();
         r.labels.push_back({failed, true, std::max(0, m_dataset->trajectory(failed).gtTDev), -1, QStringLiteral("other")});
-        const WorkbenchModel tagged = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel tagged = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(tagged.suggestedMode[size_t(failed)], QStringLiteral("other"));
     }
 
     void fineTuningUsesOnlyNonAuditLabels()
     {
-        const WorkbenchModel pre = trainWorkbenchModel(*m_data, m_audit, quick());
-        WorkbenchTrainingRequest r = quick();
+        const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
+        RoundRequest r = quick();
         r.pretrained = pre.pretrained;
         r.randomReference = false;
         for (size_t k = 0; k < 6; ++k)
             r.labels.push_back(truth(m_audit.others[k]));
         r.labels.push_back(truth(m_audit.members.front())); // measures, never trains
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel m = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(m.phase, QStringLiteral("fine-tuning"));
         QCOMPARE(m.labels, 6);
         QCOMPARE(m.auditLabels, 1);
@@ -157,13 +157,13 @@ private Q_SLOTS:
 
     void anAuditLabelNeverChangesTheDetector()
     {
-        const WorkbenchModel pre = trainWorkbenchModel(*m_data, m_audit, quick());
-        WorkbenchTrainingRequest r = quick();
+        const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
+        RoundRequest r = quick();
         r.pretrained = pre.pretrained;
         r.randomReference = false;
         for (size_t k = 0; k < 5; ++k)
             r.labels.push_back(truth(m_audit.others[k]));
-        const WorkbenchModel without = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel without = trainRoundModel(*m_data, m_audit, r);
         // The most extreme label there is: a failure from its first step, on a recorded success.
         int success = -1;
         for (int i : m_audit.members)
@@ -171,21 +171,21 @@ private Q_SLOTS:
                 success = i;
         QVERIFY(success >= 0);
         r.labels.push_back({success, true, 0, -1, {}});
-        const WorkbenchModel with = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel with = trainRoundModel(*m_data, m_audit, r);
         QVERIFY(with.detector.parameters == without.detector.parameters);
         QCOMPARE(with.labels, without.labels);
         QCOMPARE(with.auditLabels, 1);
         // ... while on a non-audit trajectory the same label does change it.
         r.labels.back().trajectory = m_audit.others[5];
-        const WorkbenchModel trained = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel trained = trainRoundModel(*m_data, m_audit, r);
         QVERIFY(trained.detector.parameters != without.detector.parameters);
     }
 
     void queueRanksEveryTrajectoryWithItsAuditPlaces()
     {
-        const WorkbenchModel pre = trainWorkbenchModel(*m_data, m_audit, quick());
+        const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
         for (SelectionStrategy strategy : {SelectionStrategy::Entropy, SelectionStrategy::Stratified, SelectionStrategy::Mixed}) {
-            WorkbenchTrainingRequest r = quick();
+            RoundRequest r = quick();
             r.pretrained = pre.pretrained;
             r.strategy = strategy;
             r.randomReference = false;
@@ -194,7 +194,7 @@ private Q_SLOTS:
                 r.labels.push_back(truth(m_audit.others[k]));
                 labeled.insert(m_audit.others[k]);
             }
-            const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+            const RoundModel m = trainRoundModel(*m_data, m_audit, r);
             const QueueRanking &q = m.ranking;
             QCOMPARE(q.strategy, strategy);
             QCOMPARE(int(q.order.size()), m_dataset->size());
@@ -231,11 +231,11 @@ private Q_SLOTS:
 
     void entropyPerSecondDividesByThePredictedSeconds()
     {
-        WorkbenchTrainingRequest r = quick();
+        RoundRequest r = quick();
         r.strategy = SelectionStrategy::EntropyPerSecond;
         r.cost.fixedSeconds = 10.0;
         r.cost.secondsPerTimestep = 1.0;
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel m = trainRoundModel(*m_data, m_audit, r);
         const int first = m.ranking.order.front() == m_audit.members.front() ? m.ranking.order[1] : m.ranking.order.front();
         const double seconds = 10.0 + m_dataset->trajectory(first).numTimestamps;
         QCOMPARE(m.ranking.score[size_t(first)], m.uncertainty[size_t(first)] / seconds);
@@ -245,15 +245,15 @@ private Q_SLOTS:
 
     void randomReferenceIsMeasuredOnTheAuditLabels()
     {
-        WorkbenchTrainingRequest r = quick();
+        RoundRequest r = quick();
         for (size_t k = 0; k < 10; ++k)
             r.labels.push_back(truth(m_audit.others[k]));
         // Without audit labels there is nothing to measure random's draws on.
-        const WorkbenchModel unmeasured = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel unmeasured = trainRoundModel(*m_data, m_audit, r);
         QVERIFY(unmeasured.randomReference.points.empty());
         for (const HumanLabel &l : auditTruth())
             r.labels.push_back(l);
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel m = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(m.randomReference.source, QStringLiteral("ground truth"));
         QCOMPARE(m.randomReference.points.size(), size_t(5)); // 2, 4, 6, 8, 10
         QCOMPARE(m.randomReference.points.back().labels, 10);
@@ -265,24 +265,24 @@ private Q_SLOTS:
         QVERIFY(m.estimates.timestampAuroc.defined());
         QCOMPARE(m.estimates.timestampAuroc.n, int(m_audit.members.size()));
         // Deterministic for the seed.
-        const WorkbenchModel again = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel again = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(again.randomReference.points.front().timestampAuroc, m.randomReference.points.front().timestampAuroc);
     }
 
     void autoDrawsArmsThatAReplayReproduces()
     {
         // Four rounds of `auto`, each adding labels, every version recorded as the session does.
-        WorkbenchTrainingRequest r = quick();
+        RoundRequest r = quick();
         r.strategy = SelectionStrategy::Auto;
         r.randomReference = false;
         r.labels = auditTruth();
-        const WorkbenchModel start = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel start = trainRoundModel(*m_data, m_audit, r);
         r.pretrained = start.pretrained;
-        std::vector<WorkbenchVersion> versions;
+        std::vector<RecordedVersion> versions;
         std::vector<SelectionStrategy> arms;
         for (int round = 0; round < 4; ++round) {
             r.versions = versions;
-            const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+            const RoundModel m = trainRoundModel(*m_data, m_audit, r);
             QVERIFY(m.autoArm.has_value());
             QCOMPARE(m.ranking.arm, *m.autoArm);
             QCOMPARE(m.autoReward.has_value(), round > 0); // the previous round added labels
@@ -292,7 +292,7 @@ private Q_SLOTS:
                     QVERIFY(m.ranking.explanation[size_t(i)].startsWith(QStringLiteral("auto (this round: %1)").arg(strategyName(*m.autoArm))));
                     break;
                 }
-            WorkbenchVersion v;
+            RecordedVersion v;
             v.id = round + 1;
             v.detectorFile = m_dir.filePath(QStringLiteral("auto-%1.fsdet").arg(round));
             m.detector.save(v.detectorFile);
@@ -312,16 +312,16 @@ private Q_SLOTS:
         }
         // Replaying the recorded versions, as a reopened project does, draws the same arms.
         for (size_t k = 0; k < versions.size(); ++k) {
-            const std::vector<WorkbenchVersion> upTo(versions.begin(), versions.begin() + long(k) + 1);
+            const std::vector<RecordedVersion> upTo(versions.begin(), versions.begin() + long(k) + 1);
             const StrategyBandit bandit = replayBandit(upTo);
             QCOMPARE(bandit.arms()[size_t(bandit.choose(autoDraw(r.fingerprint, int(k) + 1)))], arms[k]);
         }
         // A reopened project re-scores its last version and keeps that round's arm.
-        WorkbenchTrainingRequest loaded = r;
+        RoundRequest loaded = r;
         loaded.scoreOnly = true;
         loaded.current = Detector::load(versions.back().detectorFile);
         loaded.versions = versions;
-        const WorkbenchModel reopened = trainWorkbenchModel(*m_data, m_audit, loaded);
+        const RoundModel reopened = trainRoundModel(*m_data, m_audit, loaded);
         QCOMPARE(reopened.ranking.arm, arms.back());
         // The stopping hint compares with the model two rounds back, on today's audit labels.
         QVERIFY(reopened.versionAuroc.count(versions.back().id) && reopened.versionAuroc.count(versions[1].id));
@@ -335,12 +335,12 @@ private Q_SLOTS:
         for (int i = 0; i < 96; ++i)
             runs.push_back({36 + i % 5, i % 3 == 0, i % 3 == 0 ? 10 + i % 4 : -1});
         const auto dataset = openRolloutDataset(testing::writeOutcomeOnlyFile(m_dir.filePath(QStringLiteral("act.h5")), runs));
-        const ExperimentData data = loadExperimentData(*dataset, {}, /*requireActionSignals=*/false);
+        const DatasetArrays data = loadDatasetArrays(*dataset, {}, /*requireActionSignals=*/false);
         QVERIFY(!data.hasActionSignals);
-        const WorkbenchAudit audit = makeWorkbenchAudit(*dataset, datasetFingerprint(*dataset), 0.15);
-        WorkbenchTrainingRequest r = quick();
+        const AuditSet audit = makeAuditSet(*dataset, datasetFingerprint(*dataset), 0.15);
+        RoundRequest r = quick();
         r.pretrainEpochs = 30;
-        const WorkbenchModel m = trainWorkbenchModel(data, audit, r);
+        const RoundModel m = trainRoundModel(data, audit, r);
         QCOMPARE(m.phase, QStringLiteral("trajectory labels"));
         QVERIFY(m.startNote.contains(QStringLiteral("recorded outcomes")));
         QCOMPARE(int(m.ranking.order.size()), dataset->size());
@@ -362,7 +362,7 @@ private Q_SLOTS:
         // Human labels fine-tune it as with a weak start.
         r.pretrained = m.pretrained;
         r.labels.push_back({audit.others.front(), runs[size_t(audit.others.front())].failed, runs[size_t(audit.others.front())].tDev, -1, {}});
-        const WorkbenchModel tuned = trainWorkbenchModel(data, audit, r);
+        const RoundModel tuned = trainRoundModel(data, audit, r);
         QCOMPARE(tuned.phase, QStringLiteral("fine-tuning"));
         QCOMPARE(tuned.detector.parent, QStringLiteral("trajectory labels"));
     }
@@ -376,10 +376,10 @@ private Q_SLOTS:
             testfiles::removeAttribute(path, QStringLiteral("/data/demo_%1").arg(i), QStringLiteral("success"));
         const auto dataset = openRolloutDataset(path);
         QVERIFY(!dataset->trajectory(0).hasSuccess);
-        const ExperimentData data = loadExperimentData(*dataset, {}, false);
-        const WorkbenchAudit audit = makeWorkbenchAudit(*dataset, datasetFingerprint(*dataset), 0.15);
+        const DatasetArrays data = loadDatasetArrays(*dataset, {}, false);
+        const AuditSet audit = makeAuditSet(*dataset, datasetFingerprint(*dataset), 0.15);
         try {
-            trainWorkbenchModel(data, audit, quick());
+            trainRoundModel(data, audit, quick());
             QFAIL("trained on nothing");
         } catch (const DataError &e) {
             QVERIFY2(e.text().contains(path) && e.field() == QLatin1String("success"), qPrintable(e.text()));
@@ -406,12 +406,12 @@ private Q_SLOTS:
 
     void scoreOnlyReproducesTheSavedModel()
     {
-        const WorkbenchModel trained = trainWorkbenchModel(*m_data, m_audit, quick());
-        WorkbenchTrainingRequest r;
+        const RoundModel trained = trainRoundModel(*m_data, m_audit, quick());
+        RoundRequest r;
         r.scoreOnly = true;
         r.pretrained = trained.pretrained;
         r.current = trained.detector;
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, r);
+        const RoundModel m = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(m.phase, QStringLiteral("loaded"));
         QVERIFY(m.history.empty());
         for (size_t i = 0; i < m.scores.size(); ++i)
@@ -421,11 +421,11 @@ private Q_SLOTS:
     void cancelReturnsPromptly()
     {
         std::atomic<bool> cancel{true};
-        const WorkbenchModel m = trainWorkbenchModel(*m_data, m_audit, quick(), {}, &cancel);
+        const RoundModel m = trainRoundModel(*m_data, m_audit, quick(), {}, &cancel);
         QVERIFY(m.cancelled);
         QVERIFY(m.scores.empty());
         bool stopped = false;
-        const WorkbenchModel byCallback = trainWorkbenchModel(*m_data, m_audit, quick(), [&](const QString &, const TrainingProgress &) {
+        const RoundModel byCallback = trainRoundModel(*m_data, m_audit, quick(), [&](const QString &, const TrainingProgress &) {
             stopped = true;
             return false;
         });
@@ -434,5 +434,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_GUILESS_MAIN(TestWorkbenchTraining)
-#include "tst_workbenchtraining.moc"
+QTEST_GUILESS_MAIN(TestRoundModel)
+#include "tst_roundmodel.moc"

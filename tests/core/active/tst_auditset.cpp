@@ -1,6 +1,6 @@
 #include "outcomeonlyfile.h"
 
-#include "active/workbenchaudit.h"
+#include "active/auditset.h"
 #include "data/rolloutdataset.h"
 
 #include <QTemporaryDir>
@@ -13,7 +13,7 @@ using namespace failurespot;
 
 // Audit draws: a hash of (fingerprint, key), so deterministic without a seed, nested across
 // shares, close to the share on a large dataset, and a round's places split by the share.
-class TestWorkbenchAudit : public QObject
+class TestAuditSet : public QObject
 {
     Q_OBJECT
 
@@ -36,10 +36,10 @@ private Q_SLOTS:
             QCOMPARE(auditDraw(m_fingerprint, t.key), u);
         }
         // Another dataset (fingerprint) draws another set from the same keys.
-        const WorkbenchAudit mine = makeWorkbenchAudit(*m_dataset, m_fingerprint, 0.2);
-        const WorkbenchAudit theirs = makeWorkbenchAudit(*m_dataset, QStringLiteral("77e1b0"), 0.2);
+        const AuditSet mine = makeAuditSet(*m_dataset, m_fingerprint, 0.2);
+        const AuditSet theirs = makeAuditSet(*m_dataset, QStringLiteral("77e1b0"), 0.2);
         QVERIFY(mine.members != theirs.members);
-        QCOMPARE(makeWorkbenchAudit(*m_dataset, m_fingerprint, 0.2).members, mine.members);
+        QCOMPARE(makeAuditSet(*m_dataset, m_fingerprint, 0.2).members, mine.members);
     }
 
     void setsAreNestedAndPartitionTheDataset_data()
@@ -55,14 +55,14 @@ private Q_SLOTS:
     {
         QFETCH(double, smaller);
         QFETCH(double, larger);
-        const WorkbenchAudit a = makeWorkbenchAudit(*m_dataset, m_fingerprint, smaller);
-        const WorkbenchAudit b = makeWorkbenchAudit(*m_dataset, m_fingerprint, larger);
+        const AuditSet a = makeAuditSet(*m_dataset, m_fingerprint, smaller);
+        const AuditSet b = makeAuditSet(*m_dataset, m_fingerprint, larger);
         for (int i : a.members)
             QVERIFY(b.contains(i));
         QVERIFY(a.members.size() <= b.members.size());
         // Hash order: the smaller set is the start of the larger one's order.
         QVERIFY(std::equal(a.members.begin(), a.members.end(), b.members.begin()));
-        for (const WorkbenchAudit *s : {&a, &b}) {
+        for (const AuditSet *s : {&a, &b}) {
             QCOMPARE(int(s->members.size() + s->others.size()), m_dataset->size());
             for (int i : s->others)
                 QVERIFY(!s->contains(i));
@@ -85,7 +85,7 @@ private Q_SLOTS:
     {
         QFETCH(double, share);
         const int n = m_dataset->size();
-        const int size = int(makeWorkbenchAudit(*m_dataset, m_fingerprint, share).members.size());
+        const int size = int(makeAuditSet(*m_dataset, m_fingerprint, share).members.size());
         // Binomial(n, share): within 4 standard deviations, which a uniform hash meets.
         const double sd = std::sqrt(n * share * (1 - share));
         QVERIFY2(std::abs(size - n * share) <= 4 * sd, qPrintable(QStringLiteral("%1 of %2").arg(size).arg(n)));
@@ -93,8 +93,8 @@ private Q_SLOTS:
 
     void shareIsClampedToItsRange()
     {
-        QCOMPARE(makeWorkbenchAudit(*m_dataset, m_fingerprint, 0.9).share, kMaximumAuditShare);
-        QCOMPARE(makeWorkbenchAudit(*m_dataset, m_fingerprint, -0.1).members.size(), size_t(0));
+        QCOMPARE(makeAuditSet(*m_dataset, m_fingerprint, 0.9).share, kMaximumAuditShare);
+        QCOMPARE(makeAuditSet(*m_dataset, m_fingerprint, -0.1).members.size(), size_t(0));
     }
 
     void roundPlaces_data()
@@ -118,5 +118,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_GUILESS_MAIN(TestWorkbenchAudit)
-#include "tst_workbenchaudit.moc"
+QTEST_GUILESS_MAIN(TestAuditSet)
+#include "tst_auditset.moc"

@@ -13,13 +13,13 @@ namespace failurespot {
 // the policy's features (vla/features), or the dataset's named per-step signals stacked as
 // columns in the order of DatasetInfo::signalNames. The action-derived inputs (weak
 // supervision, STAC, ActProbe) are the same either way.
-enum class ExperimentFeatures { Policy, Signals };
+enum class FeatureSource { Policy, Signals };
 
 // Everything the methods of one dataset share, loaded once: the features of every trajectory
-// (policy features or signals, as loadExperimentData was asked) stacked in one matrix, the
+// (policy features or signals, as loadDatasetArrays was asked) stacked in one matrix, the
 // action signals, the ground-truth per-timestep labels (empty when the data has none, as the
 // real pi0 statistics), outcomes and tasks.
-struct ExperimentData
+struct DatasetArrays
 {
     const RolloutDataset *dataset = nullptr;
     StackedFeatures features;                  // all trajectories, in dataset order
@@ -43,8 +43,8 @@ struct ExperimentData
 // computes every statistic of the features, only its action side is n/a). Throws DataError
 // when the chosen `features` are missing (no signals, a trajectory without features or with a
 // signal of the wrong length).
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress = {},
+DatasetArrays loadDatasetArrays(const RolloutDataset &dataset, const ProgressCallback &progress = {},
                                   bool requireActionSignals = true,
-                                  ExperimentFeatures features = ExperimentFeatures::Policy);
+                                  FeatureSource features = FeatureSource::Policy);
 
 } // namespace failurespot

@@ -1,31 +1,31 @@
-#include "workbenchlabels.h"
+#include "knownlabels.h"
 
 namespace failurespot {
 
-WorkbenchLabels::WorkbenchLabels(const std::vector<HumanLabel> &labels)
+KnownLabels::KnownLabels(const std::vector<HumanLabel> &labels)
 {
     for (const HumanLabel &l : labels)
         human[l.trajectory] = l;
 }
 
-bool WorkbenchLabels::known(const ExperimentData &d, int i) const
+bool KnownLabels::known(const DatasetArrays &d, int i) const
 {
     return human.count(i) || d.hasTimestampLabels;
 }
 
-bool WorkbenchLabels::failed(const ExperimentData &d, int i) const
+bool KnownLabels::failed(const DatasetArrays &d, int i) const
 {
     const auto it = human.find(i);
     return it != human.end() ? it->second.failed : d.failed[size_t(i)] != 0;
 }
 
-int WorkbenchLabels::tDev(const ExperimentData &d, int i) const
+int KnownLabels::tDev(const DatasetArrays &d, int i) const
 {
     const auto it = human.find(i);
     return it != human.end() ? it->second.tDev : d.tDev[size_t(i)];
 }
 
-Eigen::VectorXf WorkbenchLabels::labels(const ExperimentData &d, int i) const
+Eigen::VectorXf KnownLabels::labels(const DatasetArrays &d, int i) const
 {
     const auto it = human.find(i);
     if (it != human.end())
@@ -33,7 +33,7 @@ Eigen::VectorXf WorkbenchLabels::labels(const ExperimentData &d, int i) const
     return d.groundTruth.segment(d.features.offsets[size_t(i)], d.rows(i));
 }
 
-TrainingSet emptyTrainingSet(const ExperimentData &d)
+TrainingSet emptyTrainingSet(const DatasetArrays &d)
 {
     TrainingSet t;
     t.features = &d.features.rows;

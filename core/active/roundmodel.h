@@ -4,9 +4,9 @@
 #include "active/queueranking.h"
 #include "active/randomreference.h"
 #include "active/selection.h"
-#include "active/workbenchaudit.h"
-#include "active/workbenchestimates.h"
-#include "active/workbenchversions.h"
+#include "active/auditset.h"
+#include "active/auditestimates.h"
+#include "active/recordedversions.h"
 #include "conformal/functionalband.h"
 #include "modes/modediscovery.h"
 #include "modes/permodemetrics.h"
@@ -24,9 +24,9 @@
 
 namespace failurespot {
 
-struct ExperimentData;
+struct DatasetArrays;
 
-struct WorkbenchTrainingRequest
+struct RoundRequest
 {
     DetectorKind kind = DetectorKind::Mlp;
     int hidden = 256;
@@ -48,7 +48,7 @@ struct WorkbenchTrainingRequest
     // The dataset's recorded versions, oldest first (with scoreOnly the last is `current`): their
     // audit AUROCs on today's audit labels give the stopping hint and auto's reward, their auto
     // arms and rewards replay the bandit.
-    std::vector<WorkbenchVersion> versions;
+    std::vector<RecordedVersion> versions;
     QString fingerprint; // seeds auto's draws, so a replay gives the same arms
     // A model on the way (the start model before fine-tuning in the same job): it ranks the queue
     // for a moment but draws no arm of its own, so the bandit is rewarded for rounds of labels only.
@@ -59,7 +59,7 @@ struct WorkbenchTrainingRequest
 };
 
 // What the workbench shows once a model exists. Per-trajectory vectors are in dataset order.
-struct WorkbenchModel
+struct RoundModel
 {
     Detector pretrained;                 // the start model (the start of every fine-tuning)
     Detector detector;                   // the model scores come from
@@ -101,9 +101,9 @@ struct WorkbenchModel
 
 // phase is "loading", "weak pretraining", "trajectory labels", "fine-tuning", "scoring",
 // "assessing" or "random reference"; return false to stop.
-using WorkbenchProgress = std::function<bool(const QString &phase, const TrainingProgress &progress)>;
+using RoundProgress = std::function<bool(const QString &phase, const TrainingProgress &progress)>;
 
-// The loop's jobs (workbenchjobs.h) in order: trains the start model when the request has none
+// The loop's jobs (roundjobs.h) in order: trains the start model when the request has none
 // (weak pseudo-labels on every trajectory, or, without weak-supervision inputs, every step
 // against its trajectory's recorded outcome), fine-tunes it on the non-audit human labels (when
 // there are any), scores every trajectory, calibrates the band on the audit successes, estimates
@@ -111,8 +111,8 @@ using WorkbenchProgress = std::function<bool(const QString &phase, const Trainin
 // computes random's reference curve. Cancelling (the flag or the callback) returns promptly
 // with cancelled = true; such a model is not meant to be kept. Throws DataError for data
 // that cannot be trained on.
-WorkbenchModel trainWorkbenchModel(const ExperimentData &data, const WorkbenchAudit &audit,
-                                   const WorkbenchTrainingRequest &request, const WorkbenchProgress &progress = {},
+RoundModel trainRoundModel(const DatasetArrays &data, const AuditSet &audit,
+                                   const RoundRequest &request, const RoundProgress &progress = {},
                                    const std::atomic<bool> *cancel = nullptr);
 
 } // namespace failurespot

@@ -1,9 +1,9 @@
-#include "workbenchversions.h"
+#include "recordedversions.h"
 
-#include "active/workbenchestimates.h"
+#include "active/auditestimates.h"
 #include "data/dataerror.h"
 #include "model/detector.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QCryptographicHash>
 #include <QFileInfo>
@@ -13,8 +13,8 @@
 
 namespace failurespot {
 
-std::vector<double> rescoreVersions(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
-                                    const std::vector<WorkbenchVersion> &versions, const std::atomic<bool> *cancel)
+std::vector<double> rescoreVersions(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
+                                    const std::vector<RecordedVersion> &versions, const std::atomic<bool> *cancel)
 {
     std::vector<double> aurocs(versions.size(), std::nan(""));
     // Only the labeled audit trajectories are scored: the rest would not enter the AUROC.
@@ -42,7 +42,7 @@ std::vector<double> rescoreVersions(const ExperimentData &d, const WorkbenchAudi
     return aurocs;
 }
 
-StrategyBandit replayBandit(const std::vector<WorkbenchVersion> &versions)
+StrategyBandit replayBandit(const std::vector<RecordedVersion> &versions)
 {
     StrategyBandit bandit;
     const std::vector<SelectionStrategy> &arms = bandit.arms();
@@ -57,7 +57,7 @@ StrategyBandit replayBandit(const std::vector<WorkbenchVersion> &versions)
     return bandit;
 }
 
-int lastArmedVersion(const std::vector<WorkbenchVersion> &versions, size_t count)
+int lastArmedVersion(const std::vector<RecordedVersion> &versions, size_t count)
 {
     for (size_t k = std::min(count, versions.size()); k-- > 0;)
         if (versions[k].autoArm)

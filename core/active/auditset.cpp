@@ -1,4 +1,4 @@
-#include "workbenchaudit.h"
+#include "auditset.h"
 
 #include "data/rolloutdataset.h"
 
@@ -30,9 +30,9 @@ double auditDraw(const QString &fingerprint, const QString &key)
     return double(h >> 11) * 0x1.0p-53;
 }
 
-WorkbenchAudit makeWorkbenchAudit(const RolloutDataset &dataset, const QString &fingerprint, double share)
+AuditSet makeAuditSet(const RolloutDataset &dataset, const QString &fingerprint, double share)
 {
-    WorkbenchAudit a;
+    AuditSet a;
     a.share = std::clamp(share, 0.0, kMaximumAuditShare);
     a.isMember.assign(size_t(dataset.size()), 0);
     std::vector<std::pair<double, int>> drawn;

@@ -1,8 +1,8 @@
 #include "outcomeonlyfile.h"
 
-#include "active/workbenchestimates.h"
+#include "active/auditestimates.h"
 #include "data/rolloutdataset.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -11,24 +11,24 @@ using namespace failurespot;
 
 // The Model tab's numbers on a case small enough to count by hand: eight audit trajectories of
 // four steps, two failures from t = 2, scores chosen so that one healthy step outranks them.
-class TestWorkbenchEstimates : public QObject
+class TestAuditEstimates : public QObject
 {
     Q_OBJECT
 
     QTemporaryDir m_dir;
     std::unique_ptr<RolloutDataset> m_dataset;
-    std::unique_ptr<ExperimentData> m_data;
-    WorkbenchAudit m_audit;
+    std::unique_ptr<DatasetArrays> m_data;
+    AuditSet m_audit;
     std::vector<Eigen::VectorXf> m_scores;
 
     HumanLabel label(int i) const { return {i, i < 2, i < 2 ? 2 : -1, -1, {}, 20.0}; }
 
-    WorkbenchLabels labelsOf(const std::vector<int> &which) const
+    KnownLabels labelsOf(const std::vector<int> &which) const
     {
         std::vector<HumanLabel> l;
         for (int i : which)
             l.push_back(label(i));
-        return WorkbenchLabels(l);
+        return KnownLabels(l);
     }
 
 private Q_SLOTS:
@@ -38,7 +38,7 @@ private Q_SLOTS:
         for (int i = 0; i < 8; ++i)
             runs.push_back({4, i < 2, i < 2 ? 2 : -1});
         m_dataset = openRolloutDataset(testing::writeOutcomeOnlyFile(m_dir.filePath(QStringLiteral("eight.h5")), runs));
-        m_data = std::make_unique<ExperimentData>(loadExperimentData(*m_dataset, {}, false));
+        m_data = std::make_unique<DatasetArrays>(loadDatasetArrays(*m_dataset, {}, false));
         m_audit.share = 1.0;
         m_audit.members = {0, 1, 2, 3, 4, 5, 6, 7};
         m_audit.isMember.assign(8, 1);
@@ -56,7 +56,7 @@ private Q_SLOTS:
 
     void timestampAurocCountsEveryPair()
     {
-        const WorkbenchLabels all = labelsOf({0, 1, 2, 3, 4, 5, 6, 7});
+        const KnownLabels all = labelsOf({0, 1, 2, 3, 4, 5, 6, 7});
         // 4 failing steps (0.9, 0.8, 0.9, 0.8) against 28 healthy ones: each beats all but 0.95.
         QCOMPARE(auditAurocValue(*m_data, m_audit, all, m_scores), 27.0 / 28.0);
         const AuditEstimates e = estimateOnAudit(*m_data, m_audit, all, m_scores, std::nullopt, 0.1, 0);
@@ -81,7 +81,7 @@ private Q_SLOTS:
         QCOMPARE(healthy.neededForAuroc, 1);
         QVERIFY2(healthy.note.contains(QStringLiteral("one class")), qPrintable(healthy.note));
         // Labels outside the audit set never count.
-        WorkbenchAudit half = m_audit;
+        AuditSet half = m_audit;
         half.members = {0, 1, 2, 3};
         half.others = {4, 5, 6, 7};
         half.isMember = {1, 1, 1, 1, 0, 0, 0, 0};
@@ -90,7 +90,7 @@ private Q_SLOTS:
 
     void alarmsJudgeEachSuccessWithoutItsOwnCurve()
     {
-        const WorkbenchLabels all = labelsOf({0, 1, 2, 3, 4, 5, 6, 7});
+        const KnownLabels all = labelsOf({0, 1, 2, 3, 4, 5, 6, 7});
         const AuditBand band = calibrateOnAuditSuccesses(*m_data, m_audit, all, m_scores, 0.1, 0);
         QVERIFY2(band.band.has_value(), qPrintable(band.note));
         QVERIFY(band.note.contains(QStringLiteral("6 audit successes")));
@@ -105,7 +105,7 @@ private Q_SLOTS:
         QCOMPARE(e.alarms.precision.value, 2.0 / e.alarms.precision.n);
         QVERIFY(e.alarms.precision.low <= e.alarms.precision.value && e.alarms.precision.value <= e.alarms.precision.high);
         // Fewer than 4 audit successes: no band, and the note says how many there are.
-        WorkbenchAudit small = m_audit;
+        AuditSet small = m_audit;
         small.members = {0, 1, 2, 3, 4};
         const AuditBand none = calibrateOnAuditSuccesses(*m_data, small, all, m_scores, 0.1, 0);
         QVERIFY(!none.band.has_value());
@@ -160,5 +160,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_GUILESS_MAIN(TestWorkbenchEstimates)
-#include "tst_workbenchestimates.moc"
+QTEST_GUILESS_MAIN(TestAuditEstimates)
+#include "tst_auditestimates.moc"

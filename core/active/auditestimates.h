@@ -1,7 +1,7 @@
 #pragma once
 
-#include "active/workbenchaudit.h"
-#include "active/workbenchlabels.h"
+#include "active/auditset.h"
+#include "active/knownlabels.h"
 #include "conformal/functionalband.h"
 #include "eval/auditestimate.h"
 
@@ -14,7 +14,7 @@
 
 namespace failurespot {
 
-struct ExperimentData;
+struct DatasetArrays;
 
 // Audit labels before the Model tab shows a timestamp AUROC: fewer give an interval as wide as
 // the scale.
@@ -37,7 +37,7 @@ struct AuditEstimates
 // The timestamp AUROC of `scores` (dataset order; only labeled audit entries are read) on the
 // audit labels; NaN without both classes. Value only: auto's reward, the stopping hint, random's
 // reference and the rescored versions compare models on the same labels with it.
-double auditAurocValue(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+double auditAurocValue(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                        const std::vector<Eigen::VectorXf> &scores);
 
 // The band calibrated on the audit set's successes (the human label decides where there is one,
@@ -48,12 +48,12 @@ struct AuditBand
     std::optional<ConformalBand> band;
     QString note;
 };
-AuditBand calibrateOnAuditSuccesses(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+AuditBand calibrateOnAuditSuccesses(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                     const std::vector<Eigen::VectorXf> &scores, double alpha, unsigned seed, int excluded = -1);
 
 // Every estimate. A labeled audit success that calibrated the band is judged by the band
 // calibrated without it (leave-one-out), so its own curve never vouches for its silence.
-AuditEstimates estimateOnAudit(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+AuditEstimates estimateOnAudit(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                const std::vector<Eigen::VectorXf> &scores, const std::optional<ConformalBand> &band,
                                double alpha, unsigned seed);
 
@@ -64,7 +64,7 @@ struct TruthEvaluation
     double timestampAuroc = std::nan("");
     int trajectories = 0; // 0: the file has no ground truth
 };
-TruthEvaluation evaluateOnUntrainedTruth(const ExperimentData &d, const std::vector<char> &trainedOn,
+TruthEvaluation evaluateOnUntrainedTruth(const DatasetArrays &d, const std::vector<char> &trainedOn,
                                          const std::vector<Eigen::VectorXf> &scores);
 
 // The stopping hint: what the last `rounds` rounds gained on the audit labels per labeled hour.

@@ -1,9 +1,9 @@
-#include "workbenchtraining.h"
+#include "roundmodel.h"
 
-#include "active/workbenchjobs.h"
+#include "active/roundjobs.h"
 #include "data/progress.h"
 #include "data/rolloutdataset.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 #include "signals/weaksupervision.h"
 
 #include <algorithm>
@@ -18,11 +18,11 @@ const QString kTrajectoryStart = QStringLiteral("trajectory labels");
 
 } // namespace
 
-WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchTrainingRequest &request,
-                                   const WorkbenchProgress &progress, const std::atomic<bool> *cancel)
+RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const RoundRequest &request,
+                                   const RoundProgress &progress, const std::atomic<bool> *cancel)
 {
-    WorkbenchModel m;
-    const WorkbenchLabels labels(request.labels);
+    RoundModel m;
+    const KnownLabels labels(request.labels);
     const int n = int(d.failed.size());
     std::vector<int> everyTrajectory(static_cast<size_t>(n));
     std::iota(everyTrajectory.begin(), everyTrajectory.end(), 0);
@@ -115,12 +115,12 @@ WorkbenchModel trainWorkbenchModel(const ExperimentData &d, const WorkbenchAudit
         throw Cancelled();
     QueueRankingOptions ranking;
     ranking.strategy = request.strategy;
-    ranking.autoArm = assessWorkbenchModel(d, audit, labels, request, cancel, m);
+    ranking.autoArm = assessRoundModel(d, audit, labels, request, cancel, m);
     ranking.seed = request.seed;
     ranking.budgetFraction = request.budgetFraction;
     ranking.cost = request.cost;
     m.ranking = rankQueue(d, audit, labels, probabilities, ranking);
-    analyseWorkbenchModes(d, audit, labels, request.seed, m);
+    analyseRoundModes(d, audit, labels, request.seed, m);
 
     // A loaded version was fine-tuned on the non-audit labels there are: its reference has as many.
     int tuned = m.labels;

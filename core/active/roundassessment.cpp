@@ -1,8 +1,8 @@
-#include "workbenchjobs.h"
+#include "roundjobs.h"
 
 #include "active/strategybandit.h"
-#include "active/workbenchestimates.h"
-#include "active/workbenchversions.h"
+#include "active/auditestimates.h"
+#include "active/recordedversions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +13,10 @@ namespace {
 
 // Auto's arm for this model's round, and the reward of the previous round's arm (the change of
 // the audit AUROC from the previous version to this model, both scored on today's labels).
-SelectionStrategy drawAutoArm(const WorkbenchTrainingRequest &request, const std::vector<double> &rescored, double aurocNow,
-                              WorkbenchModel &m)
+SelectionStrategy drawAutoArm(const RoundRequest &request, const std::vector<double> &rescored, double aurocNow,
+                              RoundModel &m)
 {
-    const std::vector<WorkbenchVersion> &versions = request.versions;
+    const std::vector<RecordedVersion> &versions = request.versions;
     StrategyBandit bandit = replayBandit(versions);
     const std::vector<SelectionStrategy> &arms = bandit.arms();
     SelectionStrategy arm;
@@ -44,8 +44,8 @@ SelectionStrategy drawAutoArm(const WorkbenchTrainingRequest &request, const std
 
 } // namespace
 
-SelectionStrategy assessWorkbenchModel(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
-                                       const WorkbenchTrainingRequest &request, const std::atomic<bool> *cancel, WorkbenchModel &m)
+SelectionStrategy assessRoundModel(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
+                                       const RoundRequest &request, const std::atomic<bool> *cancel, RoundModel &m)
 {
     AuditBand band = calibrateOnAuditSuccesses(d, audit, labels, m.scores, request.alpha, request.seed);
     m.band = std::move(band.band);
@@ -62,7 +62,7 @@ SelectionStrategy assessWorkbenchModel(const ExperimentData &d, const WorkbenchA
 
     // This model's place among the versions: a loaded one is the last of them, a trained one
     // comes after them.
-    const std::vector<WorkbenchVersion> &versions = request.versions;
+    const std::vector<RecordedVersion> &versions = request.versions;
     const std::vector<double> rescored = rescoreVersions(d, audit, labels, versions, cancel);
     for (size_t k = 0; k < versions.size(); ++k)
         if (std::isfinite(rescored[k]))

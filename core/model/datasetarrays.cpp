@@ -1,4 +1,4 @@
-#include "experimentdata.h"
+#include "datasetarrays.h"
 
 #include "data/dataerror.h"
 #include "eval/metrics.h"
@@ -59,12 +59,12 @@ StackedFeatures featureLayout(const RolloutDataset &dataset)
 
 } // namespace
 
-ExperimentData loadExperimentData(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals,
-                                  ExperimentFeatures features)
+DatasetArrays loadDatasetArrays(const RolloutDataset &dataset, const ProgressCallback &progress, bool requireActionSignals,
+                                  FeatureSource features)
 {
-    ExperimentData d;
+    DatasetArrays d;
     d.dataset = &dataset;
-    const bool policyFeatures = features == ExperimentFeatures::Policy;
+    const bool policyFeatures = features == FeatureSource::Policy;
     d.features = policyFeatures ? featureLayout(dataset) : stackSignals(dataset, progress);
     d.hasTimestampLabels = true;
     d.hasOverlappingChunks = dataset.info().chunkSize > dataset.info().execSteps;

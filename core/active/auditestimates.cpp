@@ -1,8 +1,8 @@
-#include "workbenchestimates.h"
+#include "auditestimates.h"
 
 #include "data/rolloutdataset.h"
 #include "eval/auroc.h"
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 
 #include <QStringList>
 
@@ -12,7 +12,7 @@ namespace failurespot {
 
 namespace {
 
-std::vector<int> labeledMembers(const WorkbenchAudit &audit, const WorkbenchLabels &labels)
+std::vector<int> labeledMembers(const AuditSet &audit, const KnownLabels &labels)
 {
     std::vector<int> out;
     for (int i : audit.members)
@@ -31,7 +31,7 @@ int longestCurve(const std::vector<Eigen::VectorXf> &scores)
 
 } // namespace
 
-double auditAurocValue(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+double auditAurocValue(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                        const std::vector<Eigen::VectorXf> &scores)
 {
     std::vector<Eigen::VectorXf> s, y;
@@ -42,7 +42,7 @@ double auditAurocValue(const ExperimentData &d, const WorkbenchAudit &audit, con
     return auditTimestampAuroc(s, y, 0, 0).value;
 }
 
-AuditBand calibrateOnAuditSuccesses(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+AuditBand calibrateOnAuditSuccesses(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                     const std::vector<Eigen::VectorXf> &scores, double alpha, unsigned seed, int excluded)
 {
     AuditBand b;
@@ -70,7 +70,7 @@ AuditBand calibrateOnAuditSuccesses(const ExperimentData &d, const WorkbenchAudi
     return b;
 }
 
-AuditEstimates estimateOnAudit(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
+AuditEstimates estimateOnAudit(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
                                const std::vector<Eigen::VectorXf> &scores, const std::optional<ConformalBand> &band,
                                double alpha, unsigned seed)
 {
@@ -128,7 +128,7 @@ AuditEstimates estimateOnAudit(const ExperimentData &d, const WorkbenchAudit &au
     return e;
 }
 
-TruthEvaluation evaluateOnUntrainedTruth(const ExperimentData &d, const std::vector<char> &trainedOn,
+TruthEvaluation evaluateOnUntrainedTruth(const DatasetArrays &d, const std::vector<char> &trainedOn,
                                          const std::vector<Eigen::VectorXf> &scores)
 {
     TruthEvaluation t;

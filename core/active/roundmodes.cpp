@@ -1,4 +1,4 @@
-#include "workbenchjobs.h"
+#include "roundjobs.h"
 
 #include "modes/modediscovery.h"
 
@@ -7,8 +7,8 @@
 
 namespace failurespot {
 
-void analyseWorkbenchModes(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels, unsigned seed,
-                           WorkbenchModel &m)
+void analyseRoundModes(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels, unsigned seed,
+                           RoundModel &m)
 {
     // Discovery after each onset (the annotator's, else the detected one), then the per-mode
     // table over every trajectory the detector was not fine-tuned on whose labels are known

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/experimentdata.h"
+#include "model/datasetarrays.h"
 #include "model/trainer.h"
 
 #include <QString>
@@ -24,19 +24,19 @@ struct HumanLabel
 
 // The workbench's labels in the form the jobs read them: the human label of a trajectory when
 // there is one, else the file's ground truth (when the file has it).
-struct WorkbenchLabels
+struct KnownLabels
 {
     std::map<int, HumanLabel> human; // dataset index -> label
 
-    explicit WorkbenchLabels(const std::vector<HumanLabel> &labels = {});
+    explicit KnownLabels(const std::vector<HumanLabel> &labels = {});
 
-    bool known(const ExperimentData &d, int i) const;
-    bool failed(const ExperimentData &d, int i) const;
-    int tDev(const ExperimentData &d, int i) const;
-    Eigen::VectorXf labels(const ExperimentData &d, int i) const;
+    bool known(const DatasetArrays &d, int i) const;
+    bool failed(const DatasetArrays &d, int i) const;
+    int tDev(const DatasetArrays &d, int i) const;
+    Eigen::VectorXf labels(const DatasetArrays &d, int i) const;
 };
 
 // A TrainingSet over every trajectory of `d` with nothing labeled yet.
-TrainingSet emptyTrainingSet(const ExperimentData &d);
+TrainingSet emptyTrainingSet(const DatasetArrays &d);
 
 } // namespace failurespot

@@ -1,4 +1,4 @@
-#include "workbenchjobs.h"
+#include "roundjobs.h"
 
 #include "data/dataerror.h"
 #include "data/rolloutdataset.h"
@@ -6,7 +6,7 @@
 
 namespace failurespot {
 
-TrainingResult pretrainOnPseudoLabels(const ExperimentData &d, const std::vector<int> &trajectories, const DetectorConfig &config,
+TrainingResult pretrainOnPseudoLabels(const DatasetArrays &d, const std::vector<int> &trajectories, const DetectorConfig &config,
                                       const TrainingOptions &options, const TrainingSet *validation, const TrainingCallback &callback)
 {
     std::vector<ActionSignals> signals;
@@ -26,7 +26,7 @@ TrainingResult pretrainOnPseudoLabels(const ExperimentData &d, const std::vector
     return r;
 }
 
-TrainingResult trainOnTrajectoryLabels(const ExperimentData &d, const std::vector<int> &trajectories, const DetectorConfig &config,
+TrainingResult trainOnTrajectoryLabels(const DatasetArrays &d, const std::vector<int> &trajectories, const DetectorConfig &config,
                                        const TrainingOptions &options, const TrainingCallback &callback)
 {
     TrainingSet set = emptyTrainingSet(d);
@@ -45,7 +45,7 @@ TrainingResult trainOnTrajectoryLabels(const ExperimentData &d, const std::vecto
     return trainDetector(config, LabelSource::Trajectory, set, nullptr, options, callback);
 }
 
-TrainingResult fineTuneOnLabels(const ExperimentData &d, const std::vector<int> &trajectories, const WorkbenchLabels &labels,
+TrainingResult fineTuneOnLabels(const DatasetArrays &d, const std::vector<int> &trajectories, const KnownLabels &labels,
                                 const Detector &start, const TrainingOptions &options, const TrainingSet *validation,
                                 const TrainingCallback &callback, int *used)
 {

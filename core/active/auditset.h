@@ -22,7 +22,7 @@ inline constexpr double kMaximumAuditShare = 0.5;
 // The trajectory's draw in [0, 1): in the audit set of share s when below s.
 double auditDraw(const QString &fingerprint, const QString &key);
 
-struct WorkbenchAudit
+struct AuditSet
 {
     double share = 0.0;
     std::vector<int> members;   // dataset indices in the audit set, by ascending draw: the order they are asked in
@@ -32,7 +32,7 @@ struct WorkbenchAudit
     bool contains(int index) const { return index >= 0 && index < int(isMember.size()) && isMember[size_t(index)]; }
 };
 // `share` is clamped to [0, kMaximumAuditShare].
-WorkbenchAudit makeWorkbenchAudit(const RolloutDataset &dataset, const QString &fingerprint, double share);
+AuditSet makeAuditSet(const RolloutDataset &dataset, const QString &fingerprint, double share);
 
 // Places of a round's `budget` that go to audit trajectories: round(share x budget), at least 1
 // when the share is positive and the budget at least 2 (so a small round still measures).

@@ -2,8 +2,8 @@
 
 #include "active/selection.h"
 #include "active/strategybandit.h"
-#include "active/workbenchaudit.h"
-#include "active/workbenchlabels.h"
+#include "active/auditset.h"
+#include "active/knownlabels.h"
 
 #include <QString>
 
@@ -16,7 +16,7 @@ namespace failurespot {
 
 // A recorded model version as the loop reads it back: to score it again on today's audit labels
 // (the stopping hint, auto's reward, the learning curve) and to replay auto's bandit.
-struct WorkbenchVersion
+struct RecordedVersion
 {
     qint64 id = 0;
     QString detectorFile;
@@ -29,15 +29,15 @@ struct WorkbenchVersion
 
 // The timestamp AUROC of each version's detector on today's audit labels, NaN where its file is
 // missing or unreadable (another machine's) or the labels lack a class. Stops early on `cancel`.
-std::vector<double> rescoreVersions(const ExperimentData &d, const WorkbenchAudit &audit, const WorkbenchLabels &labels,
-                                    const std::vector<WorkbenchVersion> &versions, const std::atomic<bool> *cancel = nullptr);
+std::vector<double> rescoreVersions(const DatasetArrays &d, const AuditSet &audit, const KnownLabels &labels,
+                                    const std::vector<RecordedVersion> &versions, const std::atomic<bool> *cancel = nullptr);
 
 // The bandit after every recorded reward, in version order: the reward on a version belongs to
 // the arm of the newest earlier version that drew one (start models on the way to a fine-tuning
 // draw none), so a project reopened anywhere continues where it stopped.
-StrategyBandit replayBandit(const std::vector<WorkbenchVersion> &versions);
+StrategyBandit replayBandit(const std::vector<RecordedVersion> &versions);
 // The newest of the first `count` versions that drew an arm, -1 when none: whose arm a reward is for.
-int lastArmedVersion(const std::vector<WorkbenchVersion> &versions, size_t count);
+int lastArmedVersion(const std::vector<RecordedVersion> &versions, size_t count);
 
 // The uniform draw in [0, 1) that picks auto's arm for `round` (1-based version number): a
 // mt19937 seeded from the dataset fingerprint and the round, so a replay draws the same arms.
