@@ -11,3 +11,5 @@ fs_add_test(NAME tst_rolloutcollection SOURCES tst_rolloutcollection.cpp testfil
 fs_add_test(NAME tst_timeaxis SOURCES tst_timeaxis.cpp LIBS core)
 fs_add_test(NAME tst_principalcomponents SOURCES tst_principalcomponents.cpp LIBS core)
 fs_add_test(NAME tst_featureoverview SOURCES tst_featureoverview.cpp testfiles.cpp LIBS core)
+fs_add_test(NAME tst_parquet SOURCES tst_parquet.cpp parquettestwriter.cpp
+            LIBS core PkgConfig::FS_PARQUET_CODECS)

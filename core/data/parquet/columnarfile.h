@@ -1,0 +1,41 @@
+#pragma once
+
+#include "columnvalues.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+namespace failurespot::parquet {
+
+// A columnar data file read a column and a row group at a time: only the columns asked for are
+// read from disk, and one row group of them is in memory at once. This is the whole interface
+// the LeRobot reader uses, so a real Arrow/Parquet dependency can replace the hand-written
+// decoder (ParquetFile) behind openColumnarFile the day Debian ships one. Errors are DataError
+// naming the file and the column; what the decoder does not support reads "unsupported parquet
+// feature X in F, column C".
+class ColumnarFile
+{
+public:
+    virtual ~ColumnarFile();
+
+    virtual const QString &path() const = 0;
+    // The top-level fields, in file order ("observation.state", "timestamp", ...).
+    virtual QStringList columnNames() const = 0;
+    bool hasColumn(const QString &name) const { return columnNames().contains(name); }
+    virtual int64_t rowCount() const = 0;
+    virtual int rowGroupCount() const = 0;
+    virtual int64_t rowGroupRows(int rowGroup) const = 0;
+    virtual ColumnValues readColumn(const QString &name, int rowGroup) const = 0;
+
+    // Every row group of one column, appended in order: for small files and callers that
+    // want the whole column.
+    ColumnValues readWholeColumn(const QString &name) const;
+};
+
+// Opens a parquet file and reads its footer; throws DataError (bad magic, truncated footer,
+// malformed metadata).
+std::unique_ptr<ColumnarFile> openColumnarFile(const QString &path);
+
+} // namespace failurespot::parquet

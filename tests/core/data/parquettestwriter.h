@@ -1,0 +1,56 @@
+#pragma once
+
+#include "data/parquet/parquetmetadata.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <vector>
+
+// A small parquet writer for the tests only: it writes what the reader must understand (data
+// pages v1 and v2, PLAIN or dictionary values, RLE/bit-packed levels, each codec, several row
+// groups and pages, nulls, lists) and, on request, the broken or unsupported variants the
+// reader must refuse by name. It is not a general writer: the data come in as plain vectors.
+namespace testparquet {
+
+using failurespot::parquet::Codec;
+using failurespot::parquet::PhysicalType;
+
+struct Column
+{
+    QString name;
+    PhysicalType type = PhysicalType::Double;
+    bool optional = false; // nulls allowed (rows listed in nullRows)
+    bool list = false;     // a list<type> column (pyarrow's layout: group LIST / repeated list / element)
+    // Per row: its values (one for a scalar column). Numbers for the numeric types.
+    std::vector<std::vector<double>> numbers;
+    std::vector<QByteArray> bytes; // BYTE_ARRAY scalar columns, one per row
+    std::vector<bool> nullRows;    // empty = no nulls
+    std::vector<std::vector<bool>> nullElements; // list columns: per row, per element; empty = none
+
+    int rows() const { return int(type == PhysicalType::ByteArray ? bytes.size() : numbers.size()); }
+};
+
+struct Options
+{
+    Codec codec = Codec::Snappy;
+    bool pageV2 = false;
+    bool dictionary = false;
+    int rowsPerGroup = 1 << 30;
+    int rowsPerPage = 1 << 30;
+    // Broken and unsupported variants, each aimed at one named error.
+    bool pageSizeBeyondFile = false;        // the first page header claims more bytes than exist
+    bool chunkTypeDisagrees = false;        // column metadata's type differs from the schema's
+    int declaredEncoding = -1;              // >= 0: data pages claim this encoding (DELTA_... )
+    int declaredCodec = -1;                 // >= 0: metadata claims this codec (LZ4, ...)
+};
+
+QByteArray writeParquet(const std::vector<Column> &columns, const Options &options);
+void writeParquetFile(const QString &path, const std::vector<Column> &columns, const Options &options);
+
+// Convenience builders.
+Column scalarColumn(const QString &name, PhysicalType type, const std::vector<double> &values);
+Column listColumn(const QString &name, PhysicalType type, const std::vector<std::vector<double>> &rows);
+Column bytesColumn(const QString &name, const std::vector<QByteArray> &values);
+
+} // namespace testparquet
