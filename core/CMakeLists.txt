@@ -176,6 +176,7 @@ fs_core_layer(active
     active/queueranking.cpp
     active/roundmodes.cpp
     active/randomreference.cpp
+    active/trainingphase.cpp
     active/roundmodel.cpp
 )
 fs_core_layer(experiment

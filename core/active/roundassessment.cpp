@@ -55,7 +55,7 @@ SelectionStrategy assessRoundModel(const DatasetArrays &d, const AuditSet &audit
     m.estimates = estimateOnAudit(d, audit, labels, m.scores, m.band, request.alpha, request.seed);
 
     std::vector<char> trainedOn(d.failed.size(), 0);
-    if (m.labels > 0 || m.phase == QLatin1String("loaded")) // a loaded version was tuned on the labels there are
+    if (m.labels > 0 || m.phase == TrainingPhase::Loaded) // a loaded version was tuned on the labels there are
         for (int i : audit.others)
             trainedOn[size_t(i)] = labels.human.count(i) > 0;
     m.truth = evaluateOnUntrainedTruth(d, trainedOn, m.scores);

@@ -11,13 +11,6 @@
 
 namespace failurespot {
 
-namespace {
-
-const QString kWeakStart = QStringLiteral("weak pretraining");
-const QString kTrajectoryStart = QStringLiteral("trajectory labels");
-
-} // namespace
-
 RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const RoundRequest &request,
                                    const RoundProgress &progress, const std::atomic<bool> *cancel)
 {
@@ -26,7 +19,7 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
     const int n = int(d.failed.size());
     std::vector<int> everyTrajectory(static_cast<size_t>(n));
     std::iota(everyTrajectory.begin(), everyTrajectory.end(), 0);
-    m.start = d.hasActionSignals ? kWeakStart : kTrajectoryStart;
+    m.start = d.hasActionSignals ? TrainingPhase::WeakPretraining : TrainingPhase::TrajectoryLabels;
     if (!d.hasActionSignals)
         m.startNote = QStringLiteral("No weak labels: this file has no action chunks and no chunk_mse/action_norm signals. The "
                                      "detector starts from the recorded outcomes (every step of a failed run a positive, the "
@@ -39,7 +32,7 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
     TrainingOptions options;
     options.learningRate = request.learningRate;
     options.cancel = cancel;
-    auto report = [&](const QString &phase) {
+    auto report = [&](TrainingPhase phase) {
         return [&, phase](const TrainingProgress &p) {
             m.history.push_back(p);
             return !progress || progress(phase, p);
@@ -59,7 +52,7 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
     if (request.scoreOnly && request.current && request.pretrained) {
         m.pretrained = *request.pretrained;
         m.detector = *request.current;
-        m.phase = QStringLiteral("loaded");
+        m.phase = TrainingPhase::Loaded;
     } else {
         if (request.pretrained) {
             m.pretrained = *request.pretrained;
@@ -69,8 +62,8 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
             options.epochs = request.pretrainEpochs > 0 ? request.pretrainEpochs : (request.kind == DetectorKind::Lstm ? 12 : 30);
             options.seed = request.seed * 1000u + 11u;
             TrainingResult r = d.hasActionSignals
-                                   ? pretrainOnPseudoLabels(d, everyTrajectory, config, options, nullptr, report(kWeakStart))
-                                   : trainOnTrajectoryLabels(d, everyTrajectory, config, options, report(kTrajectoryStart));
+                                   ? pretrainOnPseudoLabels(d, everyTrajectory, config, options, nullptr, report(TrainingPhase::WeakPretraining))
+                                   : trainOnTrajectoryLabels(d, everyTrajectory, config, options, report(TrainingPhase::TrajectoryLabels));
             m.pretrained = std::move(r.detector);
             if (r.cancelled) {
                 m.cancelled = true;
@@ -89,17 +82,17 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
             options.epochs = request.fineTuneEpochs;
             options.seed = request.seed * 1000u + 21u;
             TrainingResult r = fineTuneOnLabels(d, audit.others, labels, m.pretrained, options, nullptr,
-                                                report(QStringLiteral("fine-tuning")));
+                                                report(TrainingPhase::FineTuning));
             if (r.cancelled) {
                 m.cancelled = true;
                 return m;
             }
             m.detector = std::move(r.detector);
-            m.detector.parent = m.start;
-            m.phase = QStringLiteral("fine-tuning");
+            m.detector.parent = trainingPhaseId(m.start);
+            m.phase = TrainingPhase::FineTuning;
         }
     }
-    if (progress && !progress(QStringLiteral("scoring"), {}))
+    if (progress && !progress(TrainingPhase::Scoring, {}))
         throw Cancelled();
 
     std::vector<Eigen::VectorXf> probabilities;
@@ -111,7 +104,7 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
         m.uncertainty.push_back(trajectoryUncertainty(probabilities.back(), SelectionStrategy::Entropy)); // entropy is of p_t
     }
 
-    if (progress && !progress(QStringLiteral("assessing"), {}))
+    if (progress && !progress(TrainingPhase::Assessing, {}))
         throw Cancelled();
     QueueRankingOptions ranking;
     ranking.strategy = request.strategy;
@@ -124,11 +117,11 @@ RoundModel trainRoundModel(const DatasetArrays &d, const AuditSet &audit, const 
 
     // A loaded version was fine-tuned on the non-audit labels there are: its reference has as many.
     int tuned = m.labels;
-    if (m.phase == QLatin1String("loaded"))
+    if (m.phase == TrainingPhase::Loaded)
         for (int i : audit.others)
             tuned += labels.human.count(i) > 0;
     if (request.randomReference && tuned > 0 && m.phase != m.start) {
-        if (progress && !progress(QStringLiteral("random reference"), {}))
+        if (progress && !progress(TrainingPhase::RandomReference, {}))
             throw Cancelled();
         options.epochs = request.fineTuneEpochs;
         options.seed = request.seed * 1000u + 31u;

@@ -4,6 +4,7 @@
 #include "active/queueranking.h"
 #include "active/randomreference.h"
 #include "active/selection.h"
+#include "active/trainingphase.h"
 #include "active/auditset.h"
 #include "active/auditestimates.h"
 #include "active/recordedversions.h"
@@ -63,9 +64,9 @@ struct RoundModel
 {
     Detector pretrained;                 // the start model (the start of every fine-tuning)
     Detector detector;                   // the model scores come from
-    // "weak pretraining" or "trajectory labels" (a start model alone), "fine-tuning" or "loaded".
-    QString phase;
-    QString start;                       // "weak pretraining" or "trajectory labels"
+    // WeakPretraining or TrajectoryLabels (a start model alone), FineTuning or Loaded.
+    TrainingPhase phase = TrainingPhase::WeakPretraining;
+    TrainingPhase start = TrainingPhase::WeakPretraining; // WeakPretraining or TrajectoryLabels
     QString startNote;                   // why a trajectory-label start, "" for the weak one
     int labels = 0;                      // non-audit labels the detector was fine-tuned on
     int auditLabels = 0;                 // audit trajectories with a label (never trained on)
@@ -99,9 +100,8 @@ struct RoundModel
     QString detectorFile, pretrainedFile;
 };
 
-// phase is "loading", "weak pretraining", "trajectory labels", "fine-tuning", "scoring",
-// "assessing" or "random reference"; return false to stop.
-using RoundProgress = std::function<bool(const QString &phase, const TrainingProgress &progress)>;
+// Every phase but Loaded (the worker reports Loading itself); return false to stop.
+using RoundProgress = std::function<bool(TrainingPhase phase, const TrainingProgress &progress)>;
 
 // The loop's jobs (roundjobs.h) in order: trains the start model when the request has none
 // (weak pseudo-labels on every trajectory, or, without weak-supervision inputs, every step

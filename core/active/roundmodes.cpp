@@ -15,7 +15,7 @@ void analyseRoundModes(const DatasetArrays &d, const AuditSet &audit, const Know
     // (tag, else the simulator's mode, else the suggestion).
     const int n = int(d.failed.size());
     std::vector<char> trainedOn(size_t(n), 0);
-    if (m.labels > 0 || m.phase == QLatin1String("loaded")) // a loaded version was tuned on the labels there are
+    if (m.labels > 0 || m.phase == TrainingPhase::Loaded) // a loaded version was tuned on the labels there are
         for (int i : audit.others)
             trainedOn[size_t(i)] = labels.human.count(i) > 0;
     ModeDiscoveryInput input;

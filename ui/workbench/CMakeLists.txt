@@ -2,6 +2,7 @@
 # the panels of the other ui libraries.
 add_library(ui STATIC
   workbenchsession.cpp
+  workbenchtext.cpp
   modelversionrecord.cpp
   annotationcontroller.cpp
   pendingedits.cpp
@@ -11,12 +12,19 @@ add_library(ui STATIC
   retrainingworker.cpp
   retrainingcontroller.cpp
   workbenchcontroller.cpp
+  projectopener.cpp
+  dialogprompts.cpp
+  resumecontroller.cpp
   welcomepage.cpp
   exampledatasets.cpp
   modelsummary.cpp
   workbenchbindings.cpp
   featuresalignment.cpp
   featuresbinding.cpp
+  queuebinding.cpp
+  annotationbinding.cpp
+  scorebinding.cpp
+  modelbinding.cpp
   workbenchwindow.cpp
 )
 target_include_directories(ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -16,8 +16,8 @@ QJsonValue number(double v)
 QJsonObject versionMetrics(const RoundModel &m, double alpha)
 {
     const AuditEstimates &e = m.estimates;
-    QJsonObject metrics{{QStringLiteral("phase"), m.phase},
-                        {QStringLiteral("start"), m.start},
+    QJsonObject metrics{{QStringLiteral("phase"), trainingPhaseId(m.phase)},
+                        {QStringLiteral("start"), trainingPhaseId(m.start)},
                         {QStringLiteral("labels"), m.labels},
                         {QStringLiteral("audit_labels"), m.auditLabels},
                         {QStringLiteral("annotator_seconds"), m.trainingSeconds},

@@ -1,6 +1,7 @@
 #include "pendingedits.h"
 
 #include "workbenchsession.h"
+#include "workbenchtext.h"
 
 #include "store/storeerror.h"
 
@@ -62,7 +63,7 @@ void PendingEdits::retryNow()
                 continue;
             }
             e.conflicted = true;
-            Q_EMIT conflicted(it->first, e.annotation, m_session->describeNewestChange(it->first));
+            Q_EMIT conflicted(it->first, e.annotation, describeNewestChange(*m_session, it->first));
             ++it;
         }
     }

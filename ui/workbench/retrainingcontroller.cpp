@@ -11,7 +11,7 @@ RetrainingController::RetrainingController(QObject *parent) : QObject(parent), m
     m_thread.setObjectName(QStringLiteral("retraining"));
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-    connect(m_worker, &RetrainingWorker::progress, this, [this](quint64 job, const QString &phase, int epoch, int epochs, double validation) {
+    connect(m_worker, &RetrainingWorker::progress, this, [this](quint64 job, TrainingPhase phase, int epoch, int epochs, double validation) {
         if (job == m_job)
             Q_EMIT progress(phase, epoch, epochs, validation);
     });

@@ -35,7 +35,7 @@ public:
 
 Q_SIGNALS:
     void started(bool scoreOnly);
-    void progress(const QString &phase, int epoch, int epochs, double validation);
+    void progress(failurespot::TrainingPhase phase, int epoch, int epochs, double validation);
     void finished(std::shared_ptr<const failurespot::RoundModel> model, bool scoreOnly);
     void failed(const QString &message);
     void cancelled();

@@ -32,7 +32,7 @@ void RetrainingWorker::run(quint64 job, std::shared_ptr<const std::atomic<bool>>
             m_loadedFor.reset();
             auto data = std::make_unique<DatasetArrays>(loadDatasetArrays(
                 *dataset, [&](long long done, long long total, const QString &) {
-                    Q_EMIT progress(job, QStringLiteral("loading"), int(done), int(total), std::nan(""));
+                    Q_EMIT progress(job, TrainingPhase::Loading, int(done), int(total), std::nan(""));
                     return !cancel->load();
                 },
                 // Without chunks or signals the loop starts from the trajectory labels instead.
@@ -73,7 +73,7 @@ std::shared_ptr<RoundModel> RetrainingWorker::train(quint64 job, const std::atom
 {
     auto model = std::make_shared<RoundModel>(trainRoundModel(
         *m_data, audit, request,
-        [&](const QString &phase, const TrainingProgress &p) {
+        [&](TrainingPhase phase, const TrainingProgress &p) {
             Q_EMIT progress(job, phase, p.epoch, p.epochs, p.validation);
             return !cancel.load();
         },

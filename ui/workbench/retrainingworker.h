@@ -30,7 +30,7 @@ public:
              AuditSet audit, RoundRequest request, QString saveDirectory);
 
 Q_SIGNALS:
-    void progress(quint64 job, const QString &phase, int epoch, int epochs, double validation);
+    void progress(quint64 job, failurespot::TrainingPhase phase, int epoch, int epochs, double validation);
     // A model on the way (the weak-pretrained one before fine-tuning): the job goes on.
     void intermediate(quint64 job, std::shared_ptr<const failurespot::RoundModel> model);
     void finished(quint64 job, std::shared_ptr<const failurespot::RoundModel> model);

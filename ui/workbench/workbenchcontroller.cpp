@@ -4,6 +4,7 @@
 #include "pendingedits.h"
 #include "retrainingcontroller.h"
 #include "workbenchsession.h"
+#include "workbenchtext.h"
 
 #include "featureoverviewloader.h"
 #include "frameprefetcher.h"
@@ -15,7 +16,6 @@
 #include "data/rolloutdataset.h"
 #include "model/detectorconfig.h"
 #include "store/labelchangenotifier.h"
-#include "store/labelstore.h"
 #include "store/storeerror.h"
 
 #include <QFileInfo>
@@ -115,18 +115,17 @@ bool WorkbenchController::open(const QString &path, const QString &databasePath)
     Q_EMIT opened(m_session->datasetPath());
 
     QStringList notices;
-    if (!m_session->locationNotice().isEmpty())
-        notices << m_session->locationNotice();
-    if (const QString representation = m_session->representationNotice(); !representation.isEmpty())
+    if (m_session->labelsElsewhere())
+        notices << locationNotice(m_session->databasePath());
+    if (const QString representation = representationNotice(m_session->dataset()->info()); !representation.isEmpty())
         notices << representation;
-    QString problem;
-    std::optional<RoundRequest> saved = m_session->savedModelRequest(&problem);
-    if (!saved && !problem.isEmpty()) {
+    SavedModel saved = m_session->savedModel();
+    if (const QString problem = savedModelProblem(saved); !problem.isEmpty()) {
         notices << problem;
         Q_EMIT statusMessage(problem);
     }
     setNotices(notices);
-    startTraining(std::move(saved));
+    startTraining(std::move(saved.request));
     return true;
 }
 
@@ -157,7 +156,7 @@ void WorkbenchController::watchOtherAnnotators()
 {
     m_notifier.reset();
     try {
-        m_notifier = std::make_unique<LabelChangeNotifier>(m_session->store().path());
+        m_notifier = std::make_unique<LabelChangeNotifier>(m_session->databasePath());
     } catch (const StoreError &e) {
         Q_EMIT statusMessage(tr("Live updates are off: %1").arg(e.text()));
         return;
@@ -181,17 +180,16 @@ QString WorkbenchController::changeMode(const ModeChange &change)
     if (!m_session)
         return tr("No label database is open.");
     try {
-        LabelStore &store = m_session->store();
         switch (change.kind) {
         case ModeChange::Add:
-            store.addMode({change.id, change.name, change.description, 0, false}, m_session->annotator());
+            m_session->addMode(change.id, change.name, change.description);
             break;
         case ModeChange::Rename:
-            store.renameMode(change.id, change.name, m_session->annotator());
+            m_session->renameMode(change.id, change.name);
             break;
         case ModeChange::Retire:
         case ModeChange::Restore:
-            store.setModeRetired(change.id, change.kind == ModeChange::Retire, m_session->annotator());
+            m_session->setModeRetired(change.id, change.kind == ModeChange::Retire);
             break;
         }
     } catch (const StoreError &e) {
@@ -211,7 +209,7 @@ void WorkbenchController::refreshTaxonomy()
     if (!m_session)
         return;
     try {
-        const FailureTaxonomy taxonomy = m_session->store().taxonomy();
+        const FailureTaxonomy taxonomy = m_session->taxonomy();
         m_annotation->setTaxonomy(taxonomy);
         Q_EMIT taxonomyChanged(taxonomy);
     } catch (const StoreError &e) {
@@ -278,16 +276,16 @@ void WorkbenchController::setCurrentTrajectory(int index)
     m_frames->setTrajectory(index);
     m_playback->setFrameCount(m_axis.frameCount());
     m_playback->seek(0);
-    m_curves = m_session->curves(index);
+    m_curves = curvesOf(index);
     try {
-        const QString holder = m_session->claim(index);
+        const QString holder = describeHolders(m_session->claim(index));
         if (!holder.isEmpty())
             Q_EMIT statusMessage(tr("%1 is being labeled by %2.").arg(info.key, holder));
     } catch (const StoreError &e) {
         Q_EMIT statusMessage(e.text());
     }
     if (m_session->reviewMode())
-        if (const QString labels = m_session->labelsOfEveryone(index); !labels.isEmpty())
+        if (const QString labels = describeLabels(m_session->labelsOfEveryone(index)); !labels.isEmpty())
             Q_EMIT statusMessage(labels);
     Q_EMIT trajectoryShown(index);
     // Curves first: a new trajectory's curves reset the chart, and the label's shaded segment
@@ -296,6 +294,19 @@ void WorkbenchController::setCurrentTrajectory(int index)
     m_annotation->setTrajectory(index, m_curves.detectedOnset);
     m_annotation->setModeSuggestion(suggestedMode(index));
     Q_EMIT playheadMoved(m_axis.positionOfFrame(m_playback->frame()));
+}
+
+TrajectoryCurves WorkbenchController::curvesOf(int index) const
+{
+    TrajectoryCurves curves = m_session->curves(index);
+    if (m_session->model())
+        curves.scoreName = scoreName(m_session->model()->detector.scoresCumulatively());
+    return curves;
+}
+
+QString WorkbenchController::modelDescription() const
+{
+    return m_session ? failurespot::modelDescription(m_session->model().get(), m_session->currentVersion()) : QString();
 }
 
 QString WorkbenchController::suggestedMode(int index) const
@@ -403,13 +414,13 @@ void WorkbenchController::adopt(std::shared_ptr<const RoundModel> model, bool sc
     // they are; the current trajectory's curves and suggestion refresh.
     refreshQueue();
     if (m_current >= 0) {
-        m_curves = m_session->curves(m_current);
+        m_curves = curvesOf(m_current);
         m_annotation->setSuggestion(m_curves.detectedOnset);
         m_annotation->setModeSuggestion(suggestedMode(m_current));
         Q_EMIT curvesChanged(m_curves);
     }
     if (!m_retraining->isRunning()) // an intermediate model: the job goes on
-        Q_EMIT trainingEnded(tr("Model ready: %1").arg(m_session->modelDescription()));
+        Q_EMIT trainingEnded(tr("Model ready: %1").arg(modelDescription()));
     Q_EMIT modelAdopted();
 }
 

@@ -67,6 +67,8 @@ public:
     // Discovery's failure mode for a failed trajectory under the current model ("" = none).
     QString suggestedMode(int index) const;
     const TrajectoryCurves &currentCurves() const { return m_curves; }
+    // "version 3: fine-tuning on 12 labels" for the current model ("" with no project open).
+    QString modelDescription() const;
 
     void setCurrentTrajectory(int index);
     void seekTimestamp(int t);
@@ -107,7 +109,7 @@ Q_SIGNALS:
     void modelAdopted();
     void budgetChanged(int labeled, int budget);
     void trainingStarted(const QString &what);
-    void trainingProgress(const QString &phase, int epoch, int epochs, double validation);
+    void trainingProgress(failurespot::TrainingPhase phase, int epoch, int epochs, double validation);
     void trainingEnded(const QString &outcome);
     void noticesChanged(const QStringList &notices);
     // No model exists and training failed: `reason` says why in the user's terms.
@@ -122,6 +124,8 @@ private:
     void startTraining(std::optional<RoundRequest> saved = std::nullopt);
     void adopt(std::shared_ptr<const RoundModel> model, bool scoreOnly);
     void refreshQueue();
+    // The session's curves with the score's legend named.
+    TrajectoryCurves curvesOf(int index) const;
     void watchOtherAnnotators();
     void refreshTaxonomy();
     void labelFinished();

@@ -54,8 +54,7 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
     // within a second and a half (the label stays in memory) rather than freeze the window.
     bool elsewhere = false;
     const QString location = databasePath.isEmpty() ? workbenchLabelDatabasePath(m_datasetPath, &elsewhere) : databasePath;
-    if (elsewhere)
-        m_locationNotice = tr("The folder of this file is read-only, so its labels are kept in %1.").arg(location);
+    m_labelsElsewhere = elsewhere;
     m_store = std::make_unique<LabelStore>(location, kGuiBusyTimeoutMs);
     m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
     m_audit = makeAuditSet(*m_dataset, m_fingerprint, kDefaultAuditShare);
@@ -64,6 +63,20 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
 }
 
 WorkbenchSession::~WorkbenchSession() = default;
+
+std::vector<RecordedDataset> WorkbenchSession::recordedDatasets(const QString &databasePath)
+{
+    LabelStore store(databasePath, kGuiBusyTimeoutMs);
+    std::vector<RecordedDataset> datasets;
+    for (const QString &fingerprint : store.datasets())
+        datasets.push_back({fingerprint, store.datasetPath(fingerprint)});
+    return datasets;
+}
+
+const QString &WorkbenchSession::databasePath() const
+{
+    return m_store->path();
+}
 
 void WorkbenchSession::setAuditShare(double share)
 {
@@ -143,7 +156,7 @@ void WorkbenchSession::adoptModel(std::shared_ptr<const RoundModel> model, bool 
         ModelVersion v;
         v.dataset = m_fingerprint;
         v.kind = detectorKindName(m_model->detector.config.kind);
-        v.parent = m_model->phase == QLatin1String("fine-tuning") ? m_modelVersion : 0;
+        v.parent = m_model->phase == TrainingPhase::FineTuning ? m_modelVersion : 0;
         v.filePath = m_model->detectorFile;
         v.config = {{QStringLiteral("pretrained"), m_pretrainedPath},
                     {QStringLiteral("hidden"), m_model->detector.config.kind == DetectorKind::Lstm
@@ -183,56 +196,50 @@ void WorkbenchSession::startRound()
         m_roundBudget.push_back(open[size_t(k)].second);
 }
 
-QString WorkbenchSession::modelDescription() const
+std::optional<ModelVersion> WorkbenchSession::currentVersion() const
 {
     if (!m_model)
-        return tr("no model yet");
+        return std::nullopt;
     for (const ModelVersion &v : m_store->modelVersions(m_fingerprint))
         if (v.id == m_modelVersion)
-            return tr("version %1: %2 on %3 labels")
-                .arg(v.id)
-                .arg(v.metrics.value(QStringLiteral("phase")).toString())
-                .arg(v.metrics.value(QStringLiteral("labels")).toInt());
-    return tr("%1 on %2 labels (not recorded)").arg(m_model->phase).arg(m_model->labels);
+            return v;
+    return std::nullopt;
 }
 
-std::optional<RoundRequest> WorkbenchSession::savedModelRequest(QString *problem)
+std::vector<ModelVersion> WorkbenchSession::modelVersions() const
 {
+    return m_store->modelVersions(m_fingerprint);
+}
+
+SavedModel WorkbenchSession::savedModel()
+{
+    SavedModel saved;
     const std::vector<ModelVersion> versions = m_store->modelVersions(m_fingerprint);
     if (versions.empty())
-        return std::nullopt;
+        return saved;
     const ModelVersion &v = versions.back();
+    saved.version = v;
     const QString pretrained = v.config.value(QStringLiteral("pretrained")).toString();
     for (const QString &file : {v.filePath, pretrained}) {
-        if (QFileInfo::exists(file))
-            continue;
         // In team mode the versions are shared, the files are not: each machine has its own.
-        if (problem)
-            *problem = tr("Model version %1 (%2 on %3 labels) was saved as %4, which is not on this machine "
-                          "(trained on another annotator's computer?). A detector is trained here instead, "
-                          "from the labels in the database.")
-                           .arg(v.id)
-                           .arg(v.metrics.value(QStringLiteral("phase")).toString())
-                           .arg(v.metrics.value(QStringLiteral("labels")).toInt())
-                           .arg(file);
-        return std::nullopt;
+        if (!QFileInfo::exists(file)) {
+            saved.missingFile = file;
+            return saved;
+        }
     }
     try {
         RoundRequest r;
         r.scoreOnly = true;
         r.current = Detector::load(v.filePath);
-        r.pretrained = Detector::load(v.config.value(QStringLiteral("pretrained")).toString());
+        r.pretrained = Detector::load(pretrained);
         r.kind = r.current->config.kind;
         r.alpha = m_alpha;
-        m_pretrainedPath = v.config.value(QStringLiteral("pretrained")).toString();
-        return r;
+        m_pretrainedPath = pretrained;
+        saved.request = std::move(r);
     } catch (const DataError &e) {
-        if (problem)
-            *problem = tr("Model version %1 could not be loaded (%2); a new detector is trained instead.")
-                           .arg(v.id)
-                           .arg(QString::fromUtf8(e.what()));
-        return std::nullopt;
+        saved.loadError = QString::fromUtf8(e.what());
     }
+    return saved;
 }
 
 void WorkbenchSession::prepareRequest(RoundRequest &request) const
@@ -241,17 +248,6 @@ void WorkbenchSession::prepareRequest(RoundRequest &request) const
     request.cost = m_cost;
     request.versions = recordedVersions(m_store->modelVersions(m_fingerprint));
     request.fingerprint = m_fingerprint;
-}
-
-QString WorkbenchSession::representationNotice() const
-{
-    const DatasetInfo &info = m_dataset->info();
-    if (info.featureFields.isEmpty())
-        return {};
-    return tr("This file has no policy features (vla/features). The detector reads what it records per step "
-              "instead: %1. Scores then say how unusual the robot's state and actions are, not what the policy "
-              "was thinking.")
-        .arg(describeLowDimFeatures(info));
 }
 
 std::optional<Annotation> WorkbenchSession::annotation(int index) const
@@ -291,28 +287,12 @@ qint64 WorkbenchSession::trajectoryEventId(int index) const
     return m_store->trajectoryEventId(m_fingerprint, m_dataset->trajectory(index).key);
 }
 
-QString WorkbenchSession::describeNewestChange(int index) const
+std::optional<StoreEvent> WorkbenchSession::newestChange(int index) const
 {
-    std::vector<StoreEvent> events;
-    try {
-        events = m_store->events(m_fingerprint, m_dataset->trajectory(index).key);
-    } catch (const StoreError &e) {
-        return tr("someone changed it (%1)").arg(e.text());
-    }
+    const std::vector<StoreEvent> events = m_store->events(m_fingerprint, m_dataset->trajectory(index).key);
     if (events.empty())
-        return tr("the label was removed");
-    const StoreEvent &e = *std::max_element(events.begin(), events.end(), [](const StoreEvent &a, const StoreEvent &b) { return a.id < b.id; });
-    QString state = tr("no label");
-    if (!e.after.isEmpty()) {
-        const QString outcome = e.after.value(QStringLiteral("outcome")).toString();
-        state = outcome.isEmpty() ? tr("an unfinished label") : outcome;
-        if (const int tDev = e.after.value(QStringLiteral("t_dev")).toInt(-1); tDev >= 0)
-            state += tr(", t_dev %1").arg(tDev);
-        if (const int tRec = e.after.value(QStringLiteral("t_rec")).toInt(-1); tRec >= 0)
-            state += tr(", t_rec %1").arg(tRec);
-    }
-    return tr("%1 changed it to %2 at %3 (%4)")
-        .arg(e.annotator, state, e.at.toLocalTime().toString(QStringLiteral("HH:mm:ss")), e.kind);
+        return std::nullopt;
+    return *std::max_element(events.begin(), events.end(), [](const StoreEvent &a, const StoreEvent &b) { return a.id < b.id; });
 }
 
 std::optional<int> WorkbenchSession::undo()
@@ -355,34 +335,40 @@ void WorkbenchSession::setReviewMode(bool on)
             m_reviewOrder.push_back(index);
 }
 
-QString WorkbenchSession::labelsOfEveryone(int index) const
+std::vector<Annotation> WorkbenchSession::labelsOfEveryone(int index) const
 {
-    QStringList parts;
+    std::vector<Annotation> labels;
     const QString key = m_dataset->trajectory(index).key;
-    for (const Annotation &a : m_store->annotations(m_fingerprint)) {
-        if (a.trajectory != key || !a.outcome)
-            continue;
-        QString text = tr("%1: %2").arg(a.annotator, outcomeName(*a.outcome));
-        if (a.tDev >= 0)
-            text += tr(", t_dev %1").arg(a.tDev);
-        if (a.tRec >= 0)
-            text += tr(", t_rec %1").arg(a.tRec);
-        if (a.status == AnnotationStatus::NeedsReview)
-            text += tr(" (flagged)");
-        parts << text;
-    }
-    return parts.join(QStringLiteral(" · "));
+    for (const Annotation &a : m_store->annotations(m_fingerprint))
+        if (a.trajectory == key)
+            labels.push_back(a);
+    return labels;
 }
 
-QString WorkbenchSession::claim(int index)
+std::vector<Claim> WorkbenchSession::claim(int index)
 {
     const ClaimResult r = m_store->claim(m_fingerprint, m_dataset->trajectory(index).key, m_annotator, m_leaseSeconds);
-    if (r.granted || r.others.empty())
-        return {};
-    QStringList who;
-    for (const Claim &c : r.others)
-        who << tr("%1 (until %2)").arg(c.annotator, c.expires.toLocalTime().toString(QStringLiteral("HH:mm")));
-    return who.join(QStringLiteral(", "));
+    return r.granted ? std::vector<Claim>() : r.others;
+}
+
+FailureTaxonomy WorkbenchSession::taxonomy() const
+{
+    return m_store->taxonomy();
+}
+
+void WorkbenchSession::addMode(const QString &id, const QString &name, const QString &description)
+{
+    m_store->addMode({id, name, description, 0, false}, m_annotator);
+}
+
+void WorkbenchSession::renameMode(const QString &id, const QString &name)
+{
+    m_store->renameMode(id, name, m_annotator);
+}
+
+void WorkbenchSession::setModeRetired(const QString &id, bool retired)
+{
+    m_store->setModeRetired(id, retired, m_annotator);
 }
 
 int WorkbenchSession::claimNext(const QStringList &rankedKeys)
@@ -478,7 +464,6 @@ TrajectoryCurves WorkbenchSession::curves(int index) const
     if (!m_model)
         return c;
     c.scores = m_model->scores[size_t(index)];
-    c.scoreName = m_model->detector.scoresCumulatively() ? tr("s(t) = Σ p") : tr("p(t)");
     c.pseudoLabel = m_model->pseudoLabels[size_t(index)];
     if (m_model->band) {
         c.alpha = m_model->band->alpha;

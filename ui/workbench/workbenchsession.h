@@ -5,6 +5,9 @@
 
 #include "active/roundmodel.h"
 #include "store/annotation.h"
+#include "store/failuretaxonomy.h"
+#include "store/labelstore.h"
+#include "store/workassignment.h"
 
 #include <QObject>
 
@@ -16,13 +19,29 @@
 
 namespace failurespot {
 
-class LabelStore;
 struct UndoResult;
 class RolloutDataset;
 
+// The newest saved model version as found on opening (WorkbenchSession::savedModel).
+struct SavedModel
+{
+    std::optional<ModelVersion> version; // none: nothing saved for this dataset yet
+    std::optional<RoundRequest> request; // re-scores `version`; none when it cannot be loaded here
+    QString missingFile;                 // a file of `version` not on this machine (another annotator's?)
+    QString loadError;                   // why its files could not be read
+};
+
+// A dataset a label database holds, where it was labeled from.
+struct RecordedDataset
+{
+    QString fingerprint;
+    QString path;
+};
+
 // The open project: a rollout dataset, its label database, the current model and this
 // annotator's labels. The one place the workbench reads and writes the store; everything it
-// hands out is a plain value for the panels. Lives on the GUI thread.
+// hands out is a plain value (the words for them are the ui's: workbenchtext.h). Lives on the
+// GUI thread.
 class WorkbenchSession : public QObject
 {
     Q_OBJECT
@@ -34,8 +53,13 @@ public:
                      QObject *parent = nullptr);
     ~WorkbenchSession() override;
 
+    // The datasets a label database holds (StoreError naming it when it cannot be opened):
+    // what opening a database without a dataset chooses from.
+    static std::vector<RecordedDataset> recordedDatasets(const QString &databasePath);
+
     std::shared_ptr<const RolloutDataset> dataset() const { return m_dataset; }
-    LabelStore &store() const { return *m_store; }
+    // The label database: a file path or a postgresql:// URL.
+    const QString &databasePath() const;
     const QString &datasetPath() const { return m_datasetPath; }
     const QString &fingerprint() const { return m_fingerprint; }
     const QString &annotator() const { return m_annotator; }
@@ -52,20 +76,19 @@ public:
     std::shared_ptr<const RoundModel> model() const { return m_model; }
     qint64 modelVersion() const { return m_modelVersion; }
     const QString &pretrainedPath() const { return m_pretrainedPath; }
-    // "version 3: fine-tuning on 12 labels", from the store's record of the current version.
-    QString modelDescription() const;
+    // The store's record of the current model, none before one or when it was not recorded.
+    std::optional<ModelVersion> currentVersion() const;
+    std::vector<ModelVersion> modelVersions() const;
     // With `record`, writes the detector files next to the dataset, adds a model version and
     // starts a selection round; otherwise (a saved version re-scored on opening) only shows it.
     void adoptModel(std::shared_ptr<const RoundModel> model, bool record);
-    // A request that re-scores the newest saved version, when its files are still there.
-    std::optional<RoundRequest> savedModelRequest(QString *problem = nullptr);
+    // The newest saved version and a request that re-scores it, when its files are still there.
+    SavedModel savedModel();
     // Fills what the session knows into a request: the counting labels with their annotator
     // time, the cost model, the recorded versions and the fingerprint.
     void prepareRequest(RoundRequest &request) const;
-    // Non-empty when the file has no policy features: what the detector reads instead.
-    QString representationNotice() const;
-    // Non-empty when the labels could not go next to a read-only dataset: where they went.
-    const QString &locationNotice() const { return m_locationNotice; }
+    // True when the labels could not go next to a read-only dataset (databasePath says where).
+    bool labelsElsewhere() const { return m_labelsElsewhere; }
     // Where trained detectors are kept (modelDirectoryFor): next to a SQLite database, in this
     // user's data folder for a server database.
     QString modelDirectory() const;
@@ -78,8 +101,8 @@ public:
     Annotation saveIfUnchanged(const Annotation &annotation, qint64 basedOnEvent);
     // The trajectory's newest event id (0 when none): what an edit is based on.
     qint64 trajectoryEventId(int index) const;
-    // "alice saved failure, t_dev 30 at 14:02" for the newest change of a trajectory.
-    QString describeNewestChange(int index) const;
+    // The newest change of a trajectory, none when it has no event (StoreError when unreadable).
+    std::optional<StoreEvent> newestChange(int index) const;
     // Undo/redo this annotator's last change, in any trajectory: the trajectory it touched.
     std::optional<int> undo();
     std::optional<int> redo();
@@ -91,8 +114,8 @@ public:
     // Re-reads every label (another annotator saved); emits labelsReloaded.
     void reloadLabels();
     // Team mode: leases on queue entries so two annotators do not label the same trajectory.
-    // Returns who else holds it ("" when this annotator has it or it is free to view).
-    QString claim(int index);
+    // Returns who else holds it (none when this annotator has it or it is free to view).
+    std::vector<Claim> claim(int index);
     // The next trajectory of `rankedKeys` this annotator has not finished and may claim
     // (claimed for them), -1 when none.
     int claimNext(const QStringList &rankedKeys);
@@ -100,12 +123,19 @@ public:
     void setReviewMode(bool on);
     bool reviewMode() const { return m_reviewMode; }
     int reviewCount() const { return int(m_reviewOrder.size()); }
-    // "alice: failure, t_dev 30 · bob: failure, t_dev 41" for the reviewer.
-    QString labelsOfEveryone(int index) const;
+    // Every annotator's label of a trajectory, as stored: what the reviewer compares.
+    std::vector<Annotation> labelsOfEveryone(int index) const;
     int labeledCount() const;
+
+    // The database's failure-mode taxonomy, and this annotator's edits of it (StoreError on failure).
+    FailureTaxonomy taxonomy() const;
+    void addMode(const QString &id, const QString &name, const QString &description);
+    void renameMode(const QString &id, const QString &name);
+    void setModeRetired(const QString &id, bool retired);
 
     std::vector<QueueRow> queueRows() const;
     QueueRow queueRow(int index) const;
+    // The scores' legend is left at its default: naming it is the controller's (scoreName).
     TrajectoryCurves curves(int index) const;
     // Finished labels among this round's budget, and the budget (0, 0 before the first round).
     std::pair<int, int> budgetProgress() const;
@@ -130,7 +160,7 @@ private:
 
     QString m_datasetPath;
     QString m_annotator;
-    QString m_locationNotice;
+    bool m_labelsElsewhere = false;
     std::shared_ptr<const RolloutDataset> m_dataset;
     std::unique_ptr<LabelStore> m_store;
     QString m_fingerprint;

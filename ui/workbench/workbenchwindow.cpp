@@ -1,13 +1,19 @@
 #include "workbenchwindow.h"
 
-#include "annotationcontroller.h"
+#include "annotationbinding.h"
 #include "annotationpanel.h"
+#include "dialogprompts.h"
 #include "editconflictdialog.h"
 #include "exampledatasets.h"
 #include "featuresbinding.h"
 #include "modelsummary.h"
-#include "pendingedits.h"
+#include "modelbinding.h"
 #include "modesdialog.h"
+#include "pendingedits.h"
+#include "projectopener.h"
+#include "queuebinding.h"
+#include "resumecontroller.h"
+#include "scorebinding.h"
 #include "welcomepage.h"
 #include "workbenchbindings.h"
 #include "workbenchcontroller.h"
@@ -21,7 +27,6 @@
 #include "palette.h"
 #include "preferencesdialog.h"
 #include "queuefilterproxy.h"
-#include "queuemodel.h"
 #include "queuepanel.h"
 #include "scorepanel.h"
 #include "videopanel.h"
@@ -29,19 +34,13 @@
 #include "workbenchsettings.h"
 
 #include "data/rolloutdataset.h"
-#include "store/labelstore.h"
 #include "store/projectlocations.h"
-#include "store/storeerror.h"
-#include "store/workassignment.h"
 
 #include <QAction>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QFileDialog>
-#include <QDir>
 #include <QFileInfo>
-#include <QInputDialog>
-#include <QLineEdit>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -51,14 +50,15 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTimer>
-
-#include <map>
 
 namespace failurespot {
 
 WorkbenchWindow::WorkbenchWindow(QWidget *parent)
-    : QMainWindow(parent), m_actions(new ActionRegistry(this)), m_controller(new WorkbenchController(this))
+    : QMainWindow(parent)
+    , m_actions(new ActionRegistry(this))
+    , m_controller(new WorkbenchController(this))
+    , m_prompts(std::make_unique<DialogPrompts>(this))
+    , m_opener(std::make_unique<ProjectOpener>(m_controller, m_prompts.get()))
 {
     setWindowTitle(tr("FailureSpot Workbench"));
     setAcceptDrops(true);
@@ -67,7 +67,13 @@ WorkbenchWindow::WorkbenchWindow(QWidget *parent)
     m_actions->addAllTo(this);
     buildPanels();
     buildMenus();
-    connectController();
+    connectWindow();
+    new ResumeController(m_controller, m_queue, this);
+    bindQueuePanel(*this);
+    bindAnnotationPanel(*this);
+    bindScorePanel(*this);
+    bindModelPanel(*this);
+    connectReadiness();
     bindWorkbenchActions(*this);
     bindFeaturesView(*this);
     restoreLayout();
@@ -181,20 +187,12 @@ void WorkbenchWindow::refreshRecentMenu()
     m_welcome->setRecentFiles(recent);
 }
 
-void WorkbenchWindow::connectController()
+void WorkbenchWindow::connectWindow()
 {
+    // Before the panels' binders: a new project resets readiness before anything checks it.
     WorkbenchController *c = m_controller;
     connect(c, &WorkbenchController::errorOccurred, this, &WorkbenchWindow::showError);
     connect(c, &WorkbenchController::statusMessage, this, [this](const QString &text) { statusBar()->showMessage(text, 8000); });
-    connect(c, &WorkbenchController::taxonomyChanged, m_annotation, &AnnotationPanel::setTaxonomy);
-    connect(c, &WorkbenchController::taxonomyChanged, m_queue, &QueuePanel::setTaxonomy);
-    connect(c, &WorkbenchController::taxonomyChanged, m_modeTable, &ModeTable::setTaxonomy);
-    connect(m_actions->action(actions::labelEditModes), &QAction::triggered, m_annotation, &AnnotationPanel::modesRequested);
-    connect(m_annotation, &AnnotationPanel::modesRequested, this, [this, c] {
-        ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); }, this);
-        connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);
-        dialog.exec();
-    });
     connect(c, &WorkbenchController::opened, this, [this](const QString &path) {
         WorkbenchSettings::addRecentFile(path);
         refreshRecentMenu();
@@ -202,141 +200,42 @@ void WorkbenchWindow::connectController()
         m_pages->setCurrentWidget(m_columns);
         m_framePainted = false;
         m_readyEmitted = false;
-        m_score->clear();
-        m_annotation->showNoTrajectory();
-        refreshModelPanel();
-        // The first trajectory is on screen at once (the video works while the detector
-        // pretrains); when the first model ranks the queue, the top of it is selected unless
-        // the annotator has picked a trajectory meanwhile.
-        m_followTop = true;
-        QTimer::singleShot(0, this, [this] {
-            if (m_queue->currentTrajectory() >= 0)
-                return;
-            // A returning annotator resumes where they were, if that label is unfinished;
-            // otherwise at the first unfinished trajectory, never on a finished label.
-            WorkbenchSession *s = m_controller->session();
-            const int last = s->dataset()->indexOf(WorkbenchSettings::lastTrajectory(s->fingerprint()).get());
-            const std::optional<Annotation> lastLabel = last >= 0 ? s->annotation(last) : std::nullopt;
-            if (last >= 0 && !(lastLabel && isFinished(lastLabel->status))) {
-                m_queue->selectTrajectory(last);
-                m_followTop = false;
-                return;
-            }
-            if (!m_queue->selectFirstUnfinished())
-                m_queue->selectNext();
-            m_followTop = true;
-        });
-        connect(m_controller->annotation(), &AnnotationController::annotationShown, this, [this](const Annotation &a) {
-            m_annotation->showAnnotation(a, m_controller->annotation()->suggestion(), m_controller->annotation()->secondsSpent());
-            m_annotation->showModeSuggestion(m_controller->annotation()->modeSuggestion());
-            m_score->setAnnotatedSegment(a.outcome == Outcome::CleanSuccess ? -1 : a.tDev, a.tRec);
-        });
-        connect(m_controller->annotation(), &AnnotationController::error, this,
-                [this](const QString &text) { statusBar()->showMessage(text, 10000); });
-        connect(m_controller->annotation(), &AnnotationController::storeFailed, this,
-                [this](const QString &text) { showError(tr("Label not saved"), text); });
-        connect(m_controller->annotation(), &AnnotationController::message, this,
-                [this](const QString &text) { statusBar()->showMessage(text, 5000); });
     });
-    connect(m_queue, &QueuePanel::currentTrajectoryChanged, this, [this](int index) {
-        m_followTop = false;
-        m_controller->setCurrentTrajectory(index);
-    });
+    connect(c, &WorkbenchController::editConflicted, this, &WorkbenchWindow::askAboutConflict);
+}
+
+void WorkbenchWindow::connectReadiness()
+{
+    // After the panels' binders: readiness is checked once the panels show what changed.
+    WorkbenchController *c = m_controller;
     connect(c, &WorkbenchController::trajectoryShown, this, [this](int index) {
         m_framePainted = false;
-        if (index < 0) {
-            m_score->clear();
-            m_annotation->showNoTrajectory();
+        if (index < 0)
             return;
-        }
-        m_queue->selectTrajectory(index);
-        const TrajectoryInfo &t = m_controller->session()->dataset()->trajectory(index);
-        WorkbenchSettings::lastTrajectory(m_controller->session()->fingerprint()).set(t.key);
-        m_annotation->showTrajectory(t.key, t.hasSuccess ? std::optional<bool>(t.success) : std::nullopt, t.numTimestamps);
         const TimeAxis &axis = m_controller->timeAxis();
         m_video->setTimestampMapping([axis](int f) { return axis.timestampOfFrame(f); },
                                      [axis](int ts) { return axis.frameOfTimestamp(ts); }, axis.timestampCount());
         m_framePainted = !axis.hasFrames();
         checkReady();
     });
-    connect(c, &WorkbenchController::curvesChanged, this, [this](const TrajectoryCurves &curves) {
-        m_score->setCurves(curves);
-        checkReady();
-    });
-    connect(c, &WorkbenchController::playheadMoved, m_score, &ScorePanel::setPlayhead);
-    connect(m_score, &ScorePanel::seekRequested, c, &WorkbenchController::seekTimestamp);
+    connect(c, &WorkbenchController::curvesChanged, this, &WorkbenchWindow::checkReady);
     connect(m_video, &VideoPanel::framePainted, this, [this] {
         m_framePainted = true;
         checkReady();
     });
-    connect(c, &WorkbenchController::budgetChanged, m_queue, &QueuePanel::setBudgetProgress);
-    connect(c, &WorkbenchController::trainingStarted, this, [this](const QString &what) {
-        m_trainingLabel->setText(what);
-        m_trainingProgress->setRange(0, 0);
-        m_trainingProgress->show();
-        m_model->setTrainingRunning(true, what);
-    });
-    connect(c, &WorkbenchController::trainingProgress, this, [this](const QString &phase, int epoch, int epochs, double validation) {
-        m_trainingLabel->setText(phase == QLatin1String("loading") ? tr("Loading features") : phase);
-        m_trainingProgress->setRange(0, std::max(1, epochs));
-        m_trainingProgress->setValue(epoch);
-        if (phase != QLatin1String("loading") && phase != QLatin1String("scoring"))
-            m_model->setTrainingProgress(epoch, epochs, validation);
-    });
-    connect(c, &WorkbenchController::trainingEnded, this, [this](const QString &outcome) {
-        m_trainingProgress->hide();
-        m_trainingLabel->setText(QFontMetrics(m_trainingLabel->font()).elidedText(outcome, Qt::ElideRight, 600));
-        m_trainingLabel->setToolTip(outcome);
-        m_model->setTrainingRunning(false, QString());
-        if (!m_controller->session() || !m_controller->session()->model())
-            m_model->setStatusText(outcome); // e.g. why no model could be trained on this data
-    });
-    connect(c, &WorkbenchController::noticesChanged, m_model, &ModelPanel::setNotices);
-    connect(c, &WorkbenchController::editConflicted, this, &WorkbenchWindow::askAboutConflict);
-    connect(c, &WorkbenchController::trainingUnavailableChanged, this, [this](const QString &reason) {
-        m_score->setMessage(reason.isEmpty() ? QString() : tr("No detector for this file: the Model tab says why"));
-        if (!reason.isEmpty())
-            m_model->setStatusText(tr("No model."));
-        checkReady();
-    });
-    connect(c, &WorkbenchController::modelAdopted, this, [this] {
-        refreshModelPanel();
-        if (m_followTop) {
-            if (!m_queue->selectFirstUnfinished())
-                m_queue->selectTrajectory(m_queue->proxy()->index(0, 0).data(QueueModel::IndexRole).toInt());
-            m_followTop = false;
-        }
-        checkReady();
-    });
+    connect(c, &WorkbenchController::trainingUnavailableChanged, this, &WorkbenchWindow::checkReady);
+    connect(c, &WorkbenchController::modelAdopted, this, &WorkbenchWindow::checkReady);
     // Queued: the features panel takes the overview first (bindFeaturesView), then readiness.
     connect(c->featureOverviews(), &FeatureOverviewLoader::ready, this, &WorkbenchWindow::checkReady, Qt::QueuedConnection);
     connect(c->featureOverviews(), &FeatureOverviewLoader::failed, this, &WorkbenchWindow::checkReady, Qt::QueuedConnection);
-    connect(m_model, &ModelPanel::retrainRequested, c, &WorkbenchController::retrainNow);
-    connect(m_model, &ModelPanel::cancelRequested, c, &WorkbenchController::cancelTraining);
 }
 
-void WorkbenchWindow::refreshModelPanel()
+void WorkbenchWindow::showModesDialog()
 {
-    WorkbenchSession *s = m_controller->session();
-    if (!s)
-        return;
-    const auto model = s->model();
-    const std::vector<ModelVersion> versions = s->store().modelVersions(s->fingerprint());
-    // The curve's points on today's audit labels, where the worker could score the version again.
-    m_model->setVersions(versions, model ? model->versionAuroc : std::map<qint64, double>());
-    m_model->setEstimatesText(estimatesDescription(*s));
-    if (model)
-        m_modeTable->setMetrics(model->perMode, modeDiscoverySummary(*model, m_controller->taxonomy()));
-    // Random's curve belongs to the model that computed it; a loaded version has none.
-    QList<QPointF> reference, byMinutes;
-    if (model)
-        for (const RandomReferencePoint &p : model->randomReference.points) {
-            reference.append(QPointF(p.labels, p.timestampAuroc));
-            byMinutes.append(QPointF(p.seconds / 60.0, p.timestampAuroc));
-        }
-    m_model->setRandomReference(reference, model ? model->randomReference.source : QString(), byMinutes);
-    m_model->setStatusText(model ? tr("Current model: %1.").arg(s->modelDescription())
-                                 : tr("No model yet: pretraining on weak labels from the policy's actions…"));
+    WorkbenchController *c = m_controller;
+    ModesDialog dialog(c->taxonomy(), [c](const ModeChange &change) { return c->changeMode(change); }, this);
+    connect(c, &WorkbenchController::taxonomyChanged, &dialog, &ModesDialog::setTaxonomy);
+    dialog.exec();
 }
 
 bool WorkbenchWindow::isReady() const
@@ -358,7 +257,7 @@ QString WorkbenchWindow::readinessSummary() const
     int ranked = 0;
     for (const QueueRow &row : s->queueRows())
         ranked += row.rank > 0;
-    return tr("queue ranked: %1 trajectories, %2").arg(ranked).arg(s->modelDescription());
+    return tr("queue ranked: %1 trajectories, %2").arg(ranked).arg(m_controller->modelDescription());
 }
 
 void WorkbenchWindow::checkReady()
@@ -371,7 +270,17 @@ void WorkbenchWindow::checkReady()
 
 bool WorkbenchWindow::openDataset(const QString &path, const QString &databasePath)
 {
-    return m_controller->open(path, databasePath);
+    return m_opener->openDataset(path, databasePath);
+}
+
+bool WorkbenchWindow::openDatabase(const QString &databasePath)
+{
+    return m_opener->openDatabase(databasePath);
+}
+
+void WorkbenchWindow::connectToTeamDatabase()
+{
+    m_opener->connectToTeamDatabase();
 }
 
 void WorkbenchWindow::chooseFile()
@@ -380,55 +289,6 @@ void WorkbenchWindow::chooseFile()
                                                       tr("Rollouts (*.h5 *.hdf5 *.jsonl);;All files (*)"));
     if (!path.isEmpty())
         openDataset(path);
-}
-
-void WorkbenchWindow::connectToTeamDatabase()
-{
-    bool ok = false;
-    const QString url = QInputDialog::getText(this, tr("Connect to team database"),
-                                              tr("PostgreSQL URL (postgresql://user@host:port/database):"), QLineEdit::Normal,
-                                              WorkbenchSettings::teamDatabase().get(), &ok)
-                            .trimmed();
-    if (!ok || url.isEmpty())
-        return;
-    // libpq reads PGPASSWORD or ~/.pgpass; when neither is there, ask, and keep the answer in
-    // this process's environment only: never in the settings, never on disk.
-    if (qEnvironmentVariableIsEmpty("PGPASSWORD") && !QFileInfo::exists(QDir::homePath() + QStringLiteral("/.pgpass"))) {
-        const QString password = QInputDialog::getText(this, tr("Connect to team database"), tr("Password (empty for none):"),
-                                                       QLineEdit::Password, QString(), &ok);
-        if (!ok)
-            return;
-        if (!password.isEmpty())
-            qputenv("PGPASSWORD", password.toUtf8());
-    }
-    const bool opened = m_controller->session() ? openDataset(m_controller->session()->datasetPath(), url) : openDatabase(url);
-    if (opened)
-        WorkbenchSettings::teamDatabase().set(url);
-}
-
-bool WorkbenchWindow::openDatabase(const QString &databasePath)
-{
-    QStringList missing;
-    try {
-        LabelStore store(databasePath, 1500);
-        for (const QString &fingerprint : store.datasets()) {
-            const QString path = store.datasetPath(fingerprint);
-            if (QFileInfo::exists(path))
-                return openDataset(path, databasePath);
-            missing << tr("%1 (labeled from %2)").arg(fingerprint, path);
-        }
-    } catch (const StoreError &e) {
-        showError(tr("Cannot open the label database"), e.text());
-        return false;
-    }
-    // Labels follow the content, not the path: open your own copy of the rollouts and they
-    // attach to it.
-    showError(tr("No local dataset for this database"),
-              missing.isEmpty() ? tr("%1 holds no dataset yet: open a rollout file with File > Open.").arg(databasePath)
-                                : tr("None of the datasets in %1 is at its recorded path on this machine:\n%2\n\nOpen your copy "
-                                     "of the rollouts with File > Open after connecting; its labels are found by content.")
-                                      .arg(databasePath, missing.join(QLatin1Char('\n'))));
-    return false;
 }
 
 void WorkbenchWindow::chooseFolder()
@@ -451,12 +311,7 @@ void WorkbenchWindow::askAboutConflict(int index, const Annotation &mine, const 
 
 void WorkbenchWindow::showError(const QString &title, const QString &text)
 {
-    // Window-modal and asynchronous: the error is in front of the annotator, and the event loop
-    // (playback, training) keeps running behind it.
-    auto *box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
-    box->setObjectName(QStringLiteral("errorDialog"));
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    box->open();
+    m_prompts->showError(title, text);
 }
 
 void WorkbenchWindow::showPreferences()

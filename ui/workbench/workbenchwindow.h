@@ -2,6 +2,8 @@
 
 #include <QMainWindow>
 
+#include <memory>
+
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -14,17 +16,21 @@ namespace failurespot {
 struct Annotation;
 class ActionRegistry;
 class AnnotationPanel;
+class DialogPrompts;
 class FeaturesPanel;
 class ModelPanel;
 class ModeTable;
+class ProjectOpener;
 class QueuePanel;
 class ScorePanel;
 class VideoPanel;
 class WelcomePage;
 class WorkbenchController;
 
-// The annotation workbench. Hosts the panels and wires them to the controller and the action
-// registry; the work itself happens in WorkbenchController and the classes it owns.
+// The annotation workbench. Hosts the panels and the dialogs; one binder per panel
+// (queuebinding, annotationbinding, scorebinding, modelbinding, featuresbinding) wires it to
+// WorkbenchController, workbenchbindings.cpp the actions. What to open is ProjectOpener's, where
+// a project resumes ResumeController's; the window itself only tracks when it is ready.
 class WorkbenchWindow : public QMainWindow
 {
     Q_OBJECT
@@ -33,7 +39,7 @@ public:
     explicit WorkbenchWindow(QWidget *parent = nullptr);
     ~WorkbenchWindow() override;
 
-    // Returns false (and shows the error dialog) when the data cannot be opened.
+    // Returns false (and shows the error dialog) when the data cannot be opened (ProjectOpener).
     bool openDataset(const QString &path, const QString &databasePath = {});
     // Opens a label database without a dataset: the dataset it holds whose file is on this
     // machine, or a message naming the fingerprints whose files are not.
@@ -48,6 +54,9 @@ public:
     AnnotationPanel *annotationPanel() const { return m_annotation; }
     ModelPanel *modelPanel() const { return m_model; }
     ModeTable *modeTable() const { return m_modeTable; }
+    // The status bar's training indicator (modelbinding).
+    QLabel *trainingLabel() const { return m_trainingLabel; }
+    QProgressBar *trainingProgressBar() const { return m_trainingProgress; }
     // A model has ranked the queue, a trajectory is selected, its curves are drawn and its
     // first frame (when it has frames) is on screen: what --screenshot waits for.
     // "queue ranked: 56 trajectories, version 1: weak pretraining on 0 labels" or
@@ -61,6 +70,10 @@ public:
     // Asks for a postgresql:// URL (and, when libpq has none, a password kept only in this
     // process's environment) and reopens the current dataset with its labels there.
     void connectToTeamDatabase();
+    // The failure-mode editor, modal, following the taxonomy while open.
+    void showModesDialog();
+    // Window-modal and asynchronous: the event loop keeps running behind it.
+    void showError(const QString &title, const QString &text);
     void showPreferences();
     void showShortcuts();
     void setInspectionMode(bool on);
@@ -82,17 +95,18 @@ protected:
 private:
     void buildPanels();
     void buildMenus();
-    void connectController();
+    void connectWindow();
+    void connectReadiness();
     void restoreLayout();
     void saveLayout();
     void askAboutConflict(int index, const failurespot::Annotation &mine, const QString &theirs);
-    void showError(const QString &title, const QString &text);
     void refreshRecentMenu();
-    void refreshModelPanel();
     void checkReady();
 
     ActionRegistry *m_actions;
     WorkbenchController *m_controller;
+    std::unique_ptr<DialogPrompts> m_prompts;
+    std::unique_ptr<ProjectOpener> m_opener;
     QStackedWidget *m_pages = nullptr;
     WelcomePage *m_welcome = nullptr;
     QSplitter *m_columns = nullptr;
@@ -112,7 +126,6 @@ private:
     QProgressBar *m_trainingProgress = nullptr;
     bool m_framePainted = false;
     bool m_readyEmitted = false;
-    bool m_followTop = false; // select the queue's top when the first model arrives
 };
 
 } // namespace failurespot

@@ -80,8 +80,8 @@ private Q_SLOTS:
     {
         const RoundModel m = trainRoundModel(*m_data, m_audit, quick());
         QVERIFY(!m.cancelled);
-        QCOMPARE(m.phase, QStringLiteral("weak pretraining"));
-        QCOMPARE(m.start, QStringLiteral("weak pretraining"));
+        QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("weak pretraining"));
+        QCOMPARE(trainingPhaseId(m.start), QStringLiteral("weak pretraining"));
         QVERIFY(m.startNote.isEmpty());
         QCOMPARE(m.labels, 0);
         QCOMPARE(int(m.scores.size()), m_dataset->size());
@@ -144,7 +144,7 @@ private Q_SLOTS:
             r.labels.push_back(truth(m_audit.others[k]));
         r.labels.push_back(truth(m_audit.members.front())); // measures, never trains
         const RoundModel m = trainRoundModel(*m_data, m_audit, r);
-        QCOMPARE(m.phase, QStringLiteral("fine-tuning"));
+        QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("fine-tuning"));
         QCOMPARE(m.labels, 6);
         QCOMPARE(m.auditLabels, 1);
         QCOMPARE(m.trainingSeconds, 6 * 30.0);
@@ -341,7 +341,7 @@ private Q_SLOTS:
         RoundRequest r = quick();
         r.pretrainEpochs = 30;
         const RoundModel m = trainRoundModel(data, audit, r);
-        QCOMPARE(m.phase, QStringLiteral("trajectory labels"));
+        QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("trajectory labels"));
         QVERIFY(m.startNote.contains(QStringLiteral("recorded outcomes")));
         QCOMPARE(int(m.ranking.order.size()), dataset->size());
         for (int i = 0; i < dataset->size(); ++i) {
@@ -363,7 +363,7 @@ private Q_SLOTS:
         r.pretrained = m.pretrained;
         r.labels.push_back({audit.others.front(), runs[size_t(audit.others.front())].failed, runs[size_t(audit.others.front())].tDev, -1, {}});
         const RoundModel tuned = trainRoundModel(data, audit, r);
-        QCOMPARE(tuned.phase, QStringLiteral("fine-tuning"));
+        QCOMPARE(trainingPhaseId(tuned.phase), QStringLiteral("fine-tuning"));
         QCOMPARE(tuned.detector.parent, QStringLiteral("trajectory labels"));
     }
 
@@ -412,7 +412,7 @@ private Q_SLOTS:
         r.pretrained = trained.pretrained;
         r.current = trained.detector;
         const RoundModel m = trainRoundModel(*m_data, m_audit, r);
-        QCOMPARE(m.phase, QStringLiteral("loaded"));
+        QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("loaded"));
         QVERIFY(m.history.empty());
         for (size_t i = 0; i < m.scores.size(); ++i)
             QVERIFY(m.scores[i] == trained.scores[i]);
@@ -425,7 +425,7 @@ private Q_SLOTS:
         QVERIFY(m.cancelled);
         QVERIFY(m.scores.empty());
         bool stopped = false;
-        const RoundModel byCallback = trainRoundModel(*m_data, m_audit, quick(), [&](const QString &, const TrainingProgress &) {
+        const RoundModel byCallback = trainRoundModel(*m_data, m_audit, quick(), [&](TrainingPhase, const TrainingProgress &) {
             stopped = true;
             return false;
         });

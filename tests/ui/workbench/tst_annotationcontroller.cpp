@@ -33,7 +33,7 @@ class TestAnnotationController : public QObject
 
     static std::optional<Annotation> stored(const WorkbenchSession &session, int index)
     {
-        return session.store().find(session.fingerprint(), session.dataset()->trajectory(index).key, QStringLiteral("tester"));
+        return LabelStore(session.databasePath()).find(session.fingerprint(), session.dataset()->trajectory(index).key, QStringLiteral("tester"));
     }
 
 private Q_SLOTS:

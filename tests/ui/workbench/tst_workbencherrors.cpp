@@ -132,7 +132,7 @@ private Q_SLOTS:
         }
         // Nothing half-written while the lock is held, and once the database is free the kept
         // change is saved by itself: the annotator does not repeat it.
-        LabelStore &store = c->session()->store();
+        LabelStore store(c->session()->databasePath());
         QVERIFY(!store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester")).has_value());
         QCOMPARE(*c->annotation()->current().outcome, outcome);
         QTRY_VERIFY_WITH_TIMEOUT(store.find(c->session()->fingerprint(), info.key, QStringLiteral("tester")).has_value(), 10000);

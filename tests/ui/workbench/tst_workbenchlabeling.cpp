@@ -50,7 +50,7 @@ private Q_SLOTS:
         queue->view()->setFocus();
 
         const TrajectoryInfo info = c->session()->dataset()->trajectory(top);
-        LabelStore &store = c->session()->store();
+        LabelStore store(c->session()->databasePath());
         const QString fp = c->session()->fingerprint();
         std::vector<std::optional<Annotation>> states{store.find(fp, info.key, QStringLiteral("tester"))};
         auto record = [&] { states.push_back(store.find(fp, info.key, QStringLiteral("tester"))); };
@@ -120,7 +120,7 @@ private Q_SLOTS:
         press(window, Qt::Key_F); // repeated-grasp
         press(window, Qt::Key_F); // stagnation
         const QString key = c->session()->dataset()->trajectory(failed).key;
-        auto stored = [&] { return c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester")); };
+        auto stored = [&] { return LabelStore(c->session()->databasePath()).find(c->session()->fingerprint(), key, QStringLiteral("tester")); };
         QCOMPARE(stored()->failureMode, QStringLiteral("stagnation"));
         QCOMPARE(stored()->status, AnnotationStatus::Labeled);
         for (int k = 0; k < 4; ++k) // swinging, drop, other, none
@@ -168,7 +168,7 @@ private Q_SLOTS:
         QStringList cycle;
         for (int k = 0; k < 7; ++k) {
             press(window, Qt::Key_F);
-            const QString mode = c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode;
+            const QString mode = LabelStore(c->session()->databasePath()).find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode;
             cycle << (mode.isEmpty() ? QStringLiteral("none") : mode);
         }
         QCOMPARE(cycle, (QStringList{QStringLiteral("repeated-grasp"), QStringLiteral("swinging"), QStringLiteral("drop"), QStringLiteral("other"),
@@ -191,7 +191,7 @@ private Q_SLOTS:
         QTest::keyClicks(note, QStringLiteral("d r 3"));
         QCOMPARE(note->text(), QStringLiteral("d r 3"));
         press(window, Qt::Key_Return); // saves the note; the label is incomplete, so we stay
-        const std::optional<Annotation> stored = c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"));
+        const std::optional<Annotation> stored = LabelStore(c->session()->databasePath()).find(c->session()->fingerprint(), key, QStringLiteral("tester"));
         QVERIFY(stored.has_value());
         QCOMPARE(stored->note, QStringLiteral("d r 3"));
         QCOMPARE(stored->tDev, -1); // D typed into the note marked nothing

@@ -63,7 +63,7 @@ private Q_SLOTS:
         const int chosen = queue->proxy()->index(4, 0).data(QueueModel::IndexRole).toInt();
         queue->selectTrajectory(chosen);
         QCOMPARE(c->currentTrajectory(), chosen);
-        const size_t versionsBefore = c->session()->store().modelVersions(c->session()->fingerprint()).size();
+        const size_t versionsBefore = c->session()->modelVersions().size();
 
         QSignalSpy ended(c, &WorkbenchController::trainingEnded);
         QSignalSpy adopted(c, &WorkbenchController::modelAdopted);
@@ -102,10 +102,10 @@ private Q_SLOTS:
 
         // A new version, fine-tuned on the labels, ranks the queue.
         const auto model = c->session()->model();
-        QCOMPARE(model->phase, QStringLiteral("fine-tuning"));
+        QCOMPARE(trainingPhaseId(model->phase), QStringLiteral("fine-tuning"));
         QCOMPARE(model->detector.config.kind, DetectorKind::Lstm);
         QCOMPARE(model->labels, 8);
-        QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versionsBefore + 2);
+        QCOMPARE(c->session()->modelVersions().size(), versionsBefore + 2);
         // Entropy orders the unlabeled non-audit trajectories by U, the
         // audit ones take their places among them; the labeled ones follow, and every row says
         // why it is where it is.
@@ -143,7 +143,7 @@ private Q_SLOTS:
         WorkbenchController *c = window.controller();
         QTRY_VERIFY_WITH_TIMEOUT(c->session()->model() != nullptr, 120000);
         const auto before = c->session()->model();
-        const size_t versions = c->session()->store().modelVersions(c->session()->fingerprint()).size();
+        const size_t versions = c->session()->modelVersions().size();
         QSignalSpy ended(c, &WorkbenchController::trainingEnded);
         QSignalSpy progress(c, &WorkbenchController::trainingProgress);
         c->retrainNow();
@@ -152,7 +152,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 60000);
         QVERIFY(ended.first().first().toString().contains(QStringLiteral("cancelled")));
         QCOMPARE(c->session()->model(), before);
-        QCOMPARE(c->session()->store().modelVersions(c->session()->fingerprint()).size(), versions);
+        QCOMPARE(c->session()->modelVersions().size(), versions);
     }
 };
 

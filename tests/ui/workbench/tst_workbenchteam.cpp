@@ -85,7 +85,7 @@ private Q_SLOTS:
         QVERIFY(openAndWait(window, m_path, url));
         WorkbenchController *c = window.controller();
         WorkbenchSession *s = c->session();
-        QVERIFY(s->store().path().startsWith(QStringLiteral("postgres")));
+        QVERIFY(s->databasePath().startsWith(QStringLiteral("postgres")));
 
         // Keys write straight to the server.
         const int failed = firstInQueue(*s, false);

@@ -12,6 +12,8 @@
 #include "welcomepage.h"
 #include "workbenchactions.h"
 
+#include "workbenchtext.h"
+
 #include "data/rolloutdataset.h"
 #include "store/labelstore.h"
 
@@ -121,7 +123,7 @@ private Q_SLOTS:
         window.actions()->action(actions::labelOutcomeFailure)->trigger();
         window.actions()->action(actions::labelAcceptMode)->trigger();
         const QString key = c->session()->dataset()->trajectory(failed).key;
-        QCOMPARE(c->session()->store().find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode, suggestion);
+        QCOMPARE(LabelStore(c->session()->databasePath()).find(c->session()->fingerprint(), key, QStringLiteral("tester"))->failureMode, suggestion);
         for (int i : c->session()->audit().others)
             if (c->session()->dataset()->trajectory(i).success) {
                 window.queuePanel()->selectTrajectory(i);
@@ -193,12 +195,12 @@ private Q_SLOTS:
         window.actions()->action(actions::labelMarkDev)->trigger();
         window.actions()->action(actions::labelNeedsReview)->trigger();
         const QString flagged = s->dataset()->trajectory(failures[1]).key;
-        QCOMPARE(s->store().find(s->fingerprint(), flagged, QStringLiteral("tester"))->status, AnnotationStatus::NeedsReview);
+        QCOMPARE(LabelStore(s->databasePath()).find(s->fingerprint(), flagged, QStringLiteral("tester"))->status, AnnotationStatus::NeedsReview);
         window.actions()->action(actions::viewReview)->setChecked(true);
         QueueFilterProxy *proxy = window.queuePanel()->proxy();
         QCOMPARE(proxy->index(0, 0).data(QueueModel::IndexRole).toInt(), failures[1]); // the flag first
         QCOMPARE(proxy->index(1, 0).data(QueueModel::IndexRole).toInt(), failures[0]); // then the dispute
-        const QString everyone = s->labelsOfEveryone(failures[0]);
+        const QString everyone = describeLabels(s->labelsOfEveryone(failures[0]));
         QVERIFY2(everyone.contains(QStringLiteral("alice: failure, t_dev 1")) && everyone.contains(QStringLiteral("bob: failure, t_dev 20")),
                  qPrintable(everyone));
         window.actions()->action(actions::viewReview)->setChecked(false);
@@ -259,7 +261,7 @@ private Q_SLOTS:
         QVERIFY(titles.contains(QStringLiteral("pi0.5 on RoboCasa (real hidden states)")));
         pi0->trigger();
         QVERIFY(QTest::qWaitFor([&] { return window.isReady(); }, 60000));
-        const QString db = window.controller()->session()->store().path();
+        const QString db = window.controller()->session()->databasePath();
         QVERIFY2(db.startsWith(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)), qPrintable(db));
         QVERIFY(!QFileInfo::exists(shared + QStringLiteral("/pi0-libero10.labels.db")));
         QCOMPARE(window.controller()->session()->dataset()->size(), 500);

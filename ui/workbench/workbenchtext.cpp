@@ -1,0 +1,133 @@
+#include "workbenchtext.h"
+
+#include "workbenchsession.h"
+
+#include "active/roundmodel.h"
+#include "data/lowdimfeatures.h"
+#include "data/rolloutdataset.h"
+#include "store/storeerror.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
+namespace failurespot {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("WorkbenchText", text);
+}
+
+} // namespace
+
+QString trainingPhaseName(TrainingPhase phase)
+{
+    // The worker's loading step is the one the annotator should read as a sentence; the others
+    // have always been shown by their recorded names.
+    return phase == TrainingPhase::Loading ? tr("Loading features")
+                                           : trainingPhaseId(phase);
+}
+
+QString scoreName(bool cumulative)
+{
+    return cumulative ? tr("s(t) = Σ p") : tr("p(t)");
+}
+
+QString modelDescription(const RoundModel *model, const std::optional<ModelVersion> &recorded)
+{
+    if (!model)
+        return tr("no model yet");
+    if (recorded)
+        return tr("version %1: %2 on %3 labels")
+            .arg(recorded->id)
+            .arg(recorded->metrics.value(QStringLiteral("phase")).toString())
+            .arg(recorded->metrics.value(QStringLiteral("labels")).toInt());
+    return tr("%1 on %2 labels (not recorded)").arg(trainingPhaseId(model->phase)).arg(model->labels);
+}
+
+QString savedModelProblem(const SavedModel &saved)
+{
+    if (!saved.version || saved.request)
+        return {};
+    const ModelVersion &v = *saved.version;
+    if (!saved.missingFile.isEmpty())
+        return tr("Model version %1 (%2 on %3 labels) was saved as %4, which is not on this machine "
+                  "(trained on another annotator's computer?). A detector is trained here instead, "
+                  "from the labels in the database.")
+            .arg(v.id)
+            .arg(v.metrics.value(QStringLiteral("phase")).toString())
+            .arg(v.metrics.value(QStringLiteral("labels")).toInt())
+            .arg(saved.missingFile);
+    return tr("Model version %1 could not be loaded (%2); a new detector is trained instead.").arg(v.id).arg(saved.loadError);
+}
+
+QString representationNotice(const DatasetInfo &info)
+{
+    if (info.featureFields.isEmpty())
+        return {};
+    return tr("This file has no policy features (vla/features). The detector reads what it records per step "
+              "instead: %1. Scores then say how unusual the robot's state and actions are, not what the policy "
+              "was thinking.")
+        .arg(describeLowDimFeatures(info));
+}
+
+QString locationNotice(const QString &databasePath)
+{
+    return tr("The folder of this file is read-only, so its labels are kept in %1.").arg(databasePath);
+}
+
+QString describeChange(const std::optional<StoreEvent> &newest)
+{
+    if (!newest)
+        return tr("the label was removed");
+    const StoreEvent &e = *newest;
+    QString state = tr("no label");
+    if (!e.after.isEmpty()) {
+        const QString outcome = e.after.value(QStringLiteral("outcome")).toString();
+        state = outcome.isEmpty() ? tr("an unfinished label") : outcome;
+        if (const int tDev = e.after.value(QStringLiteral("t_dev")).toInt(-1); tDev >= 0)
+            state += tr(", t_dev %1").arg(tDev);
+        if (const int tRec = e.after.value(QStringLiteral("t_rec")).toInt(-1); tRec >= 0)
+            state += tr(", t_rec %1").arg(tRec);
+    }
+    return tr("%1 changed it to %2 at %3 (%4)")
+        .arg(e.annotator, state, e.at.toLocalTime().toString(QStringLiteral("HH:mm:ss")), e.kind);
+}
+
+QString describeNewestChange(const WorkbenchSession &session, int index)
+{
+    try {
+        return describeChange(session.newestChange(index));
+    } catch (const StoreError &e) {
+        return tr("someone changed it (%1)").arg(e.text());
+    }
+}
+
+QString describeLabels(const std::vector<Annotation> &labels)
+{
+    QStringList parts;
+    for (const Annotation &a : labels) {
+        if (!a.outcome)
+            continue;
+        QString text = tr("%1: %2").arg(a.annotator, outcomeName(*a.outcome));
+        if (a.tDev >= 0)
+            text += tr(", t_dev %1").arg(a.tDev);
+        if (a.tRec >= 0)
+            text += tr(", t_rec %1").arg(a.tRec);
+        if (a.status == AnnotationStatus::NeedsReview)
+            text += tr(" (flagged)");
+        parts << text;
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
+QString describeHolders(const std::vector<Claim> &claims)
+{
+    QStringList who;
+    for (const Claim &c : claims)
+        who << tr("%1 (until %2)").arg(c.annotator, c.expires.toLocalTime().toString(QStringLiteral("HH:mm")));
+    return who.join(QStringLiteral(", "));
+}
+
+} // namespace failurespot
