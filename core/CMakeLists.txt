@@ -67,6 +67,9 @@ fs_core_layer(data
     data/parquet/columnchunkdecoder.cpp
     data/parquet/parquetfile.cpp
     data/parquet/columnarfile.cpp
+    data/lerobotmeta.cpp
+    data/lerobotcolumns.cpp
+    data/lerobotdataset.cpp
 )
 target_link_libraries(core_data PRIVATE PkgConfig::FS_PARQUET_CODECS)
 fs_core_layer(conformal

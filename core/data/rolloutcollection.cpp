@@ -1,6 +1,7 @@
 #include "rolloutcollection.h"
 
 #include "dataerror.h"
+#include "lerobotdataset.h"
 #include "naturalorder.h"
 
 #include <QDir>
@@ -42,7 +43,7 @@ QStringList RolloutCollection::splitList(const QString &list)
     return files;
 }
 
-RolloutCollection::RolloutCollection(const QString &path, QStringList members)
+RolloutCollection::RolloutCollection(const QString &path, QStringList members, const QString &featureColumn)
 {
     m_info.path = path;
     if (members.isEmpty())
@@ -53,7 +54,7 @@ RolloutCollection::RolloutCollection(const QString &path, QStringList members)
     });
     std::map<QString, QString> byPrefix; // base name -> member, so keys stay unique
     for (const QString &file : members) {
-        if (QFileInfo(file).isDir())
+        if (QFileInfo(file).isDir() && !LerobotDataset::canOpen(file))
             throw DataError(file, QString(), QString(),
                             QStringLiteral("is a folder: a list of rollout files names files (or open the folder alone)"));
         const QString prefix = baseName(file);
@@ -62,7 +63,7 @@ RolloutCollection::RolloutCollection(const QString &path, QStringList members)
                             QStringLiteral("has the base name '%1' of %2 too: the trajectory keys <file>/<key> would collide")
                                 .arg(prefix, it->second));
         byPrefix[prefix] = file;
-        m_members.push_back(openRolloutDataset(file));
+        m_members.push_back(openRolloutDataset(file, featureColumn));
         m_members.back()->setFrameCacheCapacity(kMemberFrameCache);
     }
 

@@ -19,7 +19,8 @@ class RolloutCollection : public RolloutDataset
 {
 public:
     // `path` is what the user named (the folder, or the list as given); `members` the files.
-    RolloutCollection(const QString &path, QStringList members);
+    // `featureColumn` is passed to every member (LeRobot datasets' --features).
+    RolloutCollection(const QString &path, QStringList members, const QString &featureColumn = QString());
 
     // The .h5/.hdf5 files directly in `folder`, in natural order (empty if none).
     static QStringList rolloutFilesIn(const QString &folder);

@@ -3,9 +3,13 @@
 #include "dataerror.h"
 #include "framecache.h"
 #include "hdf5dataset.h"
+#include "lerobotdataset.h"
 #include "pi0jsonldataset.h"
 #include "rolloutcollection.h"
 
+#include "naturalorder.h"
+
+#include <QDir>
 #include <QFileInfo>
 
 namespace failurespot {
@@ -108,14 +112,40 @@ void RolloutDataset::setFrameCacheCapacity(int frames)
     m_frameCache->setCapacity(frames);
 }
 
-std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path)
+namespace {
+
+// The LeRobot dataset folders directly inside `folder`, in natural order: a folder of several
+// datasets opens as one, as a folder of rollout files does.
+QStringList lerobotFoldersIn(const QString &folder)
+{
+    QStringList found;
+    const QDir dir(folder);
+    for (const QString &name : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+        if (LerobotDataset::canOpen(dir.filePath(name)))
+            found << dir.filePath(name);
+    sortNaturally(found);
+    return found;
+}
+
+} // namespace
+
+std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path, const QString &featureColumn)
 {
     const QFileInfo file(path);
     if (!file.exists()) {
         // A comma names several files; a file whose own name holds a comma still opens above.
         if (path.contains(u','))
-            return std::make_unique<RolloutCollection>(path, RolloutCollection::splitList(path));
+            return std::make_unique<RolloutCollection>(path, RolloutCollection::splitList(path), featureColumn);
         throw DataError(path, QString(), QString(), QStringLiteral("no such file or folder"));
+    }
+    if (LerobotDataset::canOpen(path))
+        return std::make_unique<LerobotDataset>(path, featureColumn);
+    if (!featureColumn.isEmpty()) {
+        const QStringList folders = file.isDir() ? lerobotFoldersIn(path) : QStringList();
+        if (folders.isEmpty())
+            throw DataError(path, QString(), QStringLiteral("--features"),
+                            QStringLiteral("names a LeRobot column, but this is not a LeRobot dataset (no meta/info.json)"));
+        return std::make_unique<RolloutCollection>(path, folders, featureColumn);
     }
     if (Pi0JsonlDataset::canOpen(path))
         return std::make_unique<Pi0JsonlDataset>(path);
@@ -123,9 +153,13 @@ std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path)
         const QStringList files = RolloutCollection::rolloutFilesIn(path);
         if (!files.isEmpty())
             return std::make_unique<RolloutCollection>(path, files);
+        const QStringList folders = lerobotFoldersIn(path);
+        if (!folders.isEmpty())
+            return std::make_unique<RolloutCollection>(path, folders);
         throw DataError(path, QString(), QString(),
-                        QStringLiteral("a folder that holds no task_*.jsonl files and no .h5/.hdf5 "
-                                       "files; open a rollout HDF5 file, a folder of them, or the "
+                        QStringLiteral("a folder that holds no task_*.jsonl files, no .h5/.hdf5 "
+                                       "files and no LeRobot dataset (meta/info.json); open a rollout "
+                                       "HDF5 file, a folder of them, a LeRobot dataset folder, or the "
                                        "pi0 LIBERO-10 folder"));
     }
     return std::make_unique<Hdf5Dataset>(path);

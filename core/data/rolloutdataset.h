@@ -59,9 +59,11 @@ private:
 };
 
 // Opens a native or robomimic/LIBERO/robosuite HDF5 file, the pi0 LIBERO-10 JSON-lines
-// folder (or one of its task_N.jsonl files), or several rollout files as one dataset: a folder
-// of .h5/.hdf5 files or a comma-separated list of files (RolloutCollection). Throws DataError
-// naming the file.
-std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path);
+// folder (or one of its task_N.jsonl files), a LeRobot dataset folder (LerobotDataset), or
+// several as one dataset: a folder of .h5/.hdf5 files or of LeRobot datasets, or a
+// comma-separated list (RolloutCollection). `featureColumn` (the CLI's --features) names the
+// LeRobot per-frame column to use as the features; it is an error for other formats. Throws
+// DataError naming the file.
+std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path, const QString &featureColumn = QString());
 
 } // namespace failurespot

@@ -23,7 +23,8 @@ public:
     virtual const QString &path() const = 0;
     // The top-level fields, in file order ("observation.state", "timestamp", ...).
     virtual QStringList columnNames() const = 0;
-    bool hasColumn(const QString &name) const { return columnNames().contains(name); }
+    // A top-level field, or a leaf of a struct field by its dotted path ("image.bytes").
+    virtual bool hasColumn(const QString &name) const = 0;
     virtual int64_t rowCount() const = 0;
     virtual int rowGroupCount() const = 0;
     virtual int64_t rowGroupRows(int rowGroup) const = 0;

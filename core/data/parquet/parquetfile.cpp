@@ -82,6 +82,9 @@ void ParquetFile::walkSchema()
             if (e.numChildren <= 0 || e.hasType) {
                 LeafColumn leaf{top, path, e.type, def, rep, repeatedDef, int(m_leaves.size())};
                 m_fieldLeaves[top].push_back(leaf.index);
+                // A struct's leaves are readable one by one under their dotted path.
+                if (const QString dotted = path.join(u'.'); dotted != top && !dotted.startsWith(top + QStringLiteral(".list.")))
+                    m_fieldLeaves[dotted].push_back(leaf.index);
                 m_leaves.push_back(std::move(leaf));
                 return;
             }

@@ -19,6 +19,7 @@ public:
 
     const QString &path() const override { return m_path; }
     QStringList columnNames() const override { return m_fieldNames; }
+    bool hasColumn(const QString &name) const override { return m_fieldLeaves.contains(name); }
     int64_t rowCount() const override { return m_meta.numRows; }
     int rowGroupCount() const override { return int(m_meta.rowGroups.size()); }
     int64_t rowGroupRows(int rowGroup) const override;

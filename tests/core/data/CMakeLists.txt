@@ -13,3 +13,5 @@ fs_add_test(NAME tst_principalcomponents SOURCES tst_principalcomponents.cpp LIB
 fs_add_test(NAME tst_featureoverview SOURCES tst_featureoverview.cpp testfiles.cpp LIBS core)
 fs_add_test(NAME tst_parquet SOURCES tst_parquet.cpp parquettestwriter.cpp
             LIBS core PkgConfig::FS_PARQUET_CODECS)
+fs_add_test(NAME tst_lerobotdataset SOURCES tst_lerobotdataset.cpp lerobotfixture.cpp parquettestwriter.cpp
+            LIBS core PkgConfig::FS_PARQUET_CODECS)

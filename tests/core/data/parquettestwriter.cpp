@@ -224,21 +224,24 @@ Slots slotsOf(const Column &c, int first, int last)
                 s.values.push_back({c.numbers[size_t(r)][0], {}});
             continue;
         }
-        const auto &row = c.numbers[size_t(r)];
-        if (nullRow || row.empty()) { // list levels: 0 null list, 1 empty list
+        const bool bytes = c.type == PhysicalType::ByteArray;
+        const size_t length = bytes ? c.byteLists[size_t(r)].size() : c.numbers[size_t(r)].size();
+        if (nullRow || length == 0) { // list levels: 0 null list, 1 empty list
             s.definitions.push_back(nullRow ? 0 : 1);
             s.repetitions.push_back(0);
             s.nulls += nullRow;
             continue;
         }
-        for (size_t e = 0; e < row.size(); ++e) {
+        for (size_t e = 0; e < length; ++e) {
             const bool nullElement = !c.nullElements.empty() && c.nullElements[size_t(r)][e];
             s.definitions.push_back(nullElement ? 2 : 3);
             s.repetitions.push_back(e == 0 ? 0 : 1);
             if (nullElement)
                 ++s.nulls;
+            else if (bytes)
+                s.values.push_back({0, c.byteLists[size_t(r)][e]});
             else
-                s.values.push_back({row[e], {}});
+                s.values.push_back({c.numbers[size_t(r)][e], {}});
         }
     }
     return s;
@@ -493,6 +496,20 @@ Column bytesColumn(const QString &name, const std::vector<QByteArray> &values)
     c.name = name;
     c.type = PhysicalType::ByteArray;
     c.bytes = values;
+    return c;
+}
+
+} // namespace testparquet
+
+namespace testparquet {
+
+Column bytesListColumn(const QString &name, const std::vector<std::vector<QByteArray>> &rows)
+{
+    Column c;
+    c.name = name;
+    c.type = PhysicalType::ByteArray;
+    c.list = true;
+    c.byteLists = rows;
     return c;
 }
 

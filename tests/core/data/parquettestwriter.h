@@ -25,10 +25,16 @@ struct Column
     // Per row: its values (one for a scalar column). Numbers for the numeric types.
     std::vector<std::vector<double>> numbers;
     std::vector<QByteArray> bytes; // BYTE_ARRAY scalar columns, one per row
+    std::vector<std::vector<QByteArray>> byteLists; // BYTE_ARRAY list columns (list<string>)
     std::vector<bool> nullRows;    // empty = no nulls
     std::vector<std::vector<bool>> nullElements; // list columns: per row, per element; empty = none
 
-    int rows() const { return int(type == PhysicalType::ByteArray ? bytes.size() : numbers.size()); }
+    int rows() const
+    {
+        if (type != PhysicalType::ByteArray)
+            return int(numbers.size());
+        return int(list ? byteLists.size() : bytes.size());
+    }
 };
 
 struct Options
@@ -52,5 +58,6 @@ void writeParquetFile(const QString &path, const std::vector<Column> &columns, c
 Column scalarColumn(const QString &name, PhysicalType type, const std::vector<double> &values);
 Column listColumn(const QString &name, PhysicalType type, const std::vector<std::vector<double>> &rows);
 Column bytesColumn(const QString &name, const std::vector<QByteArray> &values);
+Column bytesListColumn(const QString &name, const std::vector<std::vector<QByteArray>> &rows);
 
 } // namespace testparquet
