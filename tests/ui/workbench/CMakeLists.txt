@@ -12,3 +12,8 @@ target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
 # needs the machine to itself, not shared with the 20-process team load test.
 set_tests_properties(tst_workbenchretraining PROPERTIES RUN_SERIAL TRUE)
 fs_add_test(NAME tst_workbenchfeatures SOURCES tst_workbenchfeatures.cpp workbenchtestdata.h LIBS ui)
+# The session, the controllers and the workbench's words, each without a window.
+fs_add_test(NAME tst_workbenchsession SOURCES tst_workbenchsession.cpp workbenchtestdata.h LIBS ui)
+fs_add_test(NAME tst_workbenchtext SOURCES tst_workbenchtext.cpp LIBS ui)
+fs_add_test(NAME tst_resumecontroller SOURCES tst_resumecontroller.cpp workbenchtestdata.h LIBS ui)
+fs_add_test(NAME tst_projectopener SOURCES tst_projectopener.cpp workbenchtestdata.h LIBS ui)
