@@ -191,11 +191,8 @@ private Q_SLOTS:
 
     void unreadableDatabaseIsAnError()
     {
-        const QString junk = m_dir.filePath(QStringLiteral("junk.db"));
-        QFile file(junk);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(QByteArray(4096, 'x'));
-        file.close();
+        const QString junk = writeNonDatabase(m_dir, QStringLiteral("junk.db"));
+        QVERIFY(QFileInfo(junk).size() == 4096);
         WorkbenchController controller;
         ScriptedPrompts prompts;
         QVERIFY(!ProjectOpener(&controller, &prompts).openDatabase(junk));

@@ -4,7 +4,6 @@
 #include "store/labelstore.h"
 #include "store/storeerror.h"
 
-#include <QFile>
 #include <QSignalSpy>
 
 #include <memory>
@@ -61,11 +60,8 @@ private Q_SLOTS:
 
     void recordedDatasetsOfAFileThatIsNoDatabaseThrow()
     {
-        const QString junk = m_dir.filePath(QStringLiteral("junk.db"));
-        QFile file(junk);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(QByteArray(4096, 'x'));
-        file.close();
+        const QString junk = writeNonDatabase(m_dir, QStringLiteral("junk.db"));
+        QVERIFY(QFileInfo(junk).size() == 4096);
         QVERIFY_THROWS_EXCEPTION(StoreError, WorkbenchSession::recordedDatasets(junk));
     }
 

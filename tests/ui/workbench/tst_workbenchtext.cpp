@@ -17,15 +17,12 @@ class TestWorkbenchText : public QObject
 {
     Q_OBJECT
 
-    static Annotation label(const QString &annotator, std::optional<Outcome> outcome, int tDev, int tRec = -1,
-                            AnnotationStatus status = AnnotationStatus::Labeled)
+    static Annotation label(const QString &annotator, std::optional<Outcome> outcome, int tDev)
     {
         Annotation a;
         a.annotator = annotator;
         a.outcome = outcome;
         a.tDev = tDev;
-        a.tRec = tRec;
-        a.status = status;
         return a;
     }
 
@@ -113,9 +110,11 @@ private Q_SLOTS:
 
     void describeLabels()
     {
-        const std::vector<Annotation> labels{label(QStringLiteral("alice"), Outcome::Failure, 30),
-                                             label(QStringLiteral("bob"), Outcome::Recovered, 12, 20, AnnotationStatus::NeedsReview),
-                                             label(QStringLiteral("carol"), std::nullopt, -1, -1, AnnotationStatus::Skipped)};
+        std::vector<Annotation> labels{label(QStringLiteral("alice"), Outcome::Failure, 30),
+                                       label(QStringLiteral("bob"), Outcome::Recovered, 12),
+                                       label(QStringLiteral("carol"), std::nullopt, -1)}; // skipped: no outcome
+        labels[1].tRec = 20;
+        labels[1].status = AnnotationStatus::NeedsReview;
         QCOMPARE(failurespot::describeLabels(labels),
                  QStringLiteral("alice: failure, t_dev 30 · bob: recovered, t_dev 12, t_rec 20 (flagged)"));
         QVERIFY(failurespot::describeLabels({}).isEmpty());

@@ -11,6 +11,7 @@
 #include "sim/rolloutsimulator.h"
 
 #include <QApplication>
+#include <QFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -77,6 +78,16 @@ inline Annotation labelBy(const WorkbenchSession &session, int index, const QStr
     a.tDev = tDev;
     a.status = AnnotationStatus::Labeled;
     return a;
+}
+
+// A file that is no label database (4 KiB of 'x'), for the errors of opening one.
+inline QString writeNonDatabase(const QTemporaryDir &dir, const QString &name)
+{
+    const QString path = dir.filePath(name);
+    QFile file(path);
+    if (file.open(QIODevice::WriteOnly))
+        file.write(QByteArray(4096, 'x'));
+    return path;
 }
 
 // Sends a key to whatever has the focus, as a keyboard would.
