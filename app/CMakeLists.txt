@@ -5,6 +5,7 @@ add_executable(failurespot-cli
   cli/main.cpp
   cli/command.cpp
   cli/commandoptions.cpp
+  cli/datasetoption.cpp
   cli/inspectcommand.cpp
   cli/convertcommand.cpp
   cli/simulatecommand.cpp

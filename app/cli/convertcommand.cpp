@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -22,7 +23,7 @@ int runConvert(const QStringList &arguments)
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("convert only the first N trajectories"),
                                    QStringLiteral("N"));
     const QCommandLineOption noFrames(QStringLiteral("no-frames"), QStringLiteral("leave frames out"));
-    parser.addOptions({output, limit, noFrames});
+    parser.addOptions({output, limit, noFrames, featuresOption()});
     parser.process(arguments);
     if (!positionals(parser, 1) || !parser.isSet(output))
         return usage(parser);
@@ -35,7 +36,7 @@ int runConvert(const QStringList &arguments)
             return fail(QStringLiteral("convert"), QStringLiteral("--limit needs a whole number >= 0"));
     }
     try {
-        auto dataset = openRolloutDataset(parser.positionalArguments().first());
+        auto dataset = openDataset(parser, parser.positionalArguments().first());
         CliProgress progress(QStringLiteral("convert"));
         const ConversionReport report =
             convertDataset(*dataset, parser.value(output), options, progress.callback());

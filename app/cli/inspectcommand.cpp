@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 
 #include "data/dataerror.h"
 #include "data/datasetsummary.h"
@@ -20,13 +21,13 @@ int runInspect(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file or folder"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON, every trajectory"));
     const QCommandLineOption all(QStringLiteral("all"), QStringLiteral("list every trajectory in the text output"));
-    parser.addOptions({json, all});
+    parser.addOptions({json, all, featuresOption()});
     parser.process(arguments);
     if (!positionals(parser, 1))
         return usage(parser);
     const QString path = parser.positionalArguments().first();
     try {
-        auto dataset = openRolloutDataset(path);
+        auto dataset = openDataset(parser, path);
         const DatasetSummary summary = summarize(*dataset);
         if (parser.isSet(json))
             out() << QJsonDocument(summaryToJson(summary, *dataset)).toJson(QJsonDocument::Indented);

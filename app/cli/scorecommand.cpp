@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -19,13 +20,13 @@ int runScore(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("M"), QStringLiteral("model file"));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("rollout file"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("CSV to write (trajectory,t,score,p)"), QStringLiteral("scores.csv"));
-    parser.addOption(output);
+    parser.addOptions({output, featuresOption()});
     parser.process(arguments);
     if (!positionals(parser, 2) || !parser.isSet(output))
         return usage(parser);
     try {
         const Detector detector = Detector::load(parser.positionalArguments()[0]);
-        auto dataset = openRolloutDataset(parser.positionalArguments()[1]);
+        auto dataset = openDataset(parser, parser.positionalArguments()[1]);
         if (dataset->info().featureDim != detector.config.inputDim)
             throw DataError(dataset->info().path, QString(), QStringLiteral("vla/features"),
                             QStringLiteral("F = %1, but the model expects F = %2").arg(dataset->info().featureDim).arg(detector.config.inputDim));

@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -37,7 +38,7 @@ int runSignals(const QStringList &arguments)
     const QCommandLineOption eta1(QStringLiteral("eta1"), QStringLiteral("weight of the full-chunk magnitude"), QStringLiteral("X"));
     const QCommandLineOption eta2(QStringLiteral("eta2"), QStringLiteral("weight of the executed magnitude"), QStringLiteral("Y"));
     const QCommandLineOption beta(QStringLiteral("beta"), QStringLiteral("EMA smoothing (default 0.8)"), QStringLiteral("B"));
-    parser.addOptions({output, eta1, eta2, beta});
+    parser.addOptions({output, eta1, eta2, beta, featuresOption()});
     parser.process(arguments);
     if (!positionals(parser, 1) || !parser.isSet(output))
         return usage(parser);
@@ -50,7 +51,7 @@ int runSignals(const QStringList &arguments)
     if (!ok || options.beta < 0.0f || options.beta >= 1.0f)
         return fail(QStringLiteral("signals"), QStringLiteral("--eta1 and --eta2 need numbers, --beta a number in [0, 1)"));
     try {
-        auto dataset = openRolloutDataset(parser.positionalArguments().first());
+        auto dataset = openDataset(parser, parser.positionalArguments().first());
         CliProgress progress(QStringLiteral("signals"));
         auto report = progress.callback();
         std::vector<ActionSignals> signals;

@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 
 #include "cliprogress.h"
 #include "data/dataerror.h"
@@ -70,7 +71,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption l2(QStringLiteral("l2"), QStringLiteral("L2 penalty (default 0)"), QStringLiteral("X"), QStringLiteral("0"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("random seed (default 0)"), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption validation(QStringLiteral("validation"), QStringLiteral("fraction held out to pick the best epoch (default 0.2)"), QStringLiteral("X"), QStringLiteral("0.2"));
-    parser.addOptions({model, labels, output, from, epochs, rate, hidden, l2, seed, validation});
+    parser.addOptions({model, labels, output, from, epochs, rate, hidden, l2, seed, validation, featuresOption()});
     parser.process(arguments);
     DetectorConfig config;
     LabelSource source{};
@@ -89,7 +90,7 @@ int runTrain(const QStringList &arguments)
     config.hiddenLayers = {width};
     config.lstmHidden = width;
     try {
-        auto dataset = openRolloutDataset(parser.positionalArguments().first());
+        auto dataset = openDataset(parser, parser.positionalArguments().first());
         std::vector<int> all(size_t(dataset->size()));
         std::iota(all.begin(), all.end(), 0);
         std::mt19937 rng(options.seed);

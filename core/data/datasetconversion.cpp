@@ -1,6 +1,7 @@
 #include "datasetconversion.h"
 
 #include "dataerror.h"
+#include "lerobotdataset.h"
 #include "rolloutwriter.h"
 
 #include <cstring>
@@ -50,12 +51,20 @@ ConversionReport convertDataset(const RolloutDataset &source, const QString &pat
         t.key.replace(u'/', u'_');
         try {
             TrajectoryData data = source.loadTrajectory(i);
-            // Every camera is stored in the file, videos included, so the copy stands alone.
+            // Every camera is stored in the file, videos included, so the copy stands alone;
+            // except a LeRobot episode's own video file, which stays where it is and is
+            // referenced (copying a dataset's mp4s as raw frames would multiply its size).
             const int cameras = options.frames ? source.cameraCount(i) : 0;
             const QStringList names = source.cameraNames(i);
+            const auto *lerobot = dynamic_cast<const LerobotDataset *>(&source);
             std::vector<std::vector<std::uint8_t>> pixels(static_cast<size_t>(cameras));
             std::vector<CameraFrames> frames;
+            std::vector<CameraInfo> referenced;
             for (int c = 0; c < cameras; ++c) {
+                if (lerobot && lerobot->ownsWholeVideo(i, c)) {
+                    referenced.push_back(t.cameras[size_t(c)]);
+                    continue;
+                }
                 FrameBlock block;
                 pixels[size_t(c)] = collectFrames(source, i, c, block);
                 if (block.rgb)
@@ -63,6 +72,11 @@ ConversionReport convertDataset(const RolloutDataset &source, const QString &pat
             }
             t.frameSource = frames.empty() ? FrameSource::None : FrameSource::InFile;
             t.cameras.clear();
+            if (!referenced.empty()) { // the first is the file's `video`, the others `video_<camera>`
+                t.frameSource = FrameSource::ExternalVideo;
+                t.frameLocation = referenced.front().location;
+                t.cameras = referenced;
+            }
             if (data.chunks.size() > 0 && data.chunkSize != info.chunkSize)
                 data.chunks.resize(0, 0); // plain files' derived chunks are not stored
             if (data.envStep.empty() && data.features.rows() > 0)

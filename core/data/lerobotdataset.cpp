@@ -235,6 +235,26 @@ TrajectoryData LerobotDataset::loadTrajectory(int index) const
     return out;
 }
 
+bool LerobotDataset::ownsWholeVideo(int index, int camera) const
+{
+    const TrajectoryInfo &t = trajectory(index);
+    if (camera < 0 || camera >= int(t.cameras.size()) || t.cameras[size_t(camera)].source != FrameSource::ExternalVideo)
+        return false;
+    const CameraInfo &c = t.cameras[size_t(camera)];
+    const LerobotVideoRef &ref = m_meta.episodes[size_t(index)].videos.at(c.field);
+    if (ref.fromTimestamp != 0.0)
+        return false;
+    const std::shared_ptr<VideoFrameReader> reader = video(c.location);
+    if (reader->frameCount() != t.numSamples)
+        return false;
+    const double fps = reader->fps() > 0 ? reader->fps() : m_meta.fps;
+    const std::vector<double> &time = timestamps(index);
+    for (int f = 0; f < t.numSamples; ++f)
+        if (std::lround(time[size_t(f)] * fps) != f)
+            return false;
+    return true;
+}
+
 const std::vector<double> &LerobotDataset::timestamps(int index) const
 {
     {

@@ -33,6 +33,11 @@ public:
     // One episode's rows of one numeric per-frame column (N x width).
     RowMatrixXf loadColumn(int index, const QString &column) const;
 
+    // Whether camera `camera` of trajectory `index` is a video file of its own episode alone,
+    // frame f at video frame f (v2.1's layout): then a conversion can reference the file
+    // instead of copying its frames.
+    bool ownsWholeVideo(int index, int camera) const;
+
     static QString keyOf(int episodeIndex);
 
 protected:

@@ -14,6 +14,8 @@ fs_add_cli_test(tst_climodes)
 # Real statistics-only data (the shared pi0.5 RoboCasa files), one file and their folder.
 fs_add_cli_test(tst_climultifile)
 fs_add_cli_test(tst_clirealism)
+# The real LeRobot v2.1 dataset (../shared/data/lerobot-g1), opened as it is.
+fs_add_cli_test(tst_clilerobot)
 find_package(Qt6 REQUIRED COMPONENTS Gui) # QImage checks the PNGs decode
 target_link_libraries(tst_climodes PRIVATE Qt6::Gui)
 # labels migrate against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).

@@ -1,4 +1,5 @@
 #include "data/dataerror.h"
+#include "data/datasetconversion.h"
 #include "data/datasetfingerprint.h"
 #include "data/lerobotdataset.h"
 #include "data/rolloutdataset.h"
@@ -96,6 +97,7 @@ private Q_SLOTS:
     void opensV30WithEpisodesSharingFiles();
     void fingerprintSurvivesConversionToV30();
     void featuresOptionPicksOneColumn();
+    void convertsReferencingEpisodeVideos();
     void folderOfDatasetsIsOneDataset();
     void badMetadataNamesFileAndField();
     void realDatasetMatchesItsOwnStatistics();
@@ -150,6 +152,35 @@ void TestLerobotDataset::featuresOptionPicksOneColumn()
     QCOMPARE(data.actions(4, 0), lerobotfixture::actionValue(3, 4, 0)); // actions still read
     QVERIFY(errorOpening(dir.path(), QStringLiteral("observation.missing")).contains(QStringLiteral("features.observation.missing")));
     QVERIFY(errorOpening(dir.path(), QStringLiteral("observation.images.top")).contains(QStringLiteral("dtype video")));
+}
+
+// The native copy keeps v2.1's per-episode videos where they are (referenced, frame f = frame f)
+// and copies the parquet image column's frames; v3.0's videos shared by episodes are copied.
+void TestLerobotDataset::convertsReferencingEpisodeVideos()
+{
+    QTemporaryDir dir;
+    const lerobotfixture::Spec spec;
+    for (const bool v3 : {false, true}) {
+        const QString root = dir.filePath(v3 ? QStringLiteral("v3") : QStringLiteral("v21"));
+        v3 ? lerobotfixture::writeV30(root, spec) : lerobotfixture::writeV21(root, spec);
+        const auto source = openRolloutDataset(root);
+        const QString out = dir.filePath(v3 ? QStringLiteral("v3.h5") : QStringLiteral("v21.h5"));
+        QCOMPARE(convertDataset(*source, out).written, int(spec.episodes.size()));
+        const auto copy = openRolloutDataset(out);
+        for (int i = 0; i < copy->size(); ++i) {
+            QCOMPARE(copy->cameraCount(i), 2);
+            int external = 0;
+            for (const CameraInfo &c : copy->trajectory(i).cameras)
+                external += c.source == FrameSource::ExternalVideo;
+            // v3.0's fourth episode is alone in its files: its video is its own, so it is referenced too.
+            QCOMPARE(external, v3 && i < 3 ? 0 : 1);
+            const int last = spec.episodes[size_t(i)].length - 1;
+            for (int camera = 0; camera < 2; ++camera)
+                QVERIFY(std::abs(int(copy->frame(i, camera, last).at<cv::Vec3b>(8, 8)[0])
+                                 - lerobotfixture::frameGrey(spec.episodes[size_t(i)].index, last)) <= 6);
+            QCOMPARE(copy->loadTrajectory(i).features, source->loadTrajectory(i).features);
+        }
+    }
 }
 
 void TestLerobotDataset::folderOfDatasetsIsOneDataset()

@@ -1,0 +1,90 @@
+#include "clirunner.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+// The data commands on the real LeRobot v2.1 dataset (../shared/data/lerobot-g1), opened as it
+// is: 100 episodes of a Unitree G1, 26 state and 26 action floats per frame, 8 AV1 videos.
+class TestCliLerobot : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    const QString m_folder = QStringLiteral(FS_SHARED_DATA_DIR "/lerobot-g1");
+    static constexpr int kFrames = 35965; // info.json's total_frames
+
+    CliResult run(const QStringList &arguments) const
+    {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("OMP_NUM_THREADS"), QStringLiteral("1"));
+        return runCli(arguments, 120000, env);
+    }
+    QJsonObject inspect(const QStringList &extra) const
+    {
+        const CliResult r = run(QStringList{QStringLiteral("inspect"), m_folder, QStringLiteral("--json")} + extra);
+        return QJsonDocument::fromJson(r.out).object();
+    }
+    static int lineCount(const QString &path)
+    {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? int(f.readAll().trimmed().split('\n').size()) : -1;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        if (!QFileInfo::exists(m_folder + QStringLiteral("/meta/info.json")))
+            QSKIP("../shared/data/lerobot-g1 is absent: the LeRobot CLI path is not tested");
+    }
+
+    void inspectsTheFolder()
+    {
+        const CliResult text = run({QStringLiteral("inspect"), m_folder});
+        QCOMPARE(text.code, 0);
+        QVERIFY(text.out.contains("format      lerobot v2"));
+        QVERIFY(text.out.contains("92 of 100 episodes lack some video files"));
+        const QJsonObject all = inspect({});
+        QCOMPARE(all.value(QStringLiteral("trajectories")).toArray().size(), 100);
+        QCOMPARE(all.value(QStringLiteral("F")).toInt(), 52); // 26 state + 26 action
+        QCOMPARE(all.value(QStringLiteral("format")).toString(), QStringLiteral("lerobot"));
+        const CliResult action = run({QStringLiteral("inspect"), m_folder, QStringLiteral("--features"), QStringLiteral("action")});
+        QVERIFY2(action.out.contains("H, K, D, F  1, 1, 26, 26"), action.out.constData());
+        const CliResult bad = run({QStringLiteral("inspect"), m_folder, QStringLiteral("--features"), QStringLiteral("nope")});
+        QCOMPARE(bad.code, 1);
+        QVERIFY2(bad.err.contains("meta/info.json: field 'features.nope'"), bad.err.constData());
+    }
+
+    void convertsReferencingTheVideos()
+    {
+        const QString out = m_dir.filePath(QStringLiteral("g1.h5"));
+        const CliResult r = run({QStringLiteral("convert"), m_folder, QStringLiteral("-o"), out});
+        QCOMPARE(r.code, 0);
+        QVERIFY(QFileInfo(out).size() < 64 << 20); // frames stay in the mp4s
+        const CliResult copy = run({QStringLiteral("inspect"), out});
+        QVERIFY2(copy.out.contains("video 8"), copy.out.constData());
+        QVERIFY(copy.out.contains("H, K, D, F  1, 1, 26, 52"));
+    }
+
+    void signalsTrainAndScore()
+    {
+        const QString signals = m_dir.filePath(QStringLiteral("signals.csv"));
+        QCOMPARE(run({QStringLiteral("signals"), m_folder, QStringLiteral("-o"), signals}).code, 0);
+        QCOMPARE(lineCount(signals), kFrames + 1);
+        const QString model = m_dir.filePath(QStringLiteral("g1.fsm"));
+        const CliResult train = run({QStringLiteral("train"), m_folder, QStringLiteral("-o"), model, QStringLiteral("--epochs"),
+                                     QStringLiteral("1"), QStringLiteral("--hidden"), QStringLiteral("16")});
+        QVERIFY2(train.code == 0, train.err.constData());
+        const QString scores = m_dir.filePath(QStringLiteral("scores.csv"));
+        QCOMPARE(run({QStringLiteral("score"), model, m_folder, QStringLiteral("-o"), scores}).code, 0);
+        QCOMPARE(lineCount(scores), kFrames + 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliLerobot)
+#include "tst_clilerobot.moc"
