@@ -1,3 +1,5 @@
+find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
+fs_pch_owner(fs_pch_app EXECUTABLE HEADERS ${FS_PCH_UI} LIBS core Qt6::Widgets)
 add_executable(failurespot gui/main.cpp)
 target_link_libraries(failurespot PRIVATE fs_common ui)
 
@@ -33,4 +35,6 @@ add_executable(failurespot-cli
 # The CLI links the small figures library (Qt Charts) but never the workbench widgets.
 target_link_libraries(failurespot-cli PRIVATE fs_common core figures)
 target_include_directories(failurespot-cli PRIVATE cli)
+fs_use_pch(failurespot-cli fs_pch_app)
+fs_use_unity(failurespot-cli)
 target_compile_definitions(failurespot-cli PRIVATE FS_VERSION="${PROJECT_VERSION}")

@@ -1,14 +1,23 @@
-# fs_add_test(NAME tst_x SOURCES ... LIBS ...): one Qt Test executable registered with ctest,
+# fs_add_test(NAME tst_x SOURCES ... LIBS ... [TIMEOUT s] [COST s]): one Qt Test executable registered with ctest,
 # run offscreen, with the shared data folder passed as a compile definition rather than
 # relying on the working directory.
 set(FS_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared real data")
 function(fs_add_test)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE fs_common Qt6::Test ${ARG_LIBS})
   target_compile_definitions(${ARG_NAME} PRIVATE
     FS_SHARED_DATA_DIR="${FS_SHARED_DATA_DIR}"
     FS_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  if(ARG_LIBS MATCHES "(^|;)(ui|figures)")
+    fs_use_pch(${ARG_NAME} fs_pch_tests_ui)
+  else()
+    fs_use_pch(${ARG_NAME} fs_pch_tests)
+  endif()
+  # A suite includes its own .moc, so AUTOMOC's collection file is empty: loading the
+  # precompiled header would triple its cost.
+  set_source_files_properties("${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_autogen/mocs_compilation.cpp"
+    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
@@ -16,4 +25,9 @@ function(fs_add_test)
   set_tests_properties(${ARG_NAME} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     TIMEOUT ${ARG_TIMEOUT})
+  # COST: the suite's seconds, roughly. A fresh clone has no timing history, and ctest -j2 would
+  # start the longest suites last; with a cost it starts them first.
+  if(ARG_COST)
+    set_tests_properties(${ARG_NAME} PROPERTIES COST ${ARG_COST})
+  endif()
 endfunction()

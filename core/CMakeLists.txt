@@ -14,6 +14,9 @@ pkg_check_modules(FS_PARQUET_CODECS REQUIRED IMPORTED_TARGET GLOBAL snappy libzs
 # own and lower folders' headers, so a wrong-way include fails the build (scripts/check-tree
 # stays as a backstop). `core` is every layer together, what ui/, app/, python/, tests/ and
 # bench/ link.
+fs_pch_owner(fs_pch_core LIBRARY HEADERS ${FS_PCH_CORE}
+  LIBS Qt6::Core Qt6::Sql Eigen3::Eigen OpenMP::OpenMP_CXX)
+
 set(FS_LAYER_INCLUDES "${CMAKE_CURRENT_BINARY_DIR}/layers")
 function(fs_core_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;BELOW" ${ARGN})
@@ -26,6 +29,8 @@ function(fs_core_layer name)
     endif()
   endforeach()
   target_include_directories(core_${name} PUBLIC "${visible}")
+  fs_use_pch(core_${name} fs_pch_core)
+  fs_use_unity(core_${name})
   set(below "")
   foreach(folder ${ARG_BELOW})
     list(APPEND below core_${folder})

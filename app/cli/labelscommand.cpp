@@ -23,7 +23,7 @@ namespace failurespot::cli {
 
 namespace {
 
-const QString kCommand = QStringLiteral("labels");
+const QString kLabelsCommand = QStringLiteral("labels");
 
 QString labelsUsage()
 {
@@ -85,10 +85,10 @@ int runExport(const QStringList &arguments)
         return usage(parser);
     const auto chosen = parseLabelFormat(parser.value(format));
     if (!chosen)
-        return fail(kCommand, QStringLiteral("--format must be csv, json, label-studio or elan, not '%1'").arg(parser.value(format)));
+        return fail(kLabelsCommand, QStringLiteral("--format must be csv, json, label-studio or elan, not '%1'").arg(parser.value(format)));
     const QString db = parser.positionalArguments().first();
     if (!databaseExists(db))
-        return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
+        return fail(kLabelsCommand, QStringLiteral("%1: no such label database").arg(db));
     LabelStore store(db);
     const LabelSet labels = collectLabels(store, parser.value(dataset));
     writeLabelFile(labels, *chosen, parser.value(output));
@@ -163,7 +163,7 @@ int runImport(const QStringList &arguments)
         if (parser.isSet(format)) {
             const auto f = parseLabelFormat(parser.value(format));
             if (!f || (*f != LabelFormat::Csv && *f != LabelFormat::Json))
-                return fail(kCommand, QStringLiteral("--format must be csv or json for import, not '%1'").arg(parser.value(format)));
+                return fail(kLabelsCommand, QStringLiteral("--format must be csv or json for import, not '%1'").arg(parser.value(format)));
             chosen = *f;
         }
         if (parser.isSet(dataset)) {
@@ -185,7 +185,7 @@ int runImport(const QStringList &arguments)
         out().flush();
         for (const ImportProblem &p : result.problems)
             err() << origin << ": " << p.text() << '\n';
-        return fail(kCommand, QStringLiteral("%1: %2 problems; nothing was imported").arg(origin).arg(result.problems.size()));
+        return fail(kLabelsCommand, QStringLiteral("%1: %2 problems; nothing was imported").arg(origin).arg(result.problems.size()));
     }
     err() << QStringLiteral("labels: %1 added, %2 replaced, %3 unchanged%4\n")
                  .arg(result.added).arg(result.replaced).arg(result.unchanged)
@@ -215,7 +215,7 @@ int runAgreement(const QStringList &arguments)
         return usage(parser);
     const QString db = parser.positionalArguments().first();
     if (!databaseExists(db))
-        return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
+        return fail(kLabelsCommand, QStringLiteral("%1: no such label database").arg(db));
     LabelStore store(db);
     const AgreementReport report = computeAgreement(collectLabels(store, parser.value(dataset)));
     if (parser.isSet(json)) {
@@ -259,9 +259,9 @@ int runLabels(const QStringList &arguments)
         if (sub == QLatin1String("modes"))
             return runLabelsModes(rest);
     } catch (const StoreError &e) {
-        return fail(kCommand, e.text());
+        return fail(kLabelsCommand, e.text());
     } catch (const DataError &e) {
-        return fail(kCommand, e.text());
+        return fail(kLabelsCommand, e.text());
     }
     err() << labelsUsage();
     return Usage;

@@ -16,7 +16,7 @@ namespace failurespot::cli {
 
 namespace {
 
-const QString kCommand = QStringLiteral("labels modes");
+const QString kLabelsModesCommand = QStringLiteral("labels modes");
 
 void print(const FailureTaxonomy &taxonomy)
 {
@@ -72,7 +72,7 @@ int runLabelsModes(const QStringList &arguments)
     const QString db = positional.first();
     // Listing a typo must not create an empty database; an edit may start a new one.
     if (edits == 0 && !databaseExists(db))
-        return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
+        return fail(kLabelsModesCommand, QStringLiteral("%1: no such label database").arg(db));
     LabelStore store(db);
     const QString who = parser.isSet(author) ? parser.value(author) : qEnvironmentVariable("USER", QStringLiteral("cli"));
     if (parser.isSet(add)) {

@@ -27,7 +27,7 @@ namespace failurespot::cli {
 
 namespace {
 
-const QString kCommand = QStringLiteral("modes");
+const QString kModesCommand = QStringLiteral("modes");
 constexpr int kStripFrames = 6;
 
 // Per trajectory of the dataset: its counting label (store/countinglabel.h, the project's one rule).
@@ -206,11 +206,11 @@ int runModes(const QStringList &arguments)
         return usage(parser);
     for (const QString &f : files)
         if (!QFileInfo::exists(f))
-            return fail(kCommand, QStringLiteral("%1: no such file").arg(f));
+            return fail(kModesCommand, QStringLiteral("%1: no such file").arg(f));
     if (parser.isSet(methods) && parser.value(methods) != QLatin1String("all")) {
         for (const QString &m : parser.value(methods).split(u',', Qt::SkipEmptyParts)) {
             if (!overallMethods().contains(m.trimmed()) && !ablationMethods().contains(m.trimmed()))
-                return fail(kCommand, QStringLiteral("unknown method '%1' (known: %2)").arg(m, overallMethods().join(QStringLiteral(", "))));
+                return fail(kModesCommand, QStringLiteral("unknown method '%1' (known: %2)").arg(m, overallMethods().join(QStringLiteral(", "))));
             options.methods << m.trimmed();
         }
     } else if (parser.isSet(methods) || !parser.isSet(model)) {
@@ -228,10 +228,10 @@ int runModes(const QStringList &arguments)
         if (parser.isSet(labels)) {
             const QString db = parser.value(labels);
             if (!databaseExists(db))
-                return fail(kCommand, QStringLiteral("%1: no such label database").arg(db));
+                return fail(kModesCommand, QStringLiteral("%1: no such label database").arg(db));
             store = std::make_unique<LabelStore>(db);
         }
-        CliProgress progress(kCommand);
+        CliProgress progress(kModesCommand);
         auto report = progress.callback();
         const ProgressCallback callback = [&](long long done, long long total, const QString &label) {
             const bool go = report(done, total, label);
@@ -261,7 +261,7 @@ int runModes(const QStringList &arguments)
         progress.finish();
         QDir dir(QFileInfo(parser.value(output)).absoluteFilePath());
         if (!dir.mkpath(QStringLiteral(".")))
-            return fail(kCommand, QStringLiteral("%1: cannot create the output folder").arg(dir.path()));
+            return fail(kModesCommand, QStringLiteral("%1: cannot create the output folder").arg(dir.path()));
         writeText(dir.filePath(QStringLiteral("modes.json")), QJsonDocument(modeAnalysesToJson(analyses)).toJson(QJsonDocument::Indented));
         writeText(dir.filePath(QStringLiteral("modes.md")), renderModeMarkdown(analyses).toUtf8());
         out() << "wrote " << dir.filePath(QStringLiteral("modes.json")) << " and modes.md" << Qt::endl;
@@ -270,14 +270,14 @@ int runModes(const QStringList &arguments)
             out() << "figure " << f << "\n";
         out().flush();
         if (!error.isEmpty())
-            return fail(kCommand, QStringLiteral("figures: %1").arg(error));
+            return fail(kModesCommand, QStringLiteral("figures: %1").arg(error));
         return Ok;
     } catch (const DataError &e) {
-        return fail(kCommand, e.text());
+        return fail(kModesCommand, e.text());
     } catch (const StoreError &e) {
-        return fail(kCommand, e.text());
+        return fail(kModesCommand, e.text());
     } catch (const Cancelled &) {
-        return fail(kCommand, QStringLiteral("cancelled; nothing was written"));
+        return fail(kModesCommand, QStringLiteral("cancelled; nothing was written"));
     }
 }
 

@@ -1,4 +1,5 @@
 #include "modeanalysis.h"
+#include "data/notanumber.h"
 
 #include "experiment/experimentrunner.h"
 #include "eval/metrics.h"
@@ -21,7 +22,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isNoMode(const QString &mode)
 {

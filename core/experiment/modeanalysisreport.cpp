@@ -1,4 +1,5 @@
 #include "experiment/modeanalysis.h"
+#include "data/notanumber.h"
 
 #include <QJsonArray>
 #include <QTextStream>
@@ -8,11 +9,6 @@
 namespace failurespot {
 
 namespace {
-
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
 
 QString cell(double v, int decimals, double scale = 1.0)
 {
@@ -47,7 +43,7 @@ QJsonObject toJson(const ModeAnalysis &a)
         counts.append(QJsonObject{{QStringLiteral("mode"), c.mode},
                                   {QStringLiteral("title"), modeTitle(a, c.mode)},
                                   {QStringLiteral("count"), c.count},
-                                  {QStringLiteral("share"), number(a.deviating > 0 ? double(c.count) / a.deviating : NAN)},
+                                  {QStringLiteral("share"), finiteOrNull(a.deviating > 0 ? double(c.count) / a.deviating : NAN)},
                                   {QStringLiteral("sources"), sources}});
     }
     QJsonArray clusters;
@@ -56,9 +52,9 @@ QJsonObject toJson(const ModeAnalysis &a)
                                     {QStringLiteral("description"), a.clusterDescriptions.value(j)}});
     const QJsonObject discovery{{QStringLiteral("k"), a.clusterCount},
                                 {QStringLiteral("criterion"), a.criterion},
-                                {QStringLiteral("silhouette"), number(a.silhouette)},
-                                {QStringLiteral("purity"), number(a.purity)},
-                                {QStringLiteral("adjusted_rand"), number(a.adjustedRand)},
+                                {QStringLiteral("silhouette"), finiteOrNull(a.silhouette)},
+                                {QStringLiteral("purity"), finiteOrNull(a.purity)},
+                                {QStringLiteral("adjusted_rand"), finiteOrNull(a.adjustedRand)},
                                 {QStringLiteral("clustered"), a.clustered},
                                 {QStringLiteral("tagged"), a.tagged},
                                 {QStringLiteral("clusters"), clusters}};

@@ -1,4 +1,5 @@
 #include "realismdetection.h"
+#include "data/notanumber.h"
 
 #include "eval/auroc.h"
 #include "experiment/experimentsplit.h"
@@ -11,7 +12,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int taskMinStep(const DatasetArrays &data, int trajectory)
 {

@@ -1,4 +1,5 @@
 #include "realismentries.h"
+#include "data/notanumber.h"
 
 #include "experiment/experimentsplit.h"
 
@@ -12,7 +13,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 RealismEntry entry(RealismEntry::Format format, const QString &key, const QString &label)
 {

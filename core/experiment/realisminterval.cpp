@@ -1,4 +1,5 @@
 #include "realisminterval.h"
+#include "data/notanumber.h"
 
 #include "experiment/learningcurvesummary.h"
 
@@ -10,7 +11,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The two-sided 95 % quantile of the normal distribution.
 constexpr double kNormal95 = 1.959964;

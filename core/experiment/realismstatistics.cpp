@@ -1,4 +1,5 @@
 #include "realismstatistics.h"
+#include "data/notanumber.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -11,7 +12,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Rows are converted to double a block at a time, so the peak extra memory stays a few MB
 // whatever the file's size.

@@ -1,4 +1,5 @@
 #include "realismunits.h"
+#include "data/notanumber.h"
 
 #include "experiment/realismstatistics.h"
 
@@ -13,10 +14,9 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Rows go into the scatter matrices a block at a time, as in realismstatistics.cpp.
-constexpr Eigen::Index kBlockRows = 2048;
+constexpr Eigen::Index kRowsPerBlock = 2048;
 
 // Trajectory lists of the units before any pooling: one per task (ascending task id), or one per
 // trajectory when the file has a single task.
@@ -76,8 +76,8 @@ RealismUnits::RealismUnits(const DatasetArrays &data, unsigned seed, long long m
     }
 
     Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(F);
-    for (Eigen::Index r = 0; r < x.rows(); r += kBlockRows)
-        mean += x.middleRows(r, std::min(kBlockRows, x.rows() - r)).cast<double>().colwise().sum();
+    for (Eigen::Index r = 0; r < x.rows(); r += kRowsPerBlock)
+        mean += x.middleRows(r, std::min(kRowsPerBlock, x.rows() - r)).cast<double>().colwise().sum();
     if (x.rows() > 0)
         mean /= double(x.rows());
 
@@ -100,7 +100,7 @@ RealismUnits::RealismUnits(const DatasetArrays &data, unsigned seed, long long m
         }
         const Eigen::RowVectorXd unitMean = u.rows > 0.0 ? Eigen::RowVectorXd(u.sum / u.rows) : u.sum;
         u.scatter = Eigen::MatrixXd::Zero(F, F);
-        Eigen::MatrixXd block(kBlockRows, F);
+        Eigen::MatrixXd block(kRowsPerBlock, F);
         Eigen::Index filled = 0;
         auto flush = [&] {
             if (filled > 0)
@@ -113,7 +113,7 @@ RealismUnits::RealismUnits(const DatasetArrays &data, unsigned seed, long long m
             part.withinSquares += (c.rowwise() - part.sum / part.rows).squaredNorm();
             for (Eigen::Index r = 0; r < c.rows(); ++r) {
                 block.row(filled++) = c.row(r) - unitMean;
-                if (filled == kBlockRows)
+                if (filled == kRowsPerBlock)
                     flush();
             }
         }

@@ -1,4 +1,5 @@
 #include "permodemetrics.h"
+#include "data/notanumber.h"
 
 #include "eval/auroc.h"
 
@@ -12,7 +13,6 @@ namespace failurespot {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isSuccess(const QString &mode)
 {
@@ -31,11 +31,6 @@ void appendTimestamps(const EvaluatedTrajectory &t, std::vector<double> &scores,
         scores.push_back(double(t.scores[k]));
         labels.push_back(t.labels[k] > 0.5f ? 1 : 0);
     }
-}
-
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
 }
 
 } // namespace
@@ -94,10 +89,10 @@ QJsonArray modeMetricsToJson(const std::vector<ModeMetrics> &metrics)
             {QStringLiteral("mode"), m.mode},
             {QStringLiteral("count"), m.count},
             {QStringLiteral("detected"), m.detected},
-            {QStringLiteral("detection_rate"), number(m.detectionRate)},
-            {QStringLiteral("median_delay"), number(m.medianDelay)},
-            {QStringLiteral("median_delay_normalised"), number(m.medianDelayNormalised)},
-            {QStringLiteral("timestamp_auroc"), number(m.timestampAuroc)},
+            {QStringLiteral("detection_rate"), finiteOrNull(m.detectionRate)},
+            {QStringLiteral("median_delay"), finiteOrNull(m.medianDelay)},
+            {QStringLiteral("median_delay_normalised"), finiteOrNull(m.medianDelayNormalised)},
+            {QStringLiteral("timestamp_auroc"), finiteOrNull(m.timestampAuroc)},
         });
     }
     return out;

@@ -13,7 +13,9 @@ fs_add_cli_test(tst_clievaluation)
 fs_add_cli_test(tst_climodes)
 # Real statistics-only data (the shared pi0.5 RoboCasa files), one file and their folder.
 fs_add_cli_test(tst_climultifile)
+set_tests_properties(tst_climultifile PROPERTIES COST 16)
 fs_add_cli_test(tst_clirealism)
+set_tests_properties(tst_clirealism PROPERTIES COST 40)
 # The real LeRobot v2.1 dataset (../shared/data/lerobot-g1), opened as it is.
 fs_add_cli_test(tst_clilerobot)
 find_package(Qt6 REQUIRED COMPONENTS Gui) # QImage checks the PNGs decode
@@ -24,7 +26,7 @@ target_sources(tst_climigrate PRIVATE ../core/store/pgtestserver.cpp)
 target_include_directories(tst_climigrate PRIVATE ../core/store)
 # The real workbench binary on every real dataset of the shared data folder (issue: the README's
 # first command crashed on the real pi0 data and no test opened it).
-fs_add_test(NAME tst_workbenchrealdata SOURCES tst_workbenchrealdata.cpp LIBS core TIMEOUT 1500)
+fs_add_test(NAME tst_workbenchrealdata SOURCES tst_workbenchrealdata.cpp LIBS core TIMEOUT 1500 COST 60)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 target_link_libraries(tst_workbenchrealdata PRIVATE Qt6::Gui)
 target_compile_definitions(tst_workbenchrealdata PRIVATE FS_GUI="$<TARGET_FILE:failurespot>" FS_CLI="$<TARGET_FILE:failurespot-cli>"
@@ -32,6 +34,6 @@ target_compile_definitions(tst_workbenchrealdata PRIVATE FS_GUI="$<TARGET_FILE:f
 add_dependencies(tst_workbenchrealdata failurespot failurespot-cli)
 # A real one-node SLURM cluster runs a sharded experiment through scripts/slurm/submit.
 add_test(NAME tst_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_slurm.sh $<TARGET_FILE:failurespot-cli> ${PROJECT_SOURCE_DIR})
-set_tests_properties(tst_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(tst_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 24)
 add_test(NAME tst_cliexperimentshards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_cliexperimentshards.sh $<TARGET_FILE:failurespot-cli>)
 set_tests_properties(tst_cliexperimentshards PROPERTIES TIMEOUT 300)

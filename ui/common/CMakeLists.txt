@@ -18,3 +18,5 @@ add_library(ui_common STATIC
 )
 target_include_directories(ui_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ui_common PUBLIC fs_common core Qt6::Widgets)
+fs_use_pch(ui_common fs_pch_ui)
+fs_use_unity(ui_common)

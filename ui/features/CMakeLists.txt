@@ -13,3 +13,5 @@ add_library(ui_features STATIC
 )
 target_include_directories(ui_features PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ui_features PUBLIC fs_common core Qt6::Widgets PRIVATE Qt6::Concurrent)
+fs_use_pch(ui_features fs_pch_ui)
+fs_use_unity(ui_features)

@@ -11,3 +11,5 @@ add_library(figures STATIC
 )
 target_include_directories(figures PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(figures PUBLIC fs_common core Qt6::Widgets Qt6::Charts)
+fs_use_pch(figures fs_pch_ui)
+fs_use_unity(figures)

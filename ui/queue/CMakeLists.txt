@@ -8,3 +8,5 @@ add_library(ui_queue STATIC
 )
 target_include_directories(ui_queue PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ui_queue PUBLIC fs_common core Qt6::Widgets Qt6::Charts)
+fs_use_pch(ui_queue fs_pch_ui)
+fs_use_unity(ui_queue)

@@ -26,7 +26,7 @@ namespace failurespot {
 
 namespace {
 
-const QString kNone = QStringLiteral("\u2014");
+const QString kEmptyCell = QStringLiteral("\u2014");
 
 std::optional<double> aurocMetric(const QJsonObject &metrics, const QString &key)
 {
@@ -228,15 +228,15 @@ void ModelPanel::setVersions(const std::vector<ModelVersion> &versions, const st
         const QJsonValue labels = v.metrics.value(QStringLiteral("labels"));
         const auto timestamp = aurocMetric(v.metrics, QStringLiteral("timestamp_auroc"));
         const auto trajectory = aurocMetric(v.metrics, QStringLiteral("trajectory_auroc"));
-        const auto number = [](std::optional<double> x) { return x ? QString::number(*x, 'f', 3) : kNone; };
+        const auto number = [](std::optional<double> x) { return x ? QString::number(*x, 'f', 3) : kEmptyCell; };
 
         m_table->setItem(row, IdColumn, item(QString::number(v.id), Qt::AlignRight));
         m_table->setItem(row, CreatedColumn,
                          item(v.created.isValid() ? v.created.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
-                                                  : kNone));
+                                                  : kEmptyCell));
         m_table->setItem(row, KindColumn, item(v.kind));
         m_table->setItem(row, PhaseColumn, item(v.metrics.value(QStringLiteral("phase")).toString()));
-        m_table->setItem(row, LabelsColumn, item(labels.isDouble() ? QString::number(labels.toInt()) : kNone, Qt::AlignRight));
+        m_table->setItem(row, LabelsColumn, item(labels.isDouble() ? QString::number(labels.toInt()) : kEmptyCell, Qt::AlignRight));
         m_table->setItem(row, TimestampAurocColumn, item(number(timestamp), Qt::AlignRight));
         m_table->setItem(row, TrajectoryAurocColumn, item(number(trajectory), Qt::AlignRight));
 

@@ -6,3 +6,5 @@ add_library(ui_score STATIC
 )
 target_include_directories(ui_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ui_score PUBLIC fs_common core Qt6::Widgets Qt6::Charts)
+fs_use_pch(ui_score fs_pch_ui)
+fs_use_unity(ui_score)

@@ -31,3 +31,5 @@ target_include_directories(ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # File > Open example: the shared data folder next to the source tree ($FAILURESPOT_EXAMPLES wins).
 target_compile_definitions(ui PRIVATE FS_EXAMPLE_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(ui PUBLIC fs_common core ui_common ui_video ui_score ui_queue ui_features Qt6::Widgets Qt6::Charts)
+fs_use_pch(ui fs_pch_ui)
+fs_use_unity(ui)

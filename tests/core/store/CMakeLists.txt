@@ -5,7 +5,7 @@ fs_add_test(NAME tst_storemigration SOURCES tst_storemigration.cpp pgtestserver.
 # Reliability: crash, concurrency, read-only and full-disk tests drive storeworker as a child.
 add_executable(storeworker storeworker.cpp)
 target_link_libraries(storeworker PRIVATE fs_common core)
-fs_add_test(NAME tst_reliability SOURCES tst_reliability.cpp LIBS core TIMEOUT 300)
+fs_add_test(NAME tst_reliability SOURCES tst_reliability.cpp LIBS core TIMEOUT 300 COST 14)
 add_dependencies(tst_reliability storeworker)
 target_compile_definitions(tst_reliability PRIVATE FS_STORE_WORKER="$<TARGET_FILE:storeworker>")
 fs_add_test(NAME tst_labelexchange SOURCES tst_labelexchange.cpp ../data/testfiles.cpp LIBS core)
@@ -20,7 +20,7 @@ target_compile_definitions(tst_labelnotifier PRIVATE FS_STORE_WORKER="$<TARGET_F
 # through a server restart; about 110 s in all.
 add_executable(teamworker teamworker.cpp)
 target_link_libraries(teamworker PRIVATE fs_common core)
-fs_add_test(NAME tst_teamload SOURCES tst_teamload.cpp pgtestserver.cpp LIBS core TIMEOUT 300)
+fs_add_test(NAME tst_teamload SOURCES tst_teamload.cpp pgtestserver.cpp LIBS core TIMEOUT 300 COST 45)
 add_dependencies(tst_teamload teamworker)
 target_compile_definitions(tst_teamload PRIVATE FS_TEAM_WORKER="$<TARGET_FILE:teamworker>")
 # Failure-mode taxonomy: the value class and matcher, then the store's taxonomy on both backends

@@ -109,6 +109,33 @@ private:
         return dir;
     }
 
+    // How long a writer takes from its start to its first acknowledged save on this machine
+    // now: under a loaded ctest -j2 it can exceed the kill delays a quiet machine needs.
+    qint64 msToFirstAck()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("warm-up.db"));
+        {
+            LabelStore store(path);
+            registerDataset(store, 10);
+        }
+        const QString acksFile = m_dir.filePath(QStringLiteral("first-ack.txt"));
+        QFile::remove(acksFile);
+        QProcess worker;
+        worker.setStandardOutputFile(acksFile);
+        QElapsedTimer sinceStart;
+        sinceStart.start();
+        worker.start(QStringLiteral(FS_STORE_WORKER),
+                     {QStringLiteral("write"), path, m_dataset, QStringLiteral("warm-up"), QStringLiteral("1000000"), QStringLiteral("1")});
+        if (!worker.waitForStarted(5000))
+            return -1;
+        while (lines(acksFile).isEmpty() && sinceStart.elapsed() < 10000)
+            QTest::qSleep(1);
+        const qint64 elapsed = sinceStart.elapsed();
+        worker.kill();
+        worker.waitForFinished(10000);
+        return elapsed;
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
@@ -117,7 +144,9 @@ private Q_SLOTS:
     }
 
     // 100 writers killed with SIGKILL 5-150 ms after they start (while opening the database,
-    // between saves or inside a transaction): every save the worker acknowledged must be in
+    // between saves or inside a transaction; the upper end stretched to twice this
+    // machine's time to a first save when that is longer, so a loaded machine still kills
+    // mid-work): every save the worker acknowledged must be in
     // the file with exactly its value, and the file must stay intact. The one save that may
     // have committed without its ack reaching us is the one right after the last ack.
     void crashSafety()
@@ -129,8 +158,11 @@ private Q_SLOTS:
             LabelStore store(path);
             registerDataset(store, kTrajectories);
         }
+        const qint64 firstAck = msToFirstAck();
+        QVERIFY2(firstAck >= 0, "the store worker did not start");
+        qInfo("first save after %lld ms", firstAck);
         std::mt19937 rng(20261214);
-        std::uniform_int_distribution<int> delayMs(5, 150);
+        std::uniform_int_distribution<int> delayMs(5, int(std::max<qint64>(150, 2 * firstAck)));
         std::vector<int> known(kTrajectories, -1); // verified value per trajectory so far
         qint64 committed = 0;                       // saves known to be in the file
         int runsWithAcks = 0, unackedCommits = 0, totalAcks = 0;

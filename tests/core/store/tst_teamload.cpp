@@ -17,8 +17,10 @@ using namespace failurespot;
 // one database. Afterwards every label a worker acknowledged is in the store with its value,
 // nothing else is, and no trajectory has more finished labels than its places. The fault test
 // restarts the PostgreSQL server mid-run: the labels kept during the outage are written after
-// the reconnect. Durations: FS_TEAMLOAD_SECONDS (PostgreSQL, default 60) and
-// FS_TEAMLOAD_SQLITE_SECONDS (default 20, a comparison), so CI stays under two minutes;
+// the reconnect. Durations: FS_TEAMLOAD_SECONDS (PostgreSQL, default 20),
+// FS_TEAMLOAD_SQLITE_SECONDS (default 10, a comparison) and FS_TEAMLOAD_FAULT_SECONDS (default
+// 10), short so the suite stays a small part of scripts/test: the invariants hold from the first
+// seconds on, and the longer runs behind docs/performance.md set the variables;
 // FS_TEAMLOAD_WORKERS (default 20) for experiments.
 class TestTeamLoad : public QObject
 {
@@ -162,7 +164,7 @@ private Q_SLOTS:
     {
         if (!m_server->isRunning())
             QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
-        const double duration = seconds("FS_TEAMLOAD_SECONDS", 60);
+        const double duration = seconds("FS_TEAMLOAD_SECONDS", 20);
         const QString url = m_server->createDatabase(QStringLiteral("load"));
         QVERIFY(!url.isEmpty());
         const int workers = int(seconds("FS_TEAMLOAD_WORKERS", 20));
@@ -173,7 +175,7 @@ private Q_SLOTS:
 
     void sqliteTeam()
     {
-        const double duration = seconds("FS_TEAMLOAD_SQLITE_SECONDS", 20);
+        const double duration = seconds("FS_TEAMLOAD_SQLITE_SECONDS", 10);
         const int workers = int(seconds("FS_TEAMLOAD_WORKERS", 20));
         Outcome o;
         runTeam(m_dir.filePath(QStringLiteral("load.db")), 30000, workers, duration, false, {}, &o);
@@ -191,7 +193,8 @@ private Q_SLOTS:
         QVERIFY(!url.isEmpty());
         Outcome o;
         bool restarted = false;
-        runTeam(url, 20000, 5, 20, true, [&] {
+        const double duration = seconds("FS_TEAMLOAD_FAULT_SECONDS", 10);
+        runTeam(url, 20000, 5, duration, true, [&] {
             LabelStore own(url);
             Annotation a;
             a.dataset = m_dataset;
@@ -212,7 +215,7 @@ private Q_SLOTS:
             restarted = true;
         }, &o);
         QVERIFY(restarted);
-        report("PostgreSQL restart mid-run", 5, 20, o);
+        report("PostgreSQL restart mid-run", 5, duration, o);
         QVERIFY2(o.outages > 0, "no worker noticed the restart");
     }
 };
