@@ -8,6 +8,7 @@ add_executable(failurespot-cli
   cli/command.cpp
   cli/commandoptions.cpp
   cli/datasetoption.cpp
+  cli/labelslerobot.cpp
   cli/inspectcommand.cpp
   cli/convertcommand.cpp
   cli/simulatecommand.cpp

@@ -149,6 +149,7 @@ fs_core_layer(store
     store/datasetregistration.cpp
     store/labelcsv.cpp
     store/labelexport.cpp
+    store/lerobotlabels.cpp
     store/labelstudioformat.cpp
     store/elanformat.cpp
     store/labelimport.cpp

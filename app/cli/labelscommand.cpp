@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "labelslerobot.h"
 #include "labelsmigrate.h"
 #include "labelsmodes.h"
 #include "labelsoverlap.h"
@@ -30,6 +31,7 @@ QString labelsUsage()
     return QStringLiteral(
         "Usage: failurespot-cli labels <export|import|modes|agreement|migrate|overlap> ...\n"
         "  labels export DB --format csv|json|label-studio|elan -o FILE [--dataset FINGERPRINT]\n"
+        "  labels export DB --format lerobot --data LEROBOT_FOLDER -o FILE.jsonl\n"
         "  labels import DB FILE [--format csv|json] [--dataset ROLLOUTS.h5] [--annotator NAME] [--force] [--dry-run]\n"
         "  labels import DB --from-ground-truth ROLLOUTS.h5 [--annotator simulated] [--force] [--dry-run]\n"
         "      (both: [--strict-modes] [--mode-map MAP.csv])\n"
@@ -75,14 +77,22 @@ int runExport(const QStringList &arguments)
         "carry no frame rate. See docs/labels.md."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("DB"), QStringLiteral("label database"));
-    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("csv, json, label-studio or elan"), QStringLiteral("FORMAT"));
+    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("csv, json, label-studio, elan or lerobot"), QStringLiteral("FORMAT"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("file to write"), QStringLiteral("FILE"));
     const QCommandLineOption dataset(QStringLiteral("dataset"), QStringLiteral("only this dataset (fingerprint); default all"),
                                      QStringLiteral("FINGERPRINT"));
-    parser.addOptions({format, output, dataset});
+    const QCommandLineOption data(QStringLiteral("data"), QStringLiteral("--format lerobot: the LeRobot dataset the labels belong to"),
+                                  QStringLiteral("FOLDER"));
+    parser.addOptions({format, output, dataset, data});
     parser.process(arguments);
     if (!positionals(parser, 1) || !parser.isSet(output) || !parser.isSet(format))
         return usage(parser);
+    if (parser.value(format) == QLatin1String("lerobot")) {
+        if (!databaseExists(parser.positionalArguments().first()))
+            return fail(kLabelsCommand, QStringLiteral("%1: no such label database").arg(parser.positionalArguments().first()));
+        LabelStore store(parser.positionalArguments().first());
+        return exportLerobotLabels(store, parser.value(data), parser.value(output));
+    }
     const auto chosen = parseLabelFormat(parser.value(format));
     if (!chosen)
         return fail(kLabelsCommand, QStringLiteral("--format must be csv, json, label-studio or elan, not '%1'").arg(parser.value(format)));

@@ -71,6 +71,48 @@ private Q_SLOTS:
         QVERIFY(copy.out.contains("H, K, D, F  1, 1, 26, 52"));
     }
 
+    // Labels made on the dataset go back to LeRobot users keyed by episode_index, t_dev and t_rec
+    // as frame_index and as timestamp seconds (30 fps).
+    void exportsLabelsForLerobot()
+    {
+        const QString labels = m_dir.filePath(QStringLiteral("labels.json"));
+        QFile file(labels);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        const QJsonArray rows{
+            QJsonObject{{QStringLiteral("trajectory"), QStringLiteral("episode_4")}, {QStringLiteral("outcome"), QStringLiteral("recovered")},
+                        {QStringLiteral("t_dev"), 60}, {QStringLiteral("t_rec"), 90}, {QStringLiteral("annotator"), QStringLiteral("ana")},
+                        {QStringLiteral("failure_mode"), QStringLiteral("drop")}},
+            QJsonObject{{QStringLiteral("trajectory"), QStringLiteral("episode_7")}, {QStringLiteral("outcome"), QStringLiteral("clean success")},
+                        {QStringLiteral("annotator"), QStringLiteral("ana")}}};
+        file.write(QJsonDocument(QJsonObject{{QStringLiteral("format"), QStringLiteral("failurespot-labels")}, {QStringLiteral("version"), 1},
+                                             {QStringLiteral("annotations"), rows}}).toJson());
+        file.close();
+        const QString db = m_dir.filePath(QStringLiteral("g1.sqlite"));
+        const CliResult import = run({QStringLiteral("labels"), QStringLiteral("import"), db, labels, QStringLiteral("--dataset"), m_folder});
+        QVERIFY2(import.code == 0, import.err.constData());
+        const QString out = m_dir.filePath(QStringLiteral("labels.jsonl"));
+        const CliResult exported = run({QStringLiteral("labels"), QStringLiteral("export"), db, QStringLiteral("--format"), QStringLiteral("lerobot"),
+                                        QStringLiteral("--data"), m_folder, QStringLiteral("-o"), out});
+        QVERIFY2(exported.code == 0, exported.err.constData());
+        QFile result(out);
+        QVERIFY(result.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = result.readAll().trimmed().split('\n');
+        QCOMPARE(lines.size(), 2);
+        const QJsonObject first = QJsonDocument::fromJson(lines[0]).object();
+        QCOMPARE(first.value(QStringLiteral("episode_index")).toInt(), 4);
+        QCOMPARE(first.value(QStringLiteral("outcome")).toString(), QStringLiteral("recovered"));
+        QCOMPARE(first.value(QStringLiteral("t_dev_frame_index")).toInt(), 60);
+        QCOMPARE(first.value(QStringLiteral("t_dev_timestamp")).toDouble(), 2.0);
+        QCOMPARE(first.value(QStringLiteral("t_rec_timestamp")).toDouble(), 3.0);
+        QCOMPARE(first.value(QStringLiteral("failure_mode")).toString(), QStringLiteral("drop"));
+        const QJsonObject second = QJsonDocument::fromJson(lines[1]).object();
+        QCOMPARE(second.value(QStringLiteral("episode_index")).toInt(), 7);
+        QVERIFY(second.value(QStringLiteral("t_dev_frame_index")).isNull());
+        const CliResult noData = run({QStringLiteral("labels"), QStringLiteral("export"), db, QStringLiteral("--format"), QStringLiteral("lerobot"),
+                                      QStringLiteral("-o"), out});
+        QVERIFY2(noData.code != 0 && noData.err.contains("--data"), noData.err.constData());
+    }
+
     void signalsTrainAndScore()
     {
         const QString signals = m_dir.filePath(QStringLiteral("signals.csv"));
