@@ -19,6 +19,19 @@ protected:
     std::unique_ptr<PgTestServer> m_server;
     bool m_postgres = false; // the current global row
 
+    // A new, empty database of the current backend: a file in m_dir, or a database on the
+    // suite's server.
+    QString freshLocation()
+    {
+        ++m_freshLocations;
+        if (!m_postgres)
+            return m_dir.filePath(QStringLiteral("labels%1.db").arg(m_freshLocations));
+        const QString url = m_server->createDatabase(QStringLiteral("t%1").arg(m_freshLocations));
+        if (url.isEmpty())
+            qFatal("%s", qPrintable(m_server->error()));
+        return url;
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
@@ -40,4 +53,7 @@ private Q_SLOTS:
         if (m_postgres && !m_server->isRunning())
             QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
     }
+
+private:
+    int m_freshLocations = 0;
 };

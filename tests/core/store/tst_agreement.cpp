@@ -1,3 +1,5 @@
+#include "storetestlabels.h"
+
 #include "store/agreement.h"
 
 #include <QJsonArray>
@@ -14,15 +16,7 @@ private:
     static Annotation label(const QString &trajectory, const QString &annotator, Outcome outcome, int tDev = -1, int tRec = -1,
                             AnnotationStatus status = AnnotationStatus::Labeled)
     {
-        Annotation a;
-        a.dataset = QStringLiteral("fp");
-        a.trajectory = trajectory;
-        a.annotator = annotator;
-        a.outcome = outcome;
-        a.tDev = tDev;
-        a.tRec = tRec;
-        a.status = status;
-        return a;
+        return storeTestLabel(QStringLiteral("fp"), trajectory, annotator, outcome, tDev, tRec, status);
     }
 
     static LabelSet set(const std::vector<std::pair<QString, int>> &lengths, std::vector<Annotation> annotations)

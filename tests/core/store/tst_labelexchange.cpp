@@ -1,3 +1,4 @@
+#include "storetestlabels.h"
 #include "testfiles.h"
 
 #include "data/datasetfingerprint.h"
@@ -37,15 +38,7 @@ private:
 
     Annotation label(const QString &trajectory, const QString &annotator, Outcome outcome, int tDev = -1, int tRec = -1) const
     {
-        Annotation a;
-        a.dataset = m_fingerprint;
-        a.trajectory = trajectory;
-        a.annotator = annotator;
-        a.outcome = outcome;
-        a.tDev = tDev;
-        a.tRec = tRec;
-        a.status = AnnotationStatus::Labeled;
-        return a;
+        return storeTestLabel(m_fingerprint, trajectory, annotator, outcome, tDev, tRec);
     }
 
     // demo1 (T 7, success), demo_2 (T 5, failed), demo_10 (T 6, success), two annotators.

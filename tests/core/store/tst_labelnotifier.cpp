@@ -20,19 +20,11 @@ class TestLabelNotifier : public BothBackendsTest
     Q_OBJECT
 
 private:
-    int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-live");
 
     std::unique_ptr<LabelStore> freshStore()
     {
-        ++m_counter;
-        QString location = m_dir.filePath(QStringLiteral("live%1.db").arg(m_counter));
-        if (m_postgres) {
-            location = m_server->createDatabase(QStringLiteral("n%1").arg(m_counter));
-            if (location.isEmpty())
-                qFatal("%s", qPrintable(m_server->error()));
-        }
-        auto store = std::make_unique<LabelStore>(location);
+        auto store = std::make_unique<LabelStore>(freshLocation());
         std::vector<TrajectoryRecord> records;
         for (int k = 0; k < 3; ++k)
             records.push_back({QStringLiteral("traj-%1").arg(k), 0, QStringLiteral("task"), 100, false});

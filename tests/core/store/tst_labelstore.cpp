@@ -1,5 +1,6 @@
 #include "bothbackendstest.h"
 #include "oldschemadatabase.h"
+#include "storetestlabels.h"
 #include "store/labelstore.h"
 #include "store/labeltime.h"
 #include "store/schemamigrator.h"
@@ -28,20 +29,7 @@ class TestLabelStore : public BothBackendsTest
     Q_OBJECT
 
 private:
-    int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-sample");
-
-    // A new, empty database of the current backend.
-    QString freshLocation()
-    {
-        ++m_counter;
-        if (!m_postgres)
-            return m_dir.filePath(QStringLiteral("labels%1.db").arg(m_counter));
-        const QString url = m_server->createDatabase(QStringLiteral("t%1").arg(m_counter));
-        if (url.isEmpty())
-            qFatal("%s", qPrintable(m_server->error()));
-        return url;
-    }
 
     // A connection of its own, outside LabelStore (closed by the caller's removeDatabase).
     static QSqlDatabase rawConnection(const QString &location, const QString &name)
@@ -61,14 +49,7 @@ private:
 
     Annotation failure(int tDev = 4) const
     {
-        Annotation a;
-        a.dataset = m_dataset;
-        a.trajectory = QStringLiteral("bad");
-        a.outcome = Outcome::Failure;
-        a.status = AnnotationStatus::Labeled;
-        a.tDev = tDev;
-        a.annotator = QStringLiteral("ann");
-        return a;
+        return failureLabel(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"), tDev);
     }
 
 private Q_SLOTS:

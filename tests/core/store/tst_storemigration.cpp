@@ -1,4 +1,5 @@
 #include "pgtestserver.h"
+#include "storetestlabels.h"
 #include "store/labelstore.h"
 #include "store/storebackend.h"
 #include "store/storeerror.h"
@@ -27,13 +28,7 @@ private:
 
     Annotation label(const QString &trajectory, const QString &annotator, int tDev) const
     {
-        Annotation a;
-        a.dataset = m_dataset;
-        a.trajectory = trajectory;
-        a.annotator = annotator;
-        a.outcome = Outcome::Failure;
-        a.status = AnnotationStatus::Labeled;
-        a.tDev = tDev;
+        Annotation a = failureLabel(m_dataset, trajectory, annotator, tDev);
         a.secondsSpent = 1.0 / 3.0;
         a.timestepsWatched = tDev + 11; // T = 30
         a.note = QStringLiteral("grip slips, 'twice' \\ then drops");

@@ -1,5 +1,6 @@
 #include "bothbackendstest.h"
 #include "oldschemadatabase.h"
+#include "storetestlabels.h"
 #include "testfiles.h"
 
 #include "data/datasetfingerprint.h"
@@ -38,17 +39,6 @@ private:
     std::unique_ptr<RolloutDataset> m_dataset;
     QString m_fingerprint;
 
-    QString freshLocation()
-    {
-        ++m_counter;
-        if (!m_postgres)
-            return m_dir.filePath(QStringLiteral("taxonomy%1.db").arg(m_counter));
-        const QString url = m_server->createDatabase(QStringLiteral("tx%1").arg(m_counter));
-        if (url.isEmpty())
-            qFatal("%s", qPrintable(m_server->error()));
-        return url;
-    }
-
     std::unique_ptr<LabelStore> freshStore()
     {
         auto store = std::make_unique<LabelStore>(freshLocation());
@@ -58,20 +48,14 @@ private:
 
     Annotation failure(const QString &mode, const QString &annotator = QStringLiteral("ann")) const
     {
-        Annotation a;
-        a.dataset = m_fingerprint;
-        a.trajectory = QStringLiteral("demo_2"); // the failed rollout, T = 5
-        a.annotator = annotator;
-        a.outcome = Outcome::Failure;
-        a.status = AnnotationStatus::Labeled;
-        a.tDev = 2;
+        Annotation a = failureLabel(m_fingerprint, QStringLiteral("demo_2"), annotator, 2); // the failed rollout, T = 5
         a.failureMode = mode;
         return a;
     }
 
     QString writeFile(const QString &name, const QByteArray &bytes)
     {
-        const QString file = m_dir.filePath(QStringLiteral("%1-%2").arg(m_counter).arg(name));
+        const QString file = m_dir.filePath(QStringLiteral("%1-%2").arg(++m_counter).arg(name));
         testfiles::writeBytes(file, bytes);
         return file;
     }

@@ -1,5 +1,6 @@
 #include "bothbackendstest.h"
 #include "oldschemadatabase.h"
+#include "storetestlabels.h"
 #include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
@@ -25,20 +26,8 @@ class TestWorkAssignment : public BothBackendsTest
     Q_OBJECT
 
 private:
-    int m_counter = 0;
     const QString m_dataset = QStringLiteral("fp-team");
     static constexpr int kTrajectories = 40;
-
-    QString freshLocation()
-    {
-        ++m_counter;
-        if (!m_postgres)
-            return m_dir.filePath(QStringLiteral("team%1.db").arg(m_counter));
-        const QString url = m_server->createDatabase(QStringLiteral("w%1").arg(m_counter));
-        if (url.isEmpty())
-            qFatal("%s", qPrintable(m_server->error()));
-        return url;
-    }
 
     // t0 ... t39, length 50; every third rollout failed, the others' outcome is unknown.
     std::unique_ptr<LabelStore> freshStore()
@@ -65,16 +54,7 @@ private:
     Annotation label(const QString &trajectory, const QString &annotator, Outcome outcome, int tDev,
                      AnnotationStatus status = AnnotationStatus::Labeled) const
     {
-        Annotation a;
-        a.dataset = m_dataset;
-        a.trajectory = trajectory;
-        a.annotator = annotator;
-        a.outcome = outcome;
-        a.status = status;
-        a.tDev = tDev;
-        if (outcome == Outcome::Recovered)
-            a.tRec = tDev + 1;
-        return a;
+        return storeTestLabel(m_dataset, trajectory, annotator, outcome, tDev, outcome == Outcome::Recovered ? tDev + 1 : -1, status);
     }
 
 private Q_SLOTS:
