@@ -110,6 +110,7 @@ private Q_SLOTS:
         if (!shared.exists())
             QSKIP(qPrintable(QStringLiteral("no shared data at %1: the real datasets cannot be opened").arg(shared.path())));
         QTest::newRow("pi0-libero10") << shared.filePath(QStringLiteral("pi0-libero10"));
+        QTest::newRow("lerobot-g1") << shared.filePath(QStringLiteral("lerobot-g1"));
         for (const QString &folder : {QStringLiteral("pi05-robocasa"), QStringLiteral("robosuite-demos")}) {
             const QDir d(shared.filePath(folder));
             for (const QFileInfo &f : d.entryInfoList({QStringLiteral("*.h5"), QStringLiteral("*.hdf5")}, QDir::Files, QDir::Name))
@@ -155,6 +156,25 @@ private Q_SLOTS:
             QVERIFY2(!r.out.contains(QStringLiteral("queue ranked: 0 trajectories")), qPrintable(log));
         const QImage shot(png);
         QVERIFY2(!shot.isNull() && shot.width() >= 800, qPrintable(png));
+    }
+
+    // The real LeRobot v2.1 folder as a LeRobot user opens it (no conversion): every episode
+    // ranked by a detector on its state and action features.
+    void lerobotG1OpensToARankedQueueOfEveryEpisode()
+    {
+        const QString path = QDir(QStringLiteral(FS_SHARED_DATA_DIR)).filePath(QStringLiteral("lerobot-g1"));
+        if (!QFileInfo::exists(path + QStringLiteral("/meta/info.json")))
+            QSKIP(qPrintable(QStringLiteral("no %1: the real LeRobot dataset cannot be opened").arg(path)));
+        const QString work = m_dir.filePath(QStringLiteral("lerobot-g1-queue"));
+        QVERIFY(QDir().mkpath(work));
+        const QString png = QDir(work).filePath(QStringLiteral("window.png"));
+        const GuiResult r = runWorkbench(work, {path, QStringLiteral("--screenshot"), png, QStringLiteral("--db"),
+                                                QDir(work).filePath(QStringLiteral("labels.db")), QStringLiteral("--screenshot-timeout"),
+                                                QString::number(kScreenshotTimeoutSeconds)});
+        const QString log = r.out + r.err;
+        QVERIFY2(r.code == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.code).arg(log)));
+        QVERIFY2(r.out.contains(QStringLiteral("failurespot: queue ranked: 100 trajectories")), qPrintable(log));
+        QVERIFY(!QImage(png).isNull());
     }
 
     // Real SO-101 episodes have outcomes and features but no chunks or signals for weak labels:
