@@ -66,8 +66,9 @@ class Dataset:
     def __iter__(self) -> Iterator[Trajectory]: ...
     def keys(self) -> list[str]: ...
 
-def open(path: str) -> Dataset:
-    """Opens a rollout file, a robomimic/LIBERO HDF5 file, a folder of them or the pi0 JSON-lines folder."""
+def open(path: str, features: str = "") -> Dataset:
+    """Opens a rollout file, a robomimic/LIBERO HDF5 file, a LeRobot dataset folder, a folder of them or the pi0
+    JSON-lines folder; `features` names a LeRobot per-frame column to use as the features."""
 
 class RolloutWriter:
     """Records rollouts one trajectory at a time; the file appears at `path` only when closed cleanly."""

@@ -34,8 +34,7 @@ public:
     py::array_t<float> features()
     {
         const auto d = data();
-        return view(d, d->features.data(), {d->features.rows(), d->features.cols()},
-                    {d->features.cols() * py::ssize_t(sizeof(float)), py::ssize_t(sizeof(float))});
+        return rowsView(d, d->features);
     }
     py::array_t<float> actionChunks()
     {
@@ -46,8 +45,7 @@ public:
     py::array_t<float> actions()
     {
         const auto d = data();
-        return view(d, d->actions.data(), {d->actions.rows(), d->actions.cols()},
-                    {d->actions.cols() * py::ssize_t(sizeof(float)), py::ssize_t(sizeof(float))});
+        return rowsView(d, d->actions);
     }
     py::array_t<int> envStep()
     {
@@ -134,6 +132,12 @@ private:
         py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
         return a;
     }
+    // A (rows, columns) array over one of the loaded row-major matrices.
+    static py::array_t<float> rowsView(const std::shared_ptr<const TrajectoryData> &d, const RowMatrixXf &m)
+    {
+        const py::ssize_t f = sizeof(float);
+        return view(d, m.data(), {m.rows(), m.cols()}, {m.cols() * f, f});
+    }
 
     std::shared_ptr<const RolloutDataset> m_dataset;
     int m_index;
@@ -143,10 +147,10 @@ private:
 class Dataset
 {
 public:
-    explicit Dataset(const std::string &path)
+    explicit Dataset(const std::string &path, const std::string &features = {})
     {
         py::gil_scoped_release release;
-        m_dataset = openRolloutDataset(QString::fromStdString(path));
+        m_dataset = openRolloutDataset(QString::fromStdString(path), QString::fromStdString(features));
     }
     int size() const { return m_dataset->size(); }
     Trajectory at(int index) const
@@ -247,9 +251,11 @@ void bindDataset(py::module_ &m)
         .def("keys", &Dataset::keys, "The trajectories' keys, in order.")
         .def("__repr__", &Dataset::repr);
 
-    m.def("open", [](const std::string &path) { return Dataset(path); }, py::arg("path"),
-          "Opens a rollout dataset: a FailureSpot rollout file, a robomimic/LIBERO HDF5 file, a folder of them or the pi0 "
-          "JSON-lines folder. Raises failurespot.DataError naming the file for a malformed one.");
+    m.def("open", [](const std::string &path, const std::string &features) { return Dataset(path, features); },
+          py::arg("path"), py::arg("features") = std::string(),
+          "Opens a rollout dataset: a FailureSpot rollout file, a robomimic/LIBERO HDF5 file, a LeRobot dataset folder (v2.1 "
+          "or v3.0), a folder of them or the pi0 JSON-lines folder. `features` names a LeRobot per-frame column to use as "
+          "the features (default: its numeric features). Raises failurespot.DataError naming the file for a malformed one.");
 }
 
 } // namespace failurespot::python

@@ -56,6 +56,21 @@ class TestFailureSpot(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
+    def test_lerobot_folder(self):
+        """A LeRobot dataset folder opens as it is; `features` picks one per-frame column."""
+        folder = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "lerobot-g1")
+        if not os.path.exists(os.path.join(folder, "meta", "info.json")):
+            self.skipTest("../shared/data/lerobot-g1 is absent: the LeRobot dataset is not opened")
+        d = fs.open(folder)
+        self.assertEqual(len(d), 100)
+        first = d[0]
+        self.assertEqual(first.key, "episode_0")
+        self.assertEqual(first.features.shape, (479, 52))  # action 26 + observation.state 26
+        only = fs.open(folder, features="observation.state")
+        np.testing.assert_array_equal(only[0].features, first.features[:, 26:])
+        with self.assertRaises(fs.DataError):
+            fs.open(folder, features="no.such.column")
+
     def test_round_trip(self):
         path = os.path.join(self.dir, "recorded.h5")
         written = record(path)
