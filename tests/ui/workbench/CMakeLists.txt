@@ -6,7 +6,7 @@ fs_add_test(NAME tst_workbencherrors SOURCES tst_workbencherrors.cpp workbenchte
 fs_add_test(NAME tst_workbenchwindow SOURCES tst_workbenchwindow.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_workbenchcameras SOURCES tst_workbenchcameras.cpp workbenchtestdata.h LIBS ui)
 # The workbench against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
-fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h ../../core/store/pgtestserver.cpp LIBS ui)
+fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h LIBS ui fs_pgtestserver)
 target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
 # It asserts the GUI thread never stalls for 100 ms while a retrain runs: a measurement that
 # needs the machine to itself, not shared with the 20-process team load test.
@@ -14,6 +14,7 @@ set_tests_properties(tst_workbenchretraining PROPERTIES RUN_SERIAL TRUE)
 fs_add_test(NAME tst_workbenchfeatures SOURCES tst_workbenchfeatures.cpp workbenchtestdata.h LIBS ui)
 # The session, the controllers and the workbench's words, each without a window.
 fs_add_test(NAME tst_workbenchsession SOURCES tst_workbenchsession.cpp workbenchtestdata.h LIBS ui)
+fs_add_test(NAME tst_workbenchcontroller SOURCES tst_workbenchcontroller.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_workbenchtext SOURCES tst_workbenchtext.cpp LIBS ui)
 fs_add_test(NAME tst_resumecontroller SOURCES tst_resumecontroller.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_projectopener SOURCES tst_projectopener.cpp workbenchtestdata.h LIBS ui)
