@@ -49,6 +49,7 @@ fs_core_layer(data
     data/hdf5trajectoryscan.cpp
     data/lowdimfeatures.cpp
     data/hdf5camerascan.cpp
+    data/hdf5groupscan.cpp
     data/naturalorder.cpp
     data/rolloutdataset.cpp
     data/rolloutwriter.cpp

@@ -188,26 +188,29 @@ std::vector<int> readIntegers(const H5::DataSet &dataset)
     return values;
 }
 
-QStringList childGroups(const H5::Group &group)
+namespace {
+
+QStringList childrenOfType(const H5::Group &group, H5G_obj_t type)
 {
     QStringList names;
     const hsize_t count = group.getNumObjs();
     for (hsize_t i = 0; i < count; ++i) {
-        if (group.getObjTypeByIdx(i) == H5G_GROUP)
+        if (group.getObjTypeByIdx(i) == type)
             names << QString::fromStdString(group.getObjnameByIdx(i));
     }
     return names;
 }
 
+} // namespace
+
+QStringList childGroups(const H5::Group &group)
+{
+    return childrenOfType(group, H5G_GROUP);
+}
+
 QStringList childDatasets(const H5::Group &group)
 {
-    QStringList names;
-    const hsize_t count = group.getNumObjs();
-    for (hsize_t i = 0; i < count; ++i) {
-        if (group.getObjTypeByIdx(i) == H5G_DATASET)
-            names << QString::fromStdString(group.getObjnameByIdx(i));
-    }
-    return names;
+    return childrenOfType(group, H5G_DATASET);
 }
 
 QStringList attributeNames(const H5::H5Object &object)

@@ -1,7 +1,7 @@
 #include "hdf5camerascan.h"
 
-#include "dataerror.h"
 #include "hdf5access.h"
+#include "hdf5groupscan.h"
 #include "naturalorder.h"
 #include "rolloutformat.h"
 
@@ -41,22 +41,10 @@ int defaultRank(const CameraInfo &c)
     return 2;
 }
 
-class CameraScan
+class CameraScan : public Hdf5GroupScan
 {
 public:
-    CameraScan(const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
-        : m_group(group), m_t(t), m_dataset(dataset)
-    {
-    }
-
-    void problem(const QString &field, const QString &message)
-    {
-        m_t.problems << DataError::format(m_dataset.path, m_t.key, field, message);
-    }
-    void note(const QString &field, const QString &message)
-    {
-        m_t.notes << DataError::format(m_dataset.path, m_t.key, field, message);
-    }
+    using Hdf5GroupScan::Hdf5GroupScan;
 
     void scanInFile(std::vector<CameraInfo> &out)
     {
@@ -91,10 +79,10 @@ public:
                            .arg(typeSize));
                 continue;
             }
-            if (m_t.numSamples > 0 && int(shape[0]) != m_t.numSamples) {
+            if (m_info.numSamples > 0 && int(shape[0]) != m_info.numSamples) {
                 const QString message = QStringLiteral("%1 frames, but the trajectory has N = %2 env steps")
                                             .arg(shape[0])
-                                            .arg(m_t.numSamples);
+                                            .arg(m_info.numSamples);
                 if (!isDefault) {
                     note(field, QStringLiteral("not read as a camera: %1").arg(message));
                     continue;
@@ -118,13 +106,7 @@ public:
         attributes.prepend(QLatin1String(format::kVideo));
         for (const QString &attribute : attributes) {
             const QString field = u'@' + attribute;
-            std::optional<QString> video;
-            try {
-                video = stringAttribute(m_group, attribute);
-            } catch (const FieldError &e) {
-                problem(field, e.message);
-                continue;
-            }
+            const std::optional<QString> video = string(attribute);
             if (!video || video->isEmpty())
                 continue;
             const QString absolute = QFileInfo(m_dataset.path).absoluteDir().absoluteFilePath(*video);
@@ -136,11 +118,6 @@ public:
                 note(field, QStringLiteral("video file does not exist: %1").arg(absolute));
         }
     }
-
-private:
-    const H5::Group &m_group;
-    TrajectoryInfo &m_t;
-    DatasetInfo &m_dataset;
 };
 
 } // namespace

@@ -1,7 +1,7 @@
 #include "hdf5trajectoryscan.h"
 
-#include "dataerror.h"
 #include "hdf5camerascan.h"
+#include "hdf5groupscan.h"
 #include "hdf5access.h"
 #include "lowdimfeatures.h"
 #include "rolloutformat.h"
@@ -17,64 +17,6 @@ using namespace hdf5;
 
 namespace {
 
-class GroupScan
-{
-public:
-    GroupScan(const H5::Group &group, TrajectoryInfo &info, DatasetInfo &dataset)
-        : m_group(group), m_info(info), m_dataset(dataset)
-    {
-    }
-
-    void problem(const QString &field, const QString &message)
-    {
-        m_info.problems << DataError::format(m_dataset.path, m_info.key, field, message);
-    }
-
-    std::optional<long long> integer(const char *name)
-    {
-        try {
-            return integerAttribute(m_group, QLatin1String(name));
-        } catch (const FieldError &e) {
-            problem(QLatin1String("@") + QLatin1String(name), e.message);
-            return std::nullopt;
-        }
-    }
-
-    std::optional<QString> string(const char *name)
-    {
-        try {
-            return stringAttribute(m_group, QLatin1String(name));
-        } catch (const FieldError &e) {
-            problem(QLatin1String("@") + QLatin1String(name), e.message);
-            return std::nullopt;
-        }
-    }
-
-    // Shape of a dataset, or nullopt when it is absent or is not a dataset.
-    std::optional<std::vector<hsize_t>> shape(const char *path, H5T_class_t *typeClass = nullptr,
-                                              size_t *typeSize = nullptr)
-    {
-        const QString name = QLatin1String(path);
-        if (!linkExists(m_group, name))
-            return std::nullopt;
-        if (m_group.childObjType(path) != H5O_TYPE_DATASET) {
-            problem(name, QStringLiteral("expected a dataset, found a group"));
-            return std::nullopt;
-        }
-        H5::DataSet dataset = m_group.openDataSet(path);
-        if (typeClass)
-            *typeClass = dataset.getTypeClass();
-        if (typeSize)
-            *typeSize = dataset.getDataType().getSize();
-        return shapeOf(dataset);
-    }
-
-private:
-    const H5::Group &m_group;
-    TrajectoryInfo &m_info;
-    DatasetInfo &m_dataset;
-};
-
 QString languageInstruction(const QString &problemInfo)
 {
     // LIBERO keeps the instruction in the dataset-wide problem_info JSON.
@@ -82,7 +24,7 @@ QString languageInstruction(const QString &problemInfo)
     return doc.object().value(QStringLiteral("language_instruction")).toString();
 }
 
-void scanActions(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
+void scanActions(Hdf5GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
 {
     H5T_class_t typeClass{};
     if (auto shape = scan.shape(format::kActions, &typeClass)) {
@@ -122,7 +64,7 @@ void scanActions(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, Dat
     t.notes << QStringLiteral("no actions");
 }
 
-void scanPolicyOutputs(GroupScan &scan, TrajectoryInfo &t, DatasetInfo &dataset)
+void scanPolicyOutputs(Hdf5GroupScan &scan, TrajectoryInfo &t, DatasetInfo &dataset)
 {
     H5T_class_t featureType{}, chunkType{}, stepType{};
     auto features = scan.shape(format::kFeatures, &featureType);
@@ -203,7 +145,7 @@ void scanPolicyOutputs(GroupScan &scan, TrajectoryInfo &t, DatasetInfo &dataset)
 
 // Named signals must have one value per timestamp; the dataset's signal list is the set
 // the first trajectory carries (the writer gives every trajectory the same set).
-void scanSignals(GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
+void scanSignals(Hdf5GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
 {
     if (!linkExists(group, QLatin1String(format::kSignals)))
         return;
@@ -236,7 +178,7 @@ TrajectoryInfo scanTrajectoryGroup(const H5::Group &data, const QString &key, in
     t.index = index;
     t.key = key;
     H5::Group group = data.openGroup(key.toStdString());
-    GroupScan scan(group, t, dataset);
+    Hdf5GroupScan scan(group, t, dataset);
 
     t.taskId = int(scan.integer(format::kTaskId).value_or(-1));
     t.task = scan.string(format::kTask).value_or(QString());
