@@ -174,15 +174,14 @@ bool ClaimLedger::release(qint64 datasetId, const QString &key, const QString &a
 
 std::vector<Claim> ClaimLedger::live(qint64 datasetId) const
 {
-    QSqlQuery q = run(m_db,
+    return rowsOf(run(m_db,
                       QStringLiteral("SELECT t.trajectory_key, c.annotator, c.claimed_at, c.expires_at FROM claims c "
                                      "JOIN trajectories t ON t.id = c.trajectory_id WHERE t.dataset_id = ? AND c.expires_at > ? "
                                      "ORDER BY t.id, c.annotator"),
-                      {datasetId, now()}, m_database);
-    std::vector<Claim> out;
-    while (q.next())
-        out.push_back(Claim{q.value(0).toString(), q.value(1).toString(), parseTime(q.value(2)), parseTime(q.value(3))});
-    return out;
+                      {datasetId, now()}, m_database),
+                  [](const QSqlQuery &q) {
+                      return Claim{q.value(0).toString(), q.value(1).toString(), parseTime(q.value(2)), parseTime(q.value(3))};
+                  });
 }
 
 } // namespace failurespot

@@ -124,7 +124,7 @@ void LabelStore::registerDataset(const QString &fingerprint, const QString &data
 std::vector<TrajectoryRecord> LabelStore::trajectories(const QString &fingerprint)
 {
     QSqlDatabase db = connection();
-    QSqlQuery q = run(db, QStringLiteral("SELECT t.trajectory_key, t.task_id, t.task, t.length, t.success FROM trajectories t "
+    return rowsOf(run(db, QStringLiteral("SELECT t.trajectory_key, t.task_id, t.task, t.length, t.success FROM trajectories t "
                                          "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? ORDER BY t.id"),
                       {fingerprint}, m_path);
     std::vector<TrajectoryRecord> out;

@@ -19,8 +19,7 @@ qint64 LabelStore::addModelVersion(const ModelVersion &m)
     return writeTransaction(QString(), [&](QSqlDatabase &db) {
         return insertId(db, QStringLiteral("INSERT INTO model_versions (dataset_id, kind, parent_id, config_json, metrics_json, file_path, created_at) "
                                            "VALUES (?, ?, ?, ?, ?, ?, ?)"),
-                   {dataset ? QVariant(dataset) : QVariant(QMetaType(QMetaType::LongLong)), m.kind,
-                    m.parent ? QVariant(m.parent) : QVariant(QMetaType(QMetaType::LongLong)),
+                   {nullableId(dataset), m.kind, nullableId(m.parent),
                     QString::fromUtf8(QJsonDocument(m.config).toJson(QJsonDocument::Compact)),
                     QString::fromUtf8(QJsonDocument(m.metrics).toJson(QJsonDocument::Compact)),
                     nonNull(m.filePath), now()},
@@ -31,14 +30,13 @@ qint64 LabelStore::addModelVersion(const ModelVersion &m)
 std::vector<ModelVersion> LabelStore::modelVersions(const QString &fingerprint)
 {
     QSqlDatabase db = connection();
-    QSqlQuery q = run(db, QStringLiteral("SELECT m.id, m.kind, m.parent_id, m.config_json, m.metrics_json, m.file_path, m.created_at "
+    return rowsOf(run(db, QStringLiteral("SELECT m.id, m.kind, m.parent_id, m.config_json, m.metrics_json, m.file_path, m.created_at "
                                          "FROM model_versions m JOIN datasets d ON d.id = m.dataset_id WHERE d.fingerprint = ? ORDER BY m.id"),
-                      {fingerprint}, m_path);
-    std::vector<ModelVersion> out;
-    while (q.next())
-        out.push_back(ModelVersion{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toLongLong(),
-                                   parseJson(q.value(3)), parseJson(q.value(4)), q.value(5).toString(), parseTime(q.value(6))});
-    return out;
+                      {fingerprint}, m_path),
+                  [&](const QSqlQuery &q) {
+                      return ModelVersion{q.value(0).toLongLong(), fingerprint, q.value(1).toString(), q.value(2).toLongLong(),
+                                          parseJson(q.value(3)), parseJson(q.value(4)), q.value(5).toString(), parseTime(q.value(6))};
+                  });
 }
 
 qint64 LabelStore::addRound(const SelectionRound &r)
@@ -49,7 +47,7 @@ qint64 LabelStore::addRound(const SelectionRound &r)
         ids.push_back(trajectoryId(r.dataset, key));
     return writeTransaction(QString(), [&](QSqlDatabase &db) {
         const qint64 id = insertId(db, QStringLiteral("INSERT INTO rounds (dataset_id, strategy, budget, model_version_id, created_at) VALUES (?, ?, ?, ?, ?)"),
-                                   {dataset, r.strategy, r.budget, r.modelVersion ? QVariant(r.modelVersion) : QVariant(QMetaType(QMetaType::LongLong)), now()},
+                                   {dataset, r.strategy, r.budget, nullableId(r.modelVersion), now()},
                                    m_path);
         for (size_t k = 0; k < ids.size(); ++k)
             run(db, QStringLiteral("INSERT INTO round_entries (round_id, rank, trajectory_id, uncertainty) VALUES (?, ?, ?, ?)"),

@@ -100,6 +100,11 @@ QVariant nullableInt(int v)
     return v < 0 ? QVariant(QMetaType(QMetaType::Int)) : QVariant(v);
 }
 
+QVariant nullableId(qint64 id)
+{
+    return id == 0 ? QVariant(QMetaType(QMetaType::LongLong)) : QVariant(id);
+}
+
 QVariant nullableText(const QString &s)
 {
     return s.isEmpty() ? QVariant(QMetaType(QMetaType::QString)) : QVariant(s);

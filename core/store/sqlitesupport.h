@@ -6,6 +6,8 @@
 #include <QVariant>
 
 #include <initializer_list>
+#include <type_traits>
+#include <vector>
 
 namespace failurespot::sql {
 
@@ -35,8 +37,19 @@ StoreError failure(const QSqlDatabase &db, const QSqlQuery &q, const QString &da
 QString now();
 QDateTime parseTime(const QVariant &v);
 
-// -1 / empty string <-> NULL.
+// -1 / 0 / empty string <-> NULL.
 QVariant nullableInt(int v);
+QVariant nullableId(qint64 id);
 QVariant nullableText(const QString &s);
+
+// The remaining rows of a query run by run(), each made into a value by `fromRow`.
+template <typename FromRow>
+auto rowsOf(QSqlQuery q, FromRow fromRow)
+{
+    std::vector<std::decay_t<std::invoke_result_t<FromRow &, const QSqlQuery &>>> out;
+    while (q.next())
+        out.push_back(fromRow(static_cast<const QSqlQuery &>(q)));
+    return out;
+}
 
 } // namespace failurespot::sql

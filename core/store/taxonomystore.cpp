@@ -102,13 +102,12 @@ void TaxonomyStore::record(const QString &kind, const QString &author, const Mod
 
 std::vector<TaxonomyEvent> TaxonomyStore::events(qint64 afterId)
 {
-    QSqlQuery q = run(m_db, QStringLiteral("SELECT id, mode, author, kind, before_json, after_json, at FROM mode_events WHERE id > ? ORDER BY id"),
-                      {afterId}, m_database);
-    std::vector<TaxonomyEvent> out;
-    while (q.next())
-        out.push_back({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), q.value(3).toString(),
-                       parseJson(q.value(4)), parseJson(q.value(5)), parseTime(q.value(6))});
-    return out;
+    return rowsOf(run(m_db, QStringLiteral("SELECT id, mode, author, kind, before_json, after_json, at FROM mode_events WHERE id > ? ORDER BY id"),
+                      {afterId}, m_database),
+                  [](const QSqlQuery &q) {
+                      return TaxonomyEvent{q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), q.value(3).toString(),
+                                           parseJson(q.value(4)), parseJson(q.value(5)), parseTime(q.value(6))};
+                  });
 }
 
 qint64 TaxonomyStore::latestEventId()
