@@ -126,11 +126,8 @@ std::vector<TrajectoryRecord> LabelStore::trajectories(const QString &fingerprin
     QSqlDatabase db = connection();
     return rowsOf(run(db, QStringLiteral("SELECT t.trajectory_key, t.task_id, t.task, t.length, t.success FROM trajectories t "
                                          "JOIN datasets d ON d.id = t.dataset_id WHERE d.fingerprint = ? ORDER BY t.id"),
-                      {fingerprint}, m_path);
-    std::vector<TrajectoryRecord> out;
-    while (q.next())
-        out.push_back(recordFromRow(q, 0));
-    return out;
+                      {fingerprint}, m_path),
+                  [](const QSqlQuery &q) { return recordFromRow(q, 0); });
 }
 
 QStringList LabelStore::datasets()
