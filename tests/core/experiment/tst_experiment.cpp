@@ -1,5 +1,6 @@
+#include "simulatedrollouts.h"
+
 #include "experiment/experimentrunner.h"
-#include "sim/rolloutsimulator.h"
 
 #include <QDir>
 #include <QFile>
@@ -25,15 +26,7 @@ private:
 
     QString simulate(const char *policy)
     {
-        SimulationOptions o;
-        o.policy = QLatin1String(policy);
-        o.rolloutsPerTask = 8;
-        o.featureDim = 16;
-        o.frameSize = 0;
-        o.threads = 2;
-        const QString path = m_dir.filePath(QLatin1String(policy) + QStringLiteral(".h5"));
-        RolloutSimulator(o).write(path);
-        return path;
+        return simulatedrollouts::write(m_dir.filePath(QLatin1String(policy) + QStringLiteral(".h5")), QLatin1String(policy), 8);
     }
 
     ExperimentPlan plan() const

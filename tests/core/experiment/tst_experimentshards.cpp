@@ -1,3 +1,5 @@
+#include "simulatedrollouts.h"
+
 #include "data/dataerror.h"
 #include "experiment/experimentmanifest.h"
 #include "experiment/experimentmerge.h"
@@ -5,7 +7,6 @@
 #include "experiment/learningcurverunner.h"
 #include "experiment/paralleljobs.h"
 #include "experiment/shardspec.h"
-#include "sim/rolloutsimulator.h"
 
 #include <QDir>
 #include <QFile>
@@ -35,15 +36,7 @@ private:
 
     QString simulate(const char *policy, int rollouts, const QString &name)
     {
-        SimulationOptions o;
-        o.policy = QLatin1String(policy);
-        o.rolloutsPerTask = rollouts;
-        o.featureDim = 16;
-        o.frameSize = 0;
-        o.threads = 2;
-        const QString path = m_dir.filePath(name + QStringLiteral(".h5"));
-        RolloutSimulator(o).write(path);
-        return path;
+        return simulatedrollouts::write(m_dir.filePath(name + QStringLiteral(".h5")), QLatin1String(policy), rollouts);
     }
 
     ExperimentPlan plan(const QString &out) const

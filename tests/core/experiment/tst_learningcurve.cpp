@@ -1,3 +1,5 @@
+#include "simulatedrollouts.h"
+
 #include "active/activelearning.h"
 #include "data/dataerror.h"
 #include "data/rolloutdataset.h"
@@ -5,7 +7,6 @@
 #include "experiment/learningcurverunner.h"
 #include "experiment/learningcurvesummary.h"
 #include "experiment/pairedstatistics.h"
-#include "sim/rolloutsimulator.h"
 #include "store/datasetregistration.h"
 #include "store/labelstore.h"
 
@@ -75,14 +76,7 @@ private:
 private Q_SLOTS:
     void initTestCase()
     {
-        SimulationOptions o;
-        o.policy = QStringLiteral("pi0");
-        o.rolloutsPerTask = 30;
-        o.featureDim = 16;
-        o.frameSize = 0;
-        o.threads = 2;
-        m_file = m_dir.filePath(QStringLiteral("pi0.h5"));
-        RolloutSimulator(o).write(m_file);
+        m_file = simulatedrollouts::write(m_dir.filePath(QStringLiteral("pi0.h5")), QStringLiteral("pi0"), 30);
     }
 
     void scheduleRoundsToNearest()

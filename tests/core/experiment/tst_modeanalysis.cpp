@@ -1,7 +1,8 @@
+#include "simulatedrollouts.h"
+
 #include "data/rolloutdataset.h"
 #include "data/rolloutwriter.h"
 #include "experiment/modeanalysis.h"
-#include "sim/rolloutsimulator.h"
 
 #include <QJsonArray>
 #include <QTemporaryDir>
@@ -16,18 +17,6 @@ Q_DECLARE_METATYPE(failurespot::TrajectoryInfo)
 Q_DECLARE_METATYPE(failurespot::Annotation)
 
 namespace {
-
-SimulationOptions smallSimulation()
-{
-    SimulationOptions o;
-    o.policy = QStringLiteral("pi0");
-    o.tasks = 10;
-    o.rolloutsPerTask = 8;
-    o.featureDim = 16;
-    o.frameSize = 0;
-    o.threads = 0;
-    return o;
-}
 
 Annotation label(Outcome outcome, int tDev, const QString &mode)
 {
@@ -107,7 +96,7 @@ private Q_SLOTS:
     void labelsWinInTheAnalysis()
     {
         const QString path = m_dir.filePath(QStringLiteral("gt.h5"));
-        RolloutSimulator(smallSimulation()).write(path);
+        simulatedrollouts::write(path, QStringLiteral("pi0"), 8);
         const auto dataset = openRolloutDataset(path);
         // Relabel the first stagnating failure as a drop, and one ground-truth failure as clean.
         int relabelled = -1, cleaned = -1;
@@ -151,7 +140,7 @@ private Q_SLOTS:
     {
         // The same rollouts written without any ground truth, as real recordings come.
         const QString path = m_dir.filePath(QStringLiteral("plain.h5"));
-        const RolloutSimulator simulator(smallSimulation());
+        const RolloutSimulator simulator(simulatedrollouts::options(QStringLiteral("pi0"), 8));
         {
             RolloutWriter writer(path, simulator.datasetInfo());
             int i = 0;
