@@ -46,6 +46,17 @@ class TestRoundModel : public QObject
         return {i, !t.success, t.gtTDev, t.gtTRec, t.gtMode == QLatin1String("none") ? QString() : t.gtMode, 30.0};
     }
 
+    // Fine-tuning `pre`'s weights on the ground truth of the first `labels` non-audit trajectories.
+    RoundRequest fineTuning(const RoundModel &pre, size_t labels) const
+    {
+        RoundRequest r = quick();
+        r.pretrained = pre.pretrained;
+        r.randomReference = false;
+        for (size_t k = 0; k < labels; ++k)
+            r.labels.push_back(truth(m_audit.others[k]));
+        return r;
+    }
+
     // The audit labels an annotator would give: every audit member's ground truth.
     std::vector<HumanLabel> auditTruth() const
     {
@@ -137,11 +148,7 @@ private Q_SLOTS:
     void fineTuningUsesOnlyNonAuditLabels()
     {
         const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
-        RoundRequest r = quick();
-        r.pretrained = pre.pretrained;
-        r.randomReference = false;
-        for (size_t k = 0; k < 6; ++k)
-            r.labels.push_back(truth(m_audit.others[k]));
+        RoundRequest r = fineTuning(pre, 6);
         r.labels.push_back(truth(m_audit.members.front())); // measures, never trains
         const RoundModel m = trainRoundModel(*m_data, m_audit, r);
         QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("fine-tuning"));
@@ -158,11 +165,7 @@ private Q_SLOTS:
     void anAuditLabelNeverChangesTheDetector()
     {
         const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
-        RoundRequest r = quick();
-        r.pretrained = pre.pretrained;
-        r.randomReference = false;
-        for (size_t k = 0; k < 5; ++k)
-            r.labels.push_back(truth(m_audit.others[k]));
+        RoundRequest r = fineTuning(pre, 5);
         const RoundModel without = trainRoundModel(*m_data, m_audit, r);
         // The most extreme label there is: a failure from its first step, on a recorded success.
         int success = -1;
@@ -185,15 +188,9 @@ private Q_SLOTS:
     {
         const RoundModel pre = trainRoundModel(*m_data, m_audit, quick());
         for (SelectionStrategy strategy : {SelectionStrategy::Entropy, SelectionStrategy::Stratified, SelectionStrategy::Mixed}) {
-            RoundRequest r = quick();
-            r.pretrained = pre.pretrained;
+            RoundRequest r = fineTuning(pre, 4);
             r.strategy = strategy;
-            r.randomReference = false;
-            std::set<int> labeled;
-            for (size_t k = 0; k < 4; ++k) {
-                r.labels.push_back(truth(m_audit.others[k]));
-                labeled.insert(m_audit.others[k]);
-            }
+            const std::set<int> labeled(m_audit.others.begin(), m_audit.others.begin() + 4);
             const RoundModel m = trainRoundModel(*m_data, m_audit, r);
             const QueueRanking &q = m.ranking;
             QCOMPARE(q.strategy, strategy);
