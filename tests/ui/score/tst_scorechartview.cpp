@@ -1,5 +1,6 @@
 // Mouse navigation on the score chart: seeking by click and drag, wheel zoom and pan. The view
 // is driven through a ScorePanel because the panel is what builds its chart and axes.
+#include "scorepaneltest.h"
 #include "scoretestcurves.h"
 
 #include <QSignalSpy>
@@ -8,14 +9,11 @@
 using namespace failurespot;
 using namespace failurespot::testing;
 
-class TestScoreChartView : public QObject
+class TestScoreChartView : public ScorePanelTest
 {
     Q_OBJECT
 
 private Q_SLOTS:
-    void init();
-    void cleanup();
-
     void clickSeeks_data();
     void clickSeeks();
     void dragSeeksToReleasePosition();
@@ -23,24 +21,7 @@ private Q_SLOTS:
     void clickWithoutTrajectoryDoesNothing();
     void wheelZoomsAroundCursorAndDoubleClickResets();
     void shiftWheelPans();
-
-private:
-    ScorePanel *m_panel = nullptr;
 };
-
-void TestScoreChartView::init()
-{
-    m_panel = new ScorePanel;
-    m_panel->resize(900, 300);
-    m_panel->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_panel));
-}
-
-void TestScoreChartView::cleanup()
-{
-    delete m_panel;
-    m_panel = nullptr;
-}
 
 void TestScoreChartView::clickSeeks_data()
 {

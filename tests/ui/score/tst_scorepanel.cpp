@@ -1,3 +1,4 @@
+#include "scorepaneltest.h"
 #include "scoretestcurves.h"
 
 #include <QAreaSeries>
@@ -10,14 +11,11 @@
 using namespace failurespot;
 using namespace failurespot::testing;
 
-class TestScorePanel : public QObject
+class TestScorePanel : public ScorePanelTest
 {
     Q_OBJECT
 
 private Q_SLOTS:
-    void init();
-    void cleanup();
-
     void setCurvesFillsEverySeries();
     void alarmsAreWhereScoreReachesBand();
     void emptyVectorsHideTheirCurve_data();
@@ -31,24 +29,7 @@ private Q_SLOTS:
     void zoomButtonsKeepPlayheadInView();
     void themeFollowsPalette();
     void clearLeavesAnEmptyChartWithAHint();
-
-private:
-    ScorePanel *m_panel = nullptr;
 };
-
-void TestScorePanel::init()
-{
-    m_panel = new ScorePanel;
-    m_panel->resize(900, 300);
-    m_panel->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_panel));
-}
-
-void TestScorePanel::cleanup()
-{
-    delete m_panel;
-    m_panel = nullptr;
-}
 
 void TestScorePanel::setCurvesFillsEverySeries()
 {
