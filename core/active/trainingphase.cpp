@@ -1,28 +1,16 @@
 #include "trainingphase.h"
 
+#include <iterator>
+
 namespace failurespot {
 
 QString trainingPhaseId(TrainingPhase phase)
 {
-    switch (phase) {
-    case TrainingPhase::Loading:
-        return QStringLiteral("loading");
-    case TrainingPhase::WeakPretraining:
-        return QStringLiteral("weak pretraining");
-    case TrainingPhase::TrajectoryLabels:
-        return QStringLiteral("trajectory labels");
-    case TrainingPhase::FineTuning:
-        return QStringLiteral("fine-tuning");
-    case TrainingPhase::Scoring:
-        return QStringLiteral("scoring");
-    case TrainingPhase::Assessing:
-        return QStringLiteral("assessing");
-    case TrainingPhase::RandomReference:
-        return QStringLiteral("random reference");
-    case TrainingPhase::Loaded:
-        return QStringLiteral("loaded");
-    }
-    return {};
+    // In the enum's order. The label database and the model files hold these: they never change.
+    static constexpr const char *kIds[] = {"loading", "weak pretraining", "trajectory labels", "fine-tuning",
+                                           "scoring", "assessing",        "random reference",  "loaded"};
+    static_assert(std::size(kIds) == size_t(TrainingPhase::Loaded) + 1, "one id per phase");
+    return QString::fromLatin1(kIds[size_t(phase)]);
 }
 
 } // namespace failurespot
