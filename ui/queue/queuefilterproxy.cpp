@@ -14,6 +14,17 @@ QLocale collationLocale()
     return system.language() == QLocale::C ? QLocale(QLocale::English, QLocale::UnitedStates) : system;
 }
 
+// Stores a filter's new value; false when it is the value already set, so a setter refilters
+// (a reset of every view on the proxy) only on a real change.
+template <typename T>
+bool replaceFilterValue(T &filter, const T &value)
+{
+    if (filter == value)
+        return false;
+    filter = value;
+    return true;
+}
+
 } // namespace
 
 QueueFilterProxy::QueueFilterProxy(QObject *parent) : QSortFilterProxyModel(parent), m_collator(collationLocale())
@@ -27,53 +38,39 @@ QueueFilterProxy::QueueFilterProxy(QObject *parent) : QSortFilterProxyModel(pare
 
 void QueueFilterProxy::setMode(Mode mode)
 {
-    if (mode == m_mode)
-        return;
-    m_mode = mode;
-    invalidateFilter();
+    if (replaceFilterValue(m_mode, mode))
+        invalidateFilter();
 }
 
 void QueueFilterProxy::setStatusFilter(std::optional<AnnotationStatus> status)
 {
-    if (status == m_status)
-        return;
-    m_status = status;
-    invalidateFilter();
+    if (replaceFilterValue(m_status, status))
+        invalidateFilter();
 }
 
 void QueueFilterProxy::setTaskFilter(const QString &task)
 {
-    if (task == m_task)
-        return;
-    m_task = task;
-    invalidateFilter();
+    if (replaceFilterValue(m_task, task))
+        invalidateFilter();
 }
 
 void QueueFilterProxy::setSearchText(const QString &text)
 {
-    const QString trimmed = text.trimmed();
-    if (trimmed == m_search)
-        return;
-    m_search = trimmed;
-    invalidateFilter();
+    if (replaceFilterValue(m_search, text.trimmed()))
+        invalidateFilter();
 }
 
+// The detection and mode filters have no effect in Queue mode, so the visible rows cannot
+// change there.
 void QueueFilterProxy::setDetectionFilter(std::optional<DetectionOutcome> outcome)
 {
-    if (outcome == m_detection)
-        return;
-    m_detection = outcome;
-    // The filter has no effect in Queue mode, so the visible rows cannot change there.
-    if (m_mode == Mode::Inspection)
+    if (replaceFilterValue(m_detection, outcome) && m_mode == Mode::Inspection)
         invalidateFilter();
 }
 
 void QueueFilterProxy::setModeFilter(const QString &mode)
 {
-    if (mode == m_modeFilter)
-        return;
-    m_modeFilter = mode;
-    if (m_mode == Mode::Inspection)
+    if (replaceFilterValue(m_modeFilter, mode) && m_mode == Mode::Inspection)
         invalidateFilter();
 }
 
