@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 
 namespace failurespot {
@@ -53,6 +54,26 @@ QChart *compactChart()
     const bool dark = QGuiApplication::palette().color(QPalette::Window).lightness() < 128;
     chart->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
     return chart;
+}
+
+// Puts `x` under and `y` left of the plot and measures every series on them.
+void attachAxes(QChart *chart, std::initializer_list<QLineSeries *> series, QValueAxis *x, QValueAxis *y)
+{
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (QLineSeries *s : series) {
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+}
+
+QChartView *compactView(QChart *chart, QWidget *parent, const QString &objectName, int minimumHeight)
+{
+    auto *view = new QChartView(chart, parent);
+    view->setObjectName(objectName);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(minimumHeight);
+    return view;
 }
 
 } // namespace
@@ -144,18 +165,8 @@ QChartView *ModelPanel::buildLearningCurve()
     m_curveY->setTitleText(tr("AUROC (audit)"));
     m_curveY->setRange(0.5, 1.0);
     m_curveY->setLabelFormat(QStringLiteral("%.2f"));
-    chart->addAxis(m_curveX, Qt::AlignBottom);
-    chart->addAxis(m_curveY, Qt::AlignLeft);
-    for (QLineSeries *s : {m_timestampSeries, m_trajectorySeries, m_randomSeries}) {
-        s->attachAxis(m_curveX);
-        s->attachAxis(m_curveY);
-    }
-
-    auto *view = new QChartView(chart, this);
-    view->setObjectName(QStringLiteral("learningCurve"));
-    view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(160);
-    return view;
+    attachAxes(chart, {m_timestampSeries, m_trajectorySeries, m_randomSeries}, m_curveX, m_curveY);
+    return compactView(chart, this, QStringLiteral("learningCurve"), 160);
 }
 
 QWidget *ModelPanel::buildTrainingBox()
@@ -194,14 +205,8 @@ QWidget *ModelPanel::buildTrainingBox()
     m_liveY->setRange(0, 1);
     m_liveY->setLabelFormat(QStringLiteral("%.2f"));
     m_liveY->setTickCount(3);
-    chart->addAxis(m_liveX, Qt::AlignBottom);
-    chart->addAxis(m_liveY, Qt::AlignLeft);
-    m_liveSeries->attachAxis(m_liveX);
-    m_liveSeries->attachAxis(m_liveY);
-    auto *live = new QChartView(chart, box);
-    live->setObjectName(QStringLiteral("validationCurve"));
-    live->setRenderHint(QPainter::Antialiasing);
-    live->setMinimumHeight(110);
+    attachAxes(chart, {m_liveSeries}, m_liveX, m_liveY);
+    QChartView *live = compactView(chart, box, QStringLiteral("validationCurve"), 110);
 
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_validation, 1);
