@@ -56,6 +56,19 @@ int selectedDatasetIndex(const QueuePanel &panel)
     return rows.size() == 1 ? rows.first().data(QueueModel::IndexRole).toInt() : -1;
 }
 
+// A queue panel over its own model of rankedRows(), as the workbench wires the two.
+struct RankedQueue
+{
+    RankedQueue()
+    {
+        model.setRows(rankedRows());
+        panel.setModel(&model);
+    }
+
+    QueueModel model;
+    QueuePanel panel;
+};
+
 } // namespace
 
 class TestQueueModel : public QObject
@@ -328,77 +341,68 @@ void TestQueueModel::filters()
 
 void TestQueueModel::panelKeepsCurrentThroughRerank()
 {
-    QueueModel model;
-    model.setRows(rankedRows());
-    QueuePanel panel;
-    panel.setModel(&model);
-    panel.resize(900, 400);
-    panel.show();
-    QAbstractItemModelTester tester(panel.proxy(), QAbstractItemModelTester::FailureReportingMode::Fatal);
+    RankedQueue q;
+    q.panel.resize(900, 400);
+    q.panel.show();
+    QAbstractItemModelTester tester(q.panel.proxy(), QAbstractItemModelTester::FailureReportingMode::Fatal);
 
-    panel.selectTrajectory(12); // rank 3, displayed row 2
-    QCOMPARE(panel.currentTrajectory(), 12);
-    QCOMPARE(panel.view()->currentIndex().row(), 2);
-    QSignalSpy spy(&panel, &QueuePanel::currentTrajectoryChanged);
-    QSignalSpy reset(panel.proxy(), &QAbstractItemModel::modelReset);
+    q.panel.selectTrajectory(12); // rank 3, displayed row 2
+    QCOMPARE(q.panel.currentTrajectory(), 12);
+    QCOMPARE(q.panel.view()->currentIndex().row(), 2);
+    QSignalSpy spy(&q.panel, &QueuePanel::currentTrajectoryChanged);
+    QSignalSpy reset(q.panel.proxy(), &QAbstractItemModel::modelReset);
 
     std::vector<QueueRow> reranked = rankedRows();
     for (QueueRow &r : reranked) {
         r.rank = 7 - r.rank; // reverse the ranking
         r.uncertainty = 0.1 * (7 - r.rank);
     }
-    model.setRows(reranked);
+    q.model.setRows(reranked);
 
     QCOMPARE(reset.count(), 0);
-    QCOMPARE(panel.currentTrajectory(), 12);
+    QCOMPARE(q.panel.currentTrajectory(), 12);
     QCOMPARE(spy.count(), 0);
     // Trajectory 12 now has rank 4 and is displayed in row 3.
-    QCOMPARE(panel.view()->currentIndex().row(), 3);
-    QCOMPARE(panel.view()->currentIndex().data(QueueModel::IndexRole).toInt(), 12);
-    QCOMPARE(selectedDatasetIndex(panel), 12);
+    QCOMPARE(q.panel.view()->currentIndex().row(), 3);
+    QCOMPARE(q.panel.view()->currentIndex().data(QueueModel::IndexRole).toInt(), 12);
+    QCOMPARE(selectedDatasetIndex(q.panel), 12);
 
-    panel.view()->sortByColumn(QueueModel::TrajectoryColumn, Qt::DescendingOrder);
+    q.panel.view()->sortByColumn(QueueModel::TrajectoryColumn, Qt::DescendingOrder);
     QCOMPARE(spy.count(), 0);
-    QCOMPARE(selectedDatasetIndex(panel), 12);
+    QCOMPARE(selectedDatasetIndex(q.panel), 12);
 }
 
 void TestQueueModel::panelUserClickEmitsOnce()
 {
-    QueueModel model;
-    model.setRows(rankedRows());
-    QueuePanel panel;
-    panel.setModel(&model);
-    panel.resize(900, 400);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
-    QSignalSpy spy(&panel, &QueuePanel::currentTrajectoryChanged);
-    const QRect cell = panel.view()->visualRect(panel.proxy()->index(4, QueueModel::TrajectoryColumn));
-    QTest::mouseClick(panel.view()->viewport(), Qt::LeftButton, {}, cell.center());
+    RankedQueue q;
+    q.panel.resize(900, 400);
+    q.panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&q.panel));
+    QSignalSpy spy(&q.panel, &QueuePanel::currentTrajectoryChanged);
+    const QRect cell = q.panel.view()->visualRect(q.panel.proxy()->index(4, QueueModel::TrajectoryColumn));
+    QTest::mouseClick(q.panel.view()->viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(spy.count(), 1);
     QCOMPARE(spy.first().first().toInt(), 14);
-    QTest::mouseClick(panel.view()->viewport(), Qt::LeftButton, {}, cell.center());
+    QTest::mouseClick(q.panel.view()->viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(spy.count(), 1);
 }
 
 void TestQueueModel::panelSelectNextFollowsDisplayOrder()
 {
-    QueueModel model;
-    model.setRows(rankedRows());
-    QueuePanel panel;
-    panel.setModel(&model);
-    panel.view()->sortByColumn(QueueModel::UncertaintyColumn, Qt::AscendingOrder); // 15, 14, ..., 10
-    QSignalSpy spy(&panel, &QueuePanel::currentTrajectoryChanged);
+    RankedQueue q;
+    q.panel.view()->sortByColumn(QueueModel::UncertaintyColumn, Qt::AscendingOrder); // 15, 14, ..., 10
+    QSignalSpy spy(&q.panel, &QueuePanel::currentTrajectoryChanged);
 
-    QVERIFY(panel.selectNext()); // nothing current: the first displayed row
-    QCOMPARE(panel.currentTrajectory(), 15);
-    QVERIFY(panel.selectNext());
-    QCOMPARE(panel.currentTrajectory(), 14);
-    QVERIFY(panel.selectPrevious());
-    QCOMPARE(panel.currentTrajectory(), 15);
-    QVERIFY(!panel.selectPrevious());
-    panel.selectTrajectory(10);
-    QVERIFY(!panel.selectNext());
-    QCOMPARE(panel.currentTrajectory(), 10);
+    QVERIFY(q.panel.selectNext()); // nothing current: the first displayed row
+    QCOMPARE(q.panel.currentTrajectory(), 15);
+    QVERIFY(q.panel.selectNext());
+    QCOMPARE(q.panel.currentTrajectory(), 14);
+    QVERIFY(q.panel.selectPrevious());
+    QCOMPARE(q.panel.currentTrajectory(), 15);
+    QVERIFY(!q.panel.selectPrevious());
+    q.panel.selectTrajectory(10);
+    QVERIFY(!q.panel.selectNext());
+    QCOMPARE(q.panel.currentTrajectory(), 10);
     QCOMPARE(spy.count(), 4);
     QCOMPARE(spy.last().first().toInt(), 10);
 }
@@ -427,28 +431,25 @@ void TestQueueModel::panelNextUnlabeledSkipsLabeled()
 
 void TestQueueModel::panelFilteredOutCurrentIsKept()
 {
-    QueueModel model;
-    model.setRows(rankedRows());
-    QueuePanel panel;
-    panel.setModel(&model);
-    panel.proxy()->setStatusFilter(AnnotationStatus::Unlabeled);
-    panel.selectTrajectory(12);
-    QSignalSpy spy(&panel, &QueuePanel::currentTrajectoryChanged);
+    RankedQueue q;
+    q.panel.proxy()->setStatusFilter(AnnotationStatus::Unlabeled);
+    q.panel.selectTrajectory(12);
+    QSignalSpy spy(&q.panel, &QueuePanel::currentTrajectoryChanged);
 
     // Labeling the current trajectory drops it from the "unlabeled" view; the annotator is still
     // on it, and the view must not highlight a neighbour as if it were current.
-    QueueRow r = model.row(model.rowOfIndex(12));
+    QueueRow r = q.model.row(q.model.rowOfIndex(12));
     r.status = AnnotationStatus::Labeled;
-    model.updateRow(r);
-    QCOMPARE(panel.proxy()->rowCount(), 5);
+    q.model.updateRow(r);
+    QCOMPARE(q.panel.proxy()->rowCount(), 5);
     QCOMPARE(spy.count(), 0);
-    QCOMPARE(panel.currentTrajectory(), 12);
-    QCOMPARE(selectedDatasetIndex(panel), -1);
-    QCOMPARE(panel.nextUnlabeled(), 10);
+    QCOMPARE(q.panel.currentTrajectory(), 12);
+    QCOMPARE(selectedDatasetIndex(q.panel), -1);
+    QCOMPARE(q.panel.nextUnlabeled(), 10);
 
-    panel.proxy()->setStatusFilter(std::nullopt);
+    q.panel.proxy()->setStatusFilter(std::nullopt);
     QCOMPARE(spy.count(), 0);
-    QCOMPARE(selectedDatasetIndex(panel), 12);
+    QCOMPARE(selectedDatasetIndex(q.panel), 12);
 }
 
 void TestQueueModel::panelTaskComboFilledOnReset()
