@@ -12,6 +12,16 @@ class TestRealismInterval : public QObject
 {
     Q_OBJECT
 
+    // The interval is [low, high] to six decimals, or undefined where low is NaN.
+    static void checkInterval(const RealismInterval &i, double low, double high)
+    {
+        QCOMPARE(i.defined(), !std::isnan(low));
+        if (i.defined()) {
+            QVERIFY2(std::abs(i.low - low) < 1e-6, qPrintable(QString::number(i.low, 'f', 7)));
+            QVERIFY2(std::abs(i.high - high) < 1e-6, qPrintable(QString::number(i.high, 'f', 7)));
+        }
+    }
+
 private Q_SLOTS:
     void seedInterval_data()
     {
@@ -37,12 +47,7 @@ private Q_SLOTS:
         QFETCH(double, lowest);
         QFETCH(double, low);
         QFETCH(double, high);
-        const RealismInterval i = failurespot::seedInterval(perSeed, lowest, 1.0);
-        QCOMPARE(i.defined(), !std::isnan(low));
-        if (i.defined()) {
-            QVERIFY2(std::abs(i.low - low) < 1e-6, qPrintable(QString::number(i.low, 'f', 7)));
-            QVERIFY2(std::abs(i.high - high) < 1e-6, qPrintable(QString::number(i.high, 'f', 7)));
-        }
+        checkInterval(failurespot::seedInterval(perSeed, lowest, 1.0), low, high);
     }
 
     void bootstrapInterval_data()
@@ -69,12 +74,7 @@ private Q_SLOTS:
         QFETCH(std::vector<double>, resampled);
         QFETCH(double, low);
         QFETCH(double, high);
-        const RealismInterval i = failurespot::bootstrapInterval(value, resampled, 0.0, 100.0);
-        QCOMPARE(i.defined(), !std::isnan(low));
-        if (i.defined()) {
-            QVERIFY2(std::abs(i.low - low) < 1e-6, qPrintable(QString::number(i.low, 'f', 7)));
-            QVERIFY2(std::abs(i.high - high) < 1e-6, qPrintable(QString::number(i.high, 'f', 7)));
-        }
+        checkInterval(failurespot::bootstrapInterval(value, resampled, 0.0, 100.0), low, high);
     }
 
     void containsIsClosed_data()
