@@ -140,6 +140,12 @@ std::unique_ptr<RolloutDataset> openRolloutDataset(const QString &path, const QS
     }
     if (LerobotDataset::canOpen(path))
         return std::make_unique<LerobotDataset>(path, featureColumn);
+    // A file dialog picks files: a LeRobot dataset's meta/info.json names its folder.
+    if (file.fileName() == QLatin1String("info.json") && file.dir().dirName() == QLatin1String("meta")) {
+        const QString root = QFileInfo(file.absolutePath() + QStringLiteral("/..")).canonicalFilePath();
+        if (LerobotDataset::canOpen(root))
+            return std::make_unique<LerobotDataset>(root, featureColumn);
+    }
     if (!featureColumn.isEmpty()) {
         const QStringList folders = file.isDir() ? lerobotFoldersIn(path) : QStringList();
         if (folders.isEmpty())

@@ -286,7 +286,7 @@ void WorkbenchWindow::connectToTeamDatabase()
 void WorkbenchWindow::chooseFile()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open rollout file"), QString(),
-                                                      tr("Rollouts (*.h5 *.hdf5 *.jsonl);;All files (*)"));
+                                                      tr("Rollouts (*.h5 *.hdf5 *.jsonl info.json);;All files (*)"));
     if (!path.isEmpty())
         openDataset(path);
 }

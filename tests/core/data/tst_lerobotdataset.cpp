@@ -93,8 +93,8 @@ class TestLerobotDataset : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
-    void opensV21();
-    void opensV30WithEpisodesSharingFiles();
+    void opensBothLayouts_data();
+    void opensBothLayouts();
     void fingerprintSurvivesConversionToV30();
     void featuresOptionPicksOneColumn();
     void convertsReferencingEpisodeVideos();
@@ -104,24 +104,26 @@ private Q_SLOTS:
     void realDatasetVideos();
 };
 
-void TestLerobotDataset::opensV21()
+// v2.1 (one file per episode) and v3.0 (episodes sharing data and video files) of the same
+// episodes read the same.
+void TestLerobotDataset::opensBothLayouts_data()
 {
-    QTemporaryDir dir;
-    const lerobotfixture::Spec spec;
-    lerobotfixture::writeV21(dir.path(), spec);
-    const auto d = openRolloutDataset(dir.path());
-    QCOMPARE(d->info().formatVersion, 2);
-    checkFixture(*d, spec);
+    QTest::addColumn<int>("version");
+    QTest::newRow("v2.1") << 2;
+    QTest::newRow("v3.0") << 3;
 }
 
-void TestLerobotDataset::opensV30WithEpisodesSharingFiles()
+void TestLerobotDataset::opensBothLayouts()
 {
+    QFETCH(int, version);
     QTemporaryDir dir;
     const lerobotfixture::Spec spec;
-    lerobotfixture::writeV30(dir.path(), spec);
+    version == 2 ? lerobotfixture::writeV21(dir.path(), spec) : lerobotfixture::writeV30(dir.path(), spec);
     const auto d = openRolloutDataset(dir.path());
-    QCOMPARE(d->info().formatVersion, 3);
+    QCOMPARE(d->info().formatVersion, version);
     checkFixture(*d, spec);
+    // What a file dialog hands over: the dataset's meta/info.json.
+    QCOMPARE(openRolloutDataset(dir.filePath(QStringLiteral("meta/info.json")))->size(), int(spec.episodes.size()));
 }
 
 void TestLerobotDataset::fingerprintSurvivesConversionToV30()
