@@ -1,6 +1,6 @@
 # End-to-end tests of failurespot-cli: they run the real binary (see clirunner.h).
 function(fs_add_cli_test name)
-  fs_add_test(NAME ${name} SOURCES ${name}.cpp ../core/data/testfiles.cpp LIBS core)
+  fs_add_test(NAME ${name} SOURCES ${name}.cpp LIBS core fs_testfiles)
   target_include_directories(${name} PRIVATE ../core/data)
   target_compile_definitions(${name} PRIVATE FS_CLI="$<TARGET_FILE:failurespot-cli>")
   add_dependencies(${name} failurespot-cli)
@@ -22,7 +22,7 @@ find_package(Qt6 REQUIRED COMPONENTS Gui) # QImage checks the PNGs decode
 target_link_libraries(tst_climodes PRIVATE Qt6::Gui)
 # labels migrate against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
 fs_add_cli_test(tst_climigrate)
-target_sources(tst_climigrate PRIVATE ../core/store/pgtestserver.cpp)
+target_link_libraries(tst_climigrate PRIVATE fs_pgtestserver)
 target_include_directories(tst_climigrate PRIVATE ../core/store)
 # The real workbench binary on every real dataset of the shared data folder (issue: the README's
 # first command crashed on the real pi0 data and no test opened it).
@@ -34,6 +34,6 @@ target_compile_definitions(tst_workbenchrealdata PRIVATE FS_GUI="$<TARGET_FILE:f
 add_dependencies(tst_workbenchrealdata failurespot failurespot-cli)
 # A real one-node SLURM cluster runs a sharded experiment through scripts/slurm/submit.
 add_test(NAME tst_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_slurm.sh $<TARGET_FILE:failurespot-cli> ${PROJECT_SOURCE_DIR})
-set_tests_properties(tst_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 24)
+set_tests_properties(tst_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 24 ENVIRONMENT "${FS_TEST_ENVIRONMENT}")
 add_test(NAME tst_cliexperimentshards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tst_cliexperimentshards.sh $<TARGET_FILE:failurespot-cli>)
-set_tests_properties(tst_cliexperimentshards PROPERTIES TIMEOUT 300)
+set_tests_properties(tst_cliexperimentshards PROPERTIES TIMEOUT 300 ENVIRONMENT "${FS_TEST_ENVIRONMENT}")

@@ -17,9 +17,9 @@ using namespace failurespot;
 // one database. Afterwards every label a worker acknowledged is in the store with its value,
 // nothing else is, and no trajectory has more finished labels than its places. The fault test
 // restarts the PostgreSQL server mid-run: the labels kept during the outage are written after
-// the reconnect. Durations: FS_TEAMLOAD_SECONDS (PostgreSQL, default 20),
-// FS_TEAMLOAD_SQLITE_SECONDS (default 10, a comparison) and FS_TEAMLOAD_FAULT_SECONDS (default
-// 10), short so the suite stays a small part of scripts/test: the invariants hold from the first
+// the reconnect. Durations: FS_TEAMLOAD_SECONDS (PostgreSQL, default 12),
+// FS_TEAMLOAD_SQLITE_SECONDS (default 6, a comparison) and FS_TEAMLOAD_FAULT_SECONDS (default
+// 8), short so the suite stays a small part of scripts/test: the invariants hold from the first
 // seconds on, and the longer runs behind docs/performance.md set the variables;
 // FS_TEAMLOAD_WORKERS (default 20) for experiments.
 class TestTeamLoad : public QObject
@@ -164,7 +164,7 @@ private Q_SLOTS:
     {
         if (!m_server->isRunning())
             QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
-        const double duration = seconds("FS_TEAMLOAD_SECONDS", 20);
+        const double duration = seconds("FS_TEAMLOAD_SECONDS", 12);
         const QString url = m_server->createDatabase(QStringLiteral("load"));
         QVERIFY(!url.isEmpty());
         const int workers = int(seconds("FS_TEAMLOAD_WORKERS", 20));
@@ -175,7 +175,7 @@ private Q_SLOTS:
 
     void sqliteTeam()
     {
-        const double duration = seconds("FS_TEAMLOAD_SQLITE_SECONDS", 10);
+        const double duration = seconds("FS_TEAMLOAD_SQLITE_SECONDS", 6);
         const int workers = int(seconds("FS_TEAMLOAD_WORKERS", 20));
         Outcome o;
         runTeam(m_dir.filePath(QStringLiteral("load.db")), 30000, workers, duration, false, {}, &o);
@@ -193,7 +193,7 @@ private Q_SLOTS:
         QVERIFY(!url.isEmpty());
         Outcome o;
         bool restarted = false;
-        const double duration = seconds("FS_TEAMLOAD_FAULT_SECONDS", 10);
+        const double duration = seconds("FS_TEAMLOAD_FAULT_SECONDS", 8);
         runTeam(url, 20000, 5, duration, true, [&] {
             LabelStore own(url);
             Annotation a;
