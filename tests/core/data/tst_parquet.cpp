@@ -96,6 +96,14 @@ void checkColumnsEqual(const std::vector<Column> &written, const ColumnarFile &f
     }
 }
 
+// sampleColumns(rows) written with `options` as `name` in `dir`; returns the path.
+QString writeSample(const QTemporaryDir &dir, const QString &name, int rows, const Options &options)
+{
+    const QString path = dir.filePath(name);
+    testparquet::writeParquetFile(path, sampleColumns(rows), options);
+    return path;
+}
+
 QString errorOf(const QString &path, const QString &column = QString())
 {
     try {
@@ -165,10 +173,9 @@ void TestParquet::roundTripsEveryVariant()
 void TestParquet::readsOneRowGroupOfOneColumn()
 {
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("t.parquet"));
     Options o;
     o.rowsPerGroup = 40;
-    testparquet::writeParquetFile(path, sampleColumns(100), o);
+    const QString path = writeSample(dir, QStringLiteral("t.parquet"), 100, o);
     const auto file = openColumnarFile(path);
     QCOMPARE(file->rowGroupRows(2), int64_t(20));
     const ColumnValues ts = file->readColumn(QStringLiteral("timestamp"), 1);
@@ -258,16 +265,14 @@ void TestParquet::brokenFilesGiveNamedErrors()
 void TestParquet::unsupportedFeaturesAreNamed()
 {
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("delta.parquet"));
     Options delta;
     delta.declaredEncoding = 5;
-    testparquet::writeParquetFile(path, sampleColumns(10), delta);
+    const QString path = writeSample(dir, QStringLiteral("delta.parquet"), 10, delta);
     QCOMPARE(errorOf(path, QStringLiteral("index")),
              QStringLiteral("unsupported parquet feature encoding DELTA_BINARY_PACKED in %1, column index").arg(path));
-    const QString lz4 = dir.filePath(QStringLiteral("lz4.parquet"));
     Options codec;
     codec.declaredCodec = 5;
-    testparquet::writeParquetFile(lz4, sampleColumns(10), codec);
+    const QString lz4 = writeSample(dir, QStringLiteral("lz4.parquet"), 10, codec);
     QCOMPARE(errorOf(lz4, QStringLiteral("timestamp")),
              QStringLiteral("unsupported parquet feature compression LZ4 in %1, column timestamp").arg(lz4));
 }
