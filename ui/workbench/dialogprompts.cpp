@@ -7,15 +7,6 @@
 
 namespace failurespot {
 
-namespace {
-
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("DialogPrompts", text);
-}
-
-} // namespace
-
 std::optional<QString> DialogPrompts::askDatabaseUrl(const QString &suggested)
 {
     bool ok = false;

@@ -2,6 +2,8 @@
 
 #include "projectprompts.h"
 
+#include <QCoreApplication>
+
 class QWidget;
 
 namespace failurespot {
@@ -10,6 +12,8 @@ namespace failurespot {
 // window-modal box that does not stop the event loop.
 class DialogPrompts : public ProjectPrompts
 {
+    Q_DECLARE_TR_FUNCTIONS(DialogPrompts)
+
 public:
     explicit DialogPrompts(QWidget *parent) : m_parent(parent) {}
 

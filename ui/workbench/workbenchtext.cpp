@@ -14,7 +14,8 @@ namespace failurespot {
 
 namespace {
 
-QString tr(const char *text)
+// Named for this file alone: the ui library is built in unity batches.
+QString textTr(const char *text)
 {
     return QCoreApplication::translate("WorkbenchText", text);
 }
@@ -25,25 +26,25 @@ QString trainingPhaseName(TrainingPhase phase)
 {
     // The worker's loading step is the one the annotator should read as a sentence; the others
     // have always been shown by their recorded names.
-    return phase == TrainingPhase::Loading ? tr("Loading features")
+    return phase == TrainingPhase::Loading ? textTr("Loading features")
                                            : trainingPhaseId(phase);
 }
 
 QString scoreName(bool cumulative)
 {
-    return cumulative ? tr("s(t) = Σ p") : tr("p(t)");
+    return cumulative ? textTr("s(t) = Σ p") : textTr("p(t)");
 }
 
 QString modelDescription(const RoundModel *model, const std::optional<ModelVersion> &recorded)
 {
     if (!model)
-        return tr("no model yet");
+        return textTr("no model yet");
     if (recorded)
-        return tr("version %1: %2 on %3 labels")
+        return textTr("version %1: %2 on %3 labels")
             .arg(recorded->id)
             .arg(recorded->metrics.value(QStringLiteral("phase")).toString())
             .arg(recorded->metrics.value(QStringLiteral("labels")).toInt());
-    return tr("%1 on %2 labels (not recorded)").arg(trainingPhaseId(model->phase)).arg(model->labels);
+    return textTr("%1 on %2 labels (not recorded)").arg(trainingPhaseId(model->phase)).arg(model->labels);
 }
 
 QString savedModelProblem(const SavedModel &saved)
@@ -52,21 +53,21 @@ QString savedModelProblem(const SavedModel &saved)
         return {};
     const ModelVersion &v = *saved.version;
     if (!saved.missingFile.isEmpty())
-        return tr("Model version %1 (%2 on %3 labels) was saved as %4, which is not on this machine "
+        return textTr("Model version %1 (%2 on %3 labels) was saved as %4, which is not on this machine "
                   "(trained on another annotator's computer?). A detector is trained here instead, "
                   "from the labels in the database.")
             .arg(v.id)
             .arg(v.metrics.value(QStringLiteral("phase")).toString())
             .arg(v.metrics.value(QStringLiteral("labels")).toInt())
             .arg(saved.missingFile);
-    return tr("Model version %1 could not be loaded (%2); a new detector is trained instead.").arg(v.id).arg(saved.loadError);
+    return textTr("Model version %1 could not be loaded (%2); a new detector is trained instead.").arg(v.id).arg(saved.loadError);
 }
 
 QString representationNotice(const DatasetInfo &info)
 {
     if (info.featureFields.isEmpty())
         return {};
-    return tr("This file has no policy features (vla/features). The detector reads what it records per step "
+    return textTr("This file has no policy features (vla/features). The detector reads what it records per step "
               "instead: %1. Scores then say how unusual the robot's state and actions are, not what the policy "
               "was thinking.")
         .arg(describeLowDimFeatures(info));
@@ -74,24 +75,24 @@ QString representationNotice(const DatasetInfo &info)
 
 QString locationNotice(const QString &databasePath)
 {
-    return tr("The folder of this file is read-only, so its labels are kept in %1.").arg(databasePath);
+    return textTr("The folder of this file is read-only, so its labels are kept in %1.").arg(databasePath);
 }
 
 QString describeChange(const std::optional<StoreEvent> &newest)
 {
     if (!newest)
-        return tr("the label was removed");
+        return textTr("the label was removed");
     const StoreEvent &e = *newest;
-    QString state = tr("no label");
+    QString state = textTr("no label");
     if (!e.after.isEmpty()) {
         const QString outcome = e.after.value(QStringLiteral("outcome")).toString();
-        state = outcome.isEmpty() ? tr("an unfinished label") : outcome;
+        state = outcome.isEmpty() ? textTr("an unfinished label") : outcome;
         if (const int tDev = e.after.value(QStringLiteral("t_dev")).toInt(-1); tDev >= 0)
-            state += tr(", t_dev %1").arg(tDev);
+            state += textTr(", t_dev %1").arg(tDev);
         if (const int tRec = e.after.value(QStringLiteral("t_rec")).toInt(-1); tRec >= 0)
-            state += tr(", t_rec %1").arg(tRec);
+            state += textTr(", t_rec %1").arg(tRec);
     }
-    return tr("%1 changed it to %2 at %3 (%4)")
+    return textTr("%1 changed it to %2 at %3 (%4)")
         .arg(e.annotator, state, e.at.toLocalTime().toString(QStringLiteral("HH:mm:ss")), e.kind);
 }
 
@@ -100,7 +101,7 @@ QString describeNewestChange(const WorkbenchSession &session, int index)
     try {
         return describeChange(session.newestChange(index));
     } catch (const StoreError &e) {
-        return tr("someone changed it (%1)").arg(e.text());
+        return textTr("someone changed it (%1)").arg(e.text());
     }
 }
 
@@ -110,13 +111,13 @@ QString describeLabels(const std::vector<Annotation> &labels)
     for (const Annotation &a : labels) {
         if (!a.outcome)
             continue;
-        QString text = tr("%1: %2").arg(a.annotator, outcomeName(*a.outcome));
+        QString text = textTr("%1: %2").arg(a.annotator, outcomeName(*a.outcome));
         if (a.tDev >= 0)
-            text += tr(", t_dev %1").arg(a.tDev);
+            text += textTr(", t_dev %1").arg(a.tDev);
         if (a.tRec >= 0)
-            text += tr(", t_rec %1").arg(a.tRec);
+            text += textTr(", t_rec %1").arg(a.tRec);
         if (a.status == AnnotationStatus::NeedsReview)
-            text += tr(" (flagged)");
+            text += textTr(" (flagged)");
         parts << text;
     }
     return parts.join(QStringLiteral(" · "));
@@ -126,7 +127,7 @@ QString describeHolders(const std::vector<Claim> &claims)
 {
     QStringList who;
     for (const Claim &c : claims)
-        who << tr("%1 (until %2)").arg(c.annotator, c.expires.toLocalTime().toString(QStringLiteral("HH:mm")));
+        who << textTr("%1 (until %2)").arg(c.annotator, c.expires.toLocalTime().toString(QStringLiteral("HH:mm")));
     return who.join(QStringLiteral(", "));
 }
 
