@@ -24,6 +24,20 @@ QString languageInstruction(const QString &problemInfo)
     return doc.object().value(QStringLiteral("language_instruction")).toString();
 }
 
+// Every trajectory has the width the first one gave the dataset (`datasetWidth`, 0 until then);
+// `what` names it as the problem does, "action width D".
+void agreeOnWidth(Hdf5GroupScan &scan, const char *field, const QString &what, int width, int &datasetWidth)
+{
+    if (datasetWidth == 0)
+        datasetWidth = width;
+    else if (datasetWidth != width)
+        scan.problem(QLatin1String(field), QStringLiteral("%1 = %2 differs from the dataset's %3 = %4")
+                                               .arg(what)
+                                               .arg(width)
+                                               .arg(what.back())
+                                               .arg(datasetWidth));
+}
+
 void scanActions(Hdf5GroupScan &scan, const H5::Group &group, TrajectoryInfo &t, DatasetInfo &dataset)
 {
     H5T_class_t typeClass{};
@@ -46,13 +60,7 @@ void scanActions(Hdf5GroupScan &scan, const H5::Group &group, TrajectoryInfo &t,
             return;
         }
         t.hasActions = true;
-        if (dataset.actionDim == 0)
-            dataset.actionDim = width;
-        else if (dataset.actionDim != width)
-            scan.problem(QLatin1String(format::kActions),
-                         QStringLiteral("action width D = %1 differs from the dataset's D = %2")
-                             .arg(width)
-                             .arg(dataset.actionDim));
+        agreeOnWidth(scan, format::kActions, QStringLiteral("action width D"), width, dataset.actionDim);
         return;
     }
     if (auto states = scan.shape(format::kStates)) {
@@ -94,14 +102,7 @@ void scanPolicyOutputs(Hdf5GroupScan &scan, TrajectoryInfo &t, DatasetInfo &data
         } else {
             t.hasFeatures = true;
             agreeOnT(format::kFeatures, (*features)[0]);
-            const int width = int((*features)[1]);
-            if (dataset.featureDim == 0)
-                dataset.featureDim = width;
-            else if (dataset.featureDim != width)
-                scan.problem(QLatin1String(format::kFeatures),
-                             QStringLiteral("feature width F = %1 differs from the dataset's F = %2")
-                                 .arg(width)
-                                 .arg(dataset.featureDim));
+            agreeOnWidth(scan, format::kFeatures, QStringLiteral("feature width F"), int((*features)[1]), dataset.featureDim);
         }
     }
     if (chunks) {
