@@ -1,3 +1,5 @@
+#include "simtestsupport.h"
+
 #include "data/rolloutdataset.h"
 #include "experiment/realism.h"
 #include "experiment/realismcomparison.h"
@@ -11,15 +13,9 @@
 #include <cmath>
 
 using namespace failurespot;
+using namespace simtestsupport;
 
 namespace {
-
-std::vector<SimulatedRollout> simulateAll(const SimulationOptions &options)
-{
-    std::vector<SimulatedRollout> all;
-    RolloutSimulator(options).run([&](SimulatedRollout &&r) { all.push_back(std::move(r)); });
-    return all;
-}
 
 SimulationOptions pi0(FeatureModel model, int rollouts, int featureDim)
 {
@@ -31,19 +27,6 @@ SimulationOptions pi0(FeatureModel model, int rollouts, int featureDim)
     o.frameSize = 0;
     o.threads = 2;
     return o;
-}
-
-// Mean squared difference of the overlapping actions of consecutive chunks, per timestamp.
-double meanChunkMse(const TrajectoryData &d, int K, int begin, int end)
-{
-    double sum = 0;
-    int count = 0;
-    for (int t = std::max(begin, 1); t < end; ++t)
-        for (int j = 0; j + K < d.chunkSize; ++j) {
-            sum += (d.chunkAction(t - 1, K + j).head<3>() - d.chunkAction(t, j).head<3>()).squaredNorm();
-            ++count;
-        }
-    return count ? sum / count : 0.0;
 }
 
 RealismReport realismOf(const QString &path, int seeds)
@@ -146,7 +129,7 @@ private Q_SLOTS:
                 const int end = std::min(12, r.info.gtTDev >= 0 ? r.info.gtTDev : r.info.numTimestamps);
                 if (end < 3)
                     continue;
-                const double c = meanChunkMse(r.data, 5, 1, end);
+                const double c = chunkOverlapDifference(r.data, 5, 1, end, true);
                 if (!r.info.success)
                     failing += c, ++nFailing;
                 else if (r.mode == FailureMode::None)

@@ -1,3 +1,5 @@
+#include "simtestsupport.h"
+
 #include "data/rolloutdataset.h"
 #include "sim/rolloutsimulator.h"
 
@@ -13,17 +15,11 @@
 #include <limits>
 
 using namespace failurespot;
+using namespace simtestsupport;
 
 Q_DECLARE_METATYPE(std::vector<failurespot::SimCamera>)
 
 namespace {
-
-std::vector<SimulatedRollout> simulateAll(const SimulationOptions &options)
-{
-    std::vector<SimulatedRollout> all;
-    RolloutSimulator(options).run([&](SimulatedRollout &&r) { all.push_back(std::move(r)); });
-    return all;
-}
 
 SimulationOptions small(const QString &policy, int threads)
 {
@@ -36,20 +32,6 @@ SimulationOptions small(const QString &policy, int threads)
     o.frameSize = 32;
     o.threads = threads;
     return o;
-}
-
-// Mean over t of ||a_{t-1}^{K+j} - a_t^j|| (translation part) for t in [begin, end).
-double chunkInconsistency(const SimulatedRollout &r, int K, int begin, int end)
-{
-    const TrajectoryData &d = r.data;
-    double sum = 0;
-    int count = 0;
-    for (int t = std::max(begin, 1); t < end; ++t)
-        for (int j = 0; j + K < d.chunkSize; ++j) {
-            sum += (d.chunkAction(t - 1, K + j).head<3>() - d.chunkAction(t, j).head<3>()).norm();
-            ++count;
-        }
-    return count ? sum / count : 0.0;
 }
 
 } // namespace
@@ -171,8 +153,8 @@ private Q_SLOTS:
                 return;
             const int K = 5;
             if (r.mode == FailureMode::Swinging) {
-                healthy += chunkInconsistency(r, K, 1, r.info.gtTDev);
-                swing += chunkInconsistency(r, K, r.overrideBegin + 1, r.overrideEnd);
+                healthy += chunkOverlapDifference(r.data, K, 1, r.info.gtTDev, false);
+                swing += chunkOverlapDifference(r.data, K, r.overrideBegin + 1, r.overrideEnd, false);
                 const auto &a = r.data.actions;
                 const int from = r.data.envStep[size_t(r.overrideBegin)];
                 calm += a.topRows(from).leftCols(3).rowwise().norm().mean();
