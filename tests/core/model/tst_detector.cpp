@@ -24,6 +24,17 @@ private:
     TrainingSet m_set;
     QTemporaryDir m_dir;
 
+    // The text of the DataError Detector::load throws on `path`; empty when the file loads.
+    static QString loadError(const QString &path)
+    {
+        try {
+            Detector::load(path);
+        } catch (const DataError &e) {
+            return e.text();
+        }
+        return {};
+    }
+
     void buildProblem()
     {
         std::mt19937 rng(5);
@@ -125,24 +136,18 @@ private Q_SLOTS:
         f.seek(0);
         f.write(bytes);
         f.close();
-        try {
-            Detector::load(path);
-            QFAIL("a corrupt file must not load");
-        } catch (const DataError &e) {
-            QVERIFY(e.text().contains(QStringLiteral("corrupt")));
-            QVERIFY(e.text().contains(path));
-        }
+        const QString corrupt = loadError(path);
+        QVERIFY2(!corrupt.isEmpty(), "a corrupt file must not load");
+        QVERIFY(corrupt.contains(QStringLiteral("corrupt")));
+        QVERIFY(corrupt.contains(path));
         const QString foreign = m_dir.filePath(QStringLiteral("foreign.fsmodel"));
         QFile g(foreign);
         QVERIFY(g.open(QIODevice::WriteOnly));
         g.write("PK\x03\x04 this is a zip file");
         g.close();
-        try {
-            Detector::load(foreign);
-            QFAIL("a foreign file must not load");
-        } catch (const DataError &e) {
-            QVERIFY(e.text().contains(QStringLiteral("not a FailureSpot model")));
-        }
+        const QString refused = loadError(foreign);
+        QVERIFY2(!refused.isEmpty(), "a foreign file must not load");
+        QVERIFY(refused.contains(QStringLiteral("not a FailureSpot model")));
     }
 
     void monitorMatchesBatchScoring_data()
