@@ -97,6 +97,7 @@ private Q_SLOTS:
 private:
     void addFileRows();
     const Reference &reference(const QString &path, int frameCount);
+    void readsLikeTheSequentialPass(const QString &path, std::vector<int> (*indices)(int), const char *what);
 
     std::map<QString, Reference> m_references;
     QTemporaryDir m_tempDir;
@@ -186,26 +187,26 @@ void TestVideoFrameReader::frameCountMatchesSequentialRead()
     }
 }
 
+// Reads the frames `indices(frameCount)` names, in that order, and compares each with the
+// sequential pass; `what` names a frame that differs (%1: its index).
+void TestVideoFrameReader::readsLikeTheSequentialPass(const QString &path, std::vector<int> (*indices)(int), const char *what)
+{
+    VideoFrameReader reader(path);
+    const Reference &ref = reference(path, reader.frameCount());
+    for (int i : indices(reader.frameCount()))
+        QVERIFY2(sameFrame(reader.frame(i), ref.frames.at(i)), qPrintable(QString::fromLatin1(what).arg(i)));
+}
+
 void TestVideoFrameReader::randomAccessMatchesSequential()
 {
     QFETCH(QString, path);
-
-    VideoFrameReader reader(path);
-    const Reference &ref = reference(path, reader.frameCount());
-    for (int i : randomIndices(reader.frameCount()))
-        QVERIFY2(sameFrame(reader.frame(i), ref.frames.at(i)),
-                 qPrintable(QStringLiteral("random access to frame %1").arg(i)));
+    readsLikeTheSequentialPass(path, randomIndices, "random access to frame %1");
 }
 
 void TestVideoFrameReader::backwardSeeks()
 {
     QFETCH(QString, path);
-
-    VideoFrameReader reader(path);
-    const Reference &ref = reference(path, reader.frameCount());
-    for (int i : backwardIndices(reader.frameCount()))
-        QVERIFY2(sameFrame(reader.frame(i), ref.frames.at(i)),
-                 qPrintable(QStringLiteral("frame %1 in the backward sequence").arg(i)));
+    readsLikeTheSequentialPass(path, backwardIndices, "frame %1 in the backward sequence");
 }
 
 void TestVideoFrameReader::firstAndLastFrames()
