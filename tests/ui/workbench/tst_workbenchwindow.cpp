@@ -50,6 +50,9 @@ private Q_SLOTS:
     void initTestCase()
     {
         useTestSettings(QStringLiteral("window"));
+        // The example's labels go to the user's data folder: a folder of this run's own, so a
+        // database left by another build (a newer schema, say) never decides the result.
+        qputenv("XDG_DATA_HOME", m_dir.filePath(QStringLiteral("xdg-data")).toUtf8());
         m_path = simulate(m_dir, 2, 12);
     }
 
