@@ -136,11 +136,13 @@ fs_core_layer(store
     store/storeerror.cpp
     store/sqlitesupport.cpp
     store/storebackend.cpp
+    store/teamroles.cpp
     store/projectlocations.cpp
     store/schemamigrator.cpp
     store/labelstorerows.cpp
     store/labelstore.cpp
     store/labelstoreevents.cpp
+    store/labelstoreroles.cpp
     store/labelstorerecords.cpp
     store/annotationvalidation.cpp
     store/failuretaxonomy.cpp
@@ -231,7 +233,9 @@ qt_add_resources(core_store "schema"
         "${PROJECT_SOURCE_DIR}/resources/schema/002_failure_mode.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/003_claims.sql"
         "${PROJECT_SOURCE_DIR}/resources/schema/004_failure_taxonomy.sql"
-        "${PROJECT_SOURCE_DIR}/resources/schema/005_timesteps_watched.sql")
+        "${PROJECT_SOURCE_DIR}/resources/schema/005_timesteps_watched.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/006_team_roles.sql"
+        "${PROJECT_SOURCE_DIR}/resources/schema/006_team_roles.pgsql")
 # HDF5 is data/'s alone (hdf5access wraps it).
 target_include_directories(core_data SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(core_data PUBLIC ${HDF5_DEFINITIONS})

@@ -4,6 +4,7 @@
 #include "labelsmigrate.h"
 #include "labelsmodes.h"
 #include "labelsoverlap.h"
+#include "labelsroles.h"
 
 #include "data/dataerror.h"
 #include "data/datasetfingerprint.h"
@@ -29,7 +30,7 @@ const QString kLabelsCommand = QStringLiteral("labels");
 QString labelsUsage()
 {
     return QStringLiteral(
-        "Usage: failurespot-cli labels <export|import|modes|agreement|migrate|overlap> ...\n"
+        "Usage: failurespot-cli labels <export|import|modes|agreement|migrate|overlap|roles> ...\n"
         "  labels export DB --format csv|json|label-studio|elan -o FILE [--dataset FINGERPRINT]\n"
         "  labels export DB --format lerobot --data LEROBOT_FOLDER -o FILE.jsonl\n"
         "  labels import DB FILE [--format csv|json] [--dataset ROLLOUTS.h5] [--annotator NAME] [--force] [--dry-run]\n"
@@ -39,6 +40,7 @@ QString labelsUsage()
         "  labels agreement DB [--dataset FINGERPRINT] [--json]\n"
         "  labels migrate --from DB1 --to DB2 [--force]\n"
         "  labels overlap DB [FRACTION] [--dataset FINGERPRINT]   (team mode's double-labeled share)\n"
+        "  labels roles DB --grant USER ROLE | --revoke USER | --list   (team roles: annotator, reviewer, admin)\n"
         "DB is a SQLite file or postgresql://user@host:port/dbname (password: PGPASSWORD or ~/.pgpass).\n"
         "Run 'failurespot-cli labels <subcommand> --help' for details; formats in docs/labels.md.\n");
 }
@@ -268,6 +270,8 @@ int runLabels(const QStringList &arguments)
             return runLabelsOverlap(rest);
         if (sub == QLatin1String("modes"))
             return runLabelsModes(rest);
+        if (sub == QLatin1String("roles"))
+            return runLabelsRoles(rest);
     } catch (const StoreError &e) {
         return fail(kLabelsCommand, e.text());
     } catch (const DataError &e) {

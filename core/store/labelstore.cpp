@@ -47,7 +47,9 @@ LabelStore::LabelStore(const QString &path, int busyTimeoutMs)
         try {
             SchemaMigrator::migrate(db, m_path);
             break;
-        } catch (const StoreError &) {
+        } catch (const StoreError &e) {
+            if (e.kind() == StoreError::Permission)
+                throw; // the server refused this login the migration: trying again changes nothing
             if (attempt >= 3 || SchemaMigrator::currentVersion(db) == SchemaMigrator::latestVersion()) {
                 if (SchemaMigrator::currentVersion(db) == SchemaMigrator::latestVersion())
                     break;
@@ -207,8 +209,7 @@ Annotation LabelStore::writeOne(QSqlDatabase &db, qint64 tid, const Annotation &
     run(db, QStringLiteral("INSERT INTO events (trajectory_id, annotator, kind, before_json, after_json, at) VALUES (?, ?, 'save', ?, ?, ?)"),
         {tid, input.annotator, jsonText(before ? annotationToJson(*before) : QJsonObject()), jsonText(after), now()}, m_path,
         input.trajectory);
-    // A new change ends the redo chain, as in every editor.
-    run(db, QStringLiteral("UPDATE events SET redoable = 0 WHERE annotator = ? AND undone = 1"), {input.annotator}, m_path);
+    // A new change ends the redo chain, as in every editor: redo reads this save from the log.
     // Labeled, skipped or flagged: the annotator is done with it, so their lease ends.
     if (stored.status != AnnotationStatus::Unlabeled)
         run(db, QStringLiteral("DELETE FROM claims WHERE trajectory_id = ? AND annotator = ?"), {tid, input.annotator}, m_path,
@@ -227,6 +228,8 @@ std::vector<Annotation> LabelStore::saveAll(const std::vector<Annotation> &input
     try {
         return writeAll(inputs, keepTimes, newModes);
     } catch (const StoreError &e) {
+        // Retryable failures only: a Permission refusal would be refused again (its message
+        // says so), Validation and Conflict need the annotator.
         if (e.kind() == StoreError::ReadOnly || e.kind() == StoreError::Io || e.kind() == StoreError::Busy) {
             std::lock_guard lock(m_mutex);
             m_unsaved.insert(m_unsaved.end(), inputs.begin(), inputs.end());
@@ -246,8 +249,14 @@ std::vector<Annotation> LabelStore::retryUnsaved()
     try {
         for (; k < pending.size(); ++k)
             stored.push_back(writeAll({pending[k]}, false, {}).front());
+    } catch (const StoreError &e) {
+        // Ahead of anything kept meanwhile by other threads: the list stays oldest first. A
+        // refusal by the roles would be refused again on every retry.
+        const size_t from = e.kind() == StoreError::Permission ? k + 1 : k;
+        std::lock_guard lock(m_mutex);
+        m_unsaved.insert(m_unsaved.begin(), pending.begin() + long(std::min(from, pending.size())), pending.end());
+        throw;
     } catch (...) {
-        // Ahead of anything kept meanwhile by other threads: the list stays oldest first.
         std::lock_guard lock(m_mutex);
         m_unsaved.insert(m_unsaved.begin(), pending.begin() + long(k), pending.end());
         throw;

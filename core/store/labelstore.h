@@ -4,6 +4,7 @@
 #include "failuretaxonomy.h"
 #include "storebackend.h"
 #include "taxonomystore.h"
+#include "teamroles.h"
 #include "workassignment.h"
 #include "workqueue.h"
 
@@ -177,6 +178,16 @@ public:
     std::vector<TaxonomyEvent> taxonomyEvents(qint64 afterId = 0);
     qint64 latestTaxonomyEventId();
 
+    // Team roles (teamroles.h, docs/label-store.md "Roles in team mode"): this connection's
+    // login and role as the server sees them (SingleUser on a SQLite file). The server enforces
+    // the roles; these let a client disable what it would refuse. The grants are an admin's:
+    // the server refuses anyone else (Permission); a SQLite file has none (Validation).
+    SessionRole session();
+    TeamRole role() { return session().role; }
+    void grantRole(const QString &login, TeamRole role);
+    bool revokeRole(const QString &login);
+    std::vector<RoleGrant> roleGrants();
+
     qint64 addModelVersion(const ModelVersion &m);
     std::vector<ModelVersion> modelVersions(const QString &fingerprint);
     qint64 addRound(const SelectionRound &r);
@@ -188,7 +199,9 @@ public:
     void saveUnsavedTo(LabelStore &other);
     // Writes the kept annotations into this database again, oldest first (after the server
     // came back), and returns them as stored. On a failure the one that failed and the rest
-    // stay kept, in order, and the error is thrown.
+    // stay kept, in order, and the error is thrown; except a Permission refusal, which is not
+    // retryable: that one is dropped from the list (the error names it), the rest stay kept.
+    // Only ReadOnly, Io and Busy failures are kept in the first place.
     std::vector<Annotation> retryUnsaved();
 
     // This thread's connection, for whole-database tools in core/store (storemigration.cpp);
@@ -205,6 +218,7 @@ private:
     std::vector<Annotation> writeAll(const std::vector<Annotation> &annotations, bool keepTimes, const NewModes &newModes);
     Annotation writeOne(QSqlDatabase &db, qint64 trajectoryId, const Annotation &a, bool keepTimes);
     std::optional<UndoResult> revert(const QString &annotator, bool redo);
+    TeamRoles serverRoles(QSqlDatabase &db);
     std::vector<StoreEvent> queryEvents(const QString &fingerprint, const QString &trajectory, qint64 afterId);
     // writeTransaction for WorkQueue, which cannot see the template's definition.
     void inWriteTransaction(const QString &trajectory, const std::function<void(QSqlDatabase &)> &work);

@@ -12,17 +12,33 @@ namespace failurespot {
 using namespace sql;
 using namespace storerows;
 
+namespace {
+
+// Whether event `e` is undone: the newest event reverting it is an undo (the index on
+// events.reverts makes it one lookup).
+QString undoneCondition()
+{
+    return QStringLiteral("COALESCE((SELECT r.kind FROM events r WHERE r.reverts = e.id ORDER BY r.id DESC LIMIT 1), '') = 'undo'");
+}
+
+} // namespace
+
 std::optional<UndoResult> LabelStore::revert(const QString &annotator, bool redo)
 {
     return writeTransaction(QString(), [&](QSqlDatabase &db) -> std::optional<UndoResult> {
         // Undo: the annotator's latest change still in effect. Redo: the change their latest
-        // undo reverted, if nothing new happened since.
+        // undo reverted, if nothing new happened since. Both read the log alone (append-only
+        // for every role but admin, schema step 6): a change is undone while the newest event
+        // reverting it is an undo, and redoable while its annotator saved nothing after that.
         QSqlQuery target = redo
             ? run(db, QStringLiteral("SELECT t.id, t.trajectory_id, t.after_json FROM events u JOIN events t ON t.id = u.reverts "
-                                     "WHERE u.annotator = ? AND u.kind = 'undo' AND t.undone = 1 AND t.redoable = 1 ORDER BY u.id DESC LIMIT 1"),
+                                     "WHERE u.annotator = ? AND u.kind = 'undo' "
+                                     "AND NOT EXISTS (SELECT 1 FROM events r WHERE r.reverts = t.id AND r.id > u.id) "
+                                     "AND NOT EXISTS (SELECT 1 FROM events s WHERE s.annotator = u.annotator AND s.kind = 'save' AND s.id > u.id) "
+                                     "ORDER BY u.id DESC LIMIT 1"),
                   {annotator}, m_path)
-            : run(db, QStringLiteral("SELECT id, trajectory_id, before_json FROM events WHERE annotator = ? AND kind = 'save' AND undone = 0 "
-                                     "ORDER BY id DESC LIMIT 1"),
+            : run(db, QStringLiteral("SELECT e.id, e.trajectory_id, e.before_json FROM events e WHERE e.annotator = ? AND e.kind = 'save' "
+                                     "AND NOT (%1) ORDER BY e.id DESC LIMIT 1").arg(undoneCondition()),
                   {annotator}, m_path);
         if (!target.next())
             return std::nullopt;
@@ -34,7 +50,6 @@ std::optional<UndoResult> LabelStore::revert(const QString &annotator, bool redo
         UndoResult result{key.value(1).toString(), key.value(0).toString(), std::nullopt};
         const std::optional<Annotation> current = find(result.dataset, result.trajectory, annotator);
         applyState(tid, annotator, state);
-        run(db, QStringLiteral("UPDATE events SET undone = ? WHERE id = ?"), {redo ? 0 : 1, eventId}, m_path);
         run(db, QStringLiteral("INSERT INTO events (trajectory_id, annotator, kind, before_json, after_json, at, reverts) VALUES (?, ?, ?, ?, ?, ?, ?)"),
             {tid, annotator, redo ? QStringLiteral("redo") : QStringLiteral("undo"), jsonText(current ? annotationToJson(*current) : QJsonObject()),
              jsonText(state), now(), eventId},
@@ -87,20 +102,22 @@ std::vector<StoreEvent> LabelStore::queryEvents(const QString &fingerprint, cons
     // reason given in latestEventId.
     QSqlQuery q = afterId > 0
         ? run(db,
-              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
+              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, %1 FROM events e "
                              "JOIN trajectories t ON t.id = e.trajectory_id WHERE e.id > ? AND "
                              "(SELECT x.dataset_id FROM trajectories x WHERE x.id = e.trajectory_id) = (SELECT id FROM datasets WHERE fingerprint = ?) "
-                             "ORDER BY e.id"),
+                             "ORDER BY e.id")
+                  .arg(undoneCondition()),
               {afterId, fingerprint}, m_path)
         : run(db,
-              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, e.undone FROM events e "
+              QStringLiteral("SELECT e.id, t.trajectory_key, e.annotator, e.kind, e.before_json, e.after_json, e.at, %1 FROM events e "
                              "JOIN trajectories t ON t.id = e.trajectory_id JOIN datasets d ON d.id = t.dataset_id "
-                             "WHERE d.fingerprint = ? AND (coalesce(?, '') = '' OR t.trajectory_key = ?) ORDER BY e.id"),
+                             "WHERE d.fingerprint = ? AND (coalesce(?, '') = '' OR t.trajectory_key = ?) ORDER BY e.id")
+                  .arg(undoneCondition()),
               {fingerprint, trajectory, trajectory}, m_path);
     std::vector<StoreEvent> out;
     while (q.next())
         out.push_back(StoreEvent{q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), q.value(3).toString(),
-                                 parseJson(q.value(4)), parseJson(q.value(5)), parseTime(q.value(6)), q.value(7).toInt() != 0});
+                                 parseJson(q.value(4)), parseJson(q.value(5)), parseTime(q.value(6)), q.value(7).toBool()});
     return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -20,16 +21,21 @@ QStringList migrationFiles()
     return files;
 }
 
+// Statements end with ';' at the end of a line, except inside a $$-quoted body (a PL/pgSQL
+// function or DO block of a .pgsql step), whose own ';' belong to it.
 QStringList statements(const QString &sql)
 {
     QStringList out;
     QString current;
+    bool inBody = false;
     for (const QString &line : sql.split(u'\n')) {
         const QString trimmed = line.trimmed();
         if (trimmed.startsWith(QLatin1String("--")) || trimmed.isEmpty())
             continue;
         current += line + u'\n';
-        if (trimmed.endsWith(u';')) {
+        if (line.count(QLatin1String("$$")) % 2 == 1)
+            inBody = !inBody;
+        if (!inBody && trimmed.endsWith(u';')) {
             out << current.trimmed();
             current.clear();
         }
@@ -86,6 +92,11 @@ void SchemaMigrator::migrate(QSqlDatabase &db, const QString &label, int target)
         QStringList steps;
         try {
             steps = statements(backend.dialect(QString::fromUtf8(file.readAll()), name));
+            // A server's part of the step (roles, grants, triggers: what a SQLite file, being
+            // single-user, has no use for) follows in the same transaction.
+            QFile serverPart(QStringLiteral(":/failurespot/schema/") + QFileInfo(name).completeBaseName() + QStringLiteral(".pgsql"));
+            if (backend.kind() == StoreBackend::Postgres && serverPart.open(QIODevice::ReadOnly))
+                steps += statements(QString::fromUtf8(serverPart.readAll()));
         } catch (const StoreError &) {
             StoreBackend::rollback(db);
             throw;
@@ -95,10 +106,18 @@ void SchemaMigrator::migrate(QSqlDatabase &db, const QString &label, int target)
         QSqlQuery q(db);
         for (const QString &statement : steps) {
             if (!q.exec(statement)) {
-                const QString error = q.lastError().text();
+                const QSqlError error = q.lastError();
                 StoreBackend::rollback(db);
+                // The server's refusal (roles, docs/label-store.md): only an admin migrates.
+                if (error.nativeErrorCode() == QLatin1String("42501"))
+                    throw StoreError(StoreError::Permission, label, QString(), name,
+                                     QStringLiteral("migration to version %1 refused by the server, nothing changed: only the database's "
+                                                    "admin may migrate it (failurespot-cli labels roles DB --list, run by an admin, "
+                                                    "applies it): %2")
+                                         .arg(version + 1)
+                                         .arg(error.databaseText().trimmed()));
                 throw StoreError(StoreError::Schema, label, QString(), name,
-                                 QStringLiteral("migration to version %1 failed and was rolled back: %2").arg(version + 1).arg(error));
+                                 QStringLiteral("migration to version %1 failed and was rolled back: %2").arg(version + 1).arg(error.text()));
             }
         }
         // The time is bound, not SQL: datetime('now') and now() are each one engine's.
@@ -108,7 +127,8 @@ void SchemaMigrator::migrate(QSqlDatabase &db, const QString &label, int target)
             StoreBackend::commit(db, label);
         } catch (const StoreError &e) {
             StoreBackend::rollback(db);
-            throw StoreError(StoreError::Schema, label, QString(), name, e.text());
+            throw StoreError(e.kind() == StoreError::Permission ? StoreError::Permission : StoreError::Schema, label, QString(), name,
+                             e.text());
         }
     }
 }

@@ -44,6 +44,16 @@ StoreError postgresError(const QSqlError &error, const QString &database, const 
     if (code == QLatin1String("53100"))
         return StoreError(StoreError::Io, database, trajectory, QString(),
                           QStringLiteral("the server's disk is full; your label is kept in memory, save it elsewhere: %1").arg(text));
+    // The roles' refusals: a missing privilege, or a trigger's check (which names what it refused).
+    if (code == QLatin1String("42501"))
+        return StoreError(StoreError::Permission, database, trajectory, QString(),
+                          QStringLiteral("refused by the server (your role may not do this): %1. Nothing was written, and this is "
+                                         "not retried: ask the database's admin (failurespot-cli labels roles DB --list)")
+                              .arg(text));
+    if (code == QLatin1String("42704"))
+        return StoreError(StoreError::NotFound, database, trajectory, QString(), text);
+    if (code == QLatin1String("22023"))
+        return StoreError(StoreError::Validation, database, trajectory, QString(), text);
     if (code.startsWith(QLatin1String("23")))
         return StoreError(StoreError::Conflict, database, trajectory, QString(), text);
     if (code == QLatin1String("42P01") || code == QLatin1String("42703"))

@@ -6,6 +6,8 @@ target_include_directories(fs_pgtestserver PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 fs_add_test(NAME tst_labelstore SOURCES tst_labelstore.cpp bothbackendstest.h oldschemadatabase.h LIBS core fs_pgtestserver)
 fs_add_test(NAME tst_storebackend SOURCES tst_storebackend.cpp LIBS core)
 fs_add_test(NAME tst_storemigration SOURCES tst_storemigration.cpp LIBS core fs_pgtestserver)
+# Team roles, refused by the PostgreSQL server; the newest schema step's upgrade on both.
+fs_add_test(NAME tst_storeroles SOURCES tst_storeroles.cpp bothbackendstest.h oldschemadatabase.h LIBS core fs_pgtestserver)
 # Reliability: crash, concurrency, read-only and full-disk tests drive storeworker as a child.
 add_executable(storeworker storeworker.cpp)
 target_link_libraries(storeworker PRIVATE fs_common core)

@@ -116,28 +116,39 @@ bool PgTestServer::stop()
 
 QString PgTestServer::createDatabase(const QString &name)
 {
+    // FILE_COPY is the quick way for a small template with fsync off.
+    const bool ok = execute(QStringLiteral("postgres"), {QStringLiteral("DROP DATABASE IF EXISTS \"%1\"").arg(name),
+                                                         QStringLiteral("CREATE DATABASE \"%1\" STRATEGY FILE_COPY").arg(name)});
+    return ok ? urlOf(name) : QString();
+}
+
+bool PgTestServer::execute(const QString &database, const QStringList &statements)
+{
     if (!m_running)
-        return {};
+        return false;
     const QString connection = QStringLiteral("pgtestserver-admin");
     bool ok = false;
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
         db.setHostName(m_socketDir);
         db.setUserName(m_user);
-        db.setDatabaseName(QStringLiteral("postgres"));
+        db.setDatabaseName(database);
         db.setConnectOptions(QStringLiteral("options='-c client_min_messages=warning'"));
         if (!db.open()) {
             m_error = QStringLiteral("cannot connect to the test server: %1").arg(db.lastError().text());
         } else {
             QSqlQuery q(db);
-            // FILE_COPY is the quick way for a small template with fsync off.
-            ok = q.exec(QStringLiteral("DROP DATABASE IF EXISTS \"%1\"").arg(name))
-                && q.exec(QStringLiteral("CREATE DATABASE \"%1\" STRATEGY FILE_COPY").arg(name));
-            if (!ok)
-                m_error = QStringLiteral("CREATE DATABASE %1 failed: %2").arg(name, q.lastError().text());
+            ok = true;
+            for (const QString &statement : statements) {
+                if (!q.exec(statement)) {
+                    m_error = QStringLiteral("%1 failed: %2").arg(statement, q.lastError().text());
+                    ok = false;
+                    break;
+                }
+            }
         }
         db.close();
     }
     QSqlDatabase::removeDatabase(connection);
-    return ok ? urlOf(name) : QString();
+    return ok;
 }

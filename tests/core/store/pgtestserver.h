@@ -22,8 +22,13 @@ public:
     // The store location of the server's default database, "failurespot".
     QString url() const { return urlOf(QStringLiteral("failurespot")); }
     QString urlOf(const QString &database) const;
+    // The same database as login `user` (a role made with execute("CREATE ROLE ... LOGIN")).
+    QString urlAs(const QString &database, const QString &user) const { return urlOf(database) + QStringLiteral("&user=") + user; }
     // A new, empty database; returns its URL, or an empty string with error() set.
     QString createDatabase(const QString &name);
+    // Runs `statements` as the superuser in `database`; false with error() set on the first
+    // that fails (the role tests create logins and play an old administrator's grants).
+    bool execute(const QString &database, const QStringList &statements);
     const QString &socketDir() const { return m_socketDir; }
 
     bool stop();

@@ -77,17 +77,16 @@ private Q_SLOTS:
         QCOMPARE(store.save(tagged).failureMode, QStringLiteral("stagnation"));
     }
 
-    // The newest step (5, timesteps_watched): a version-4 database with a tagged label opens as
-    // the current version; the label is intact with 0 timesteps watched ("not measured"), and
-    // the new column takes values.
+    // Step 5 (timesteps_watched): a version-4 database with a tagged label opens as the current
+    // version; the label is intact with 0 timesteps watched ("not measured"), and the new column
+    // takes values. (The newest step's test, with the guard, is in tst_storeroles.)
     void upgradesAVersionFourDatabase()
     {
         const QString path = freshLocation();
         const QString error = createOldSchemaDatabase(path, 4, QStringLiteral("drop"));
         QVERIFY2(error.isEmpty(), qPrintable(error));
         LabelStore store(path);
-        QCOMPARE(store.schemaVersion(), 5);
-        QCOMPARE(SchemaMigrator::latestVersion(), 5); // a newer step needs its own upgrade test
+        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
         const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
         QVERIFY(old);
         QCOMPARE(old->tDev, 7);
@@ -101,7 +100,7 @@ private Q_SLOTS:
         QCOMPARE(store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"))->timestepsWatched, 20);
         // Opening it again applies nothing twice.
         LabelStore again(path);
-        QCOMPARE(again.schemaVersion(), 5);
+        QCOMPARE(again.schemaVersion(), SchemaMigrator::latestVersion());
         QCOMPARE(again.annotations(QStringLiteral("fp")).size(), size_t(1));
     }
 

@@ -1,5 +1,6 @@
 #include "pgtestserver.h"
 #include "store/labelstore.h"
+#include "store/storebackend.h"
 #include "store/storeerror.h"
 
 #include <QFile>
@@ -14,7 +15,7 @@
 using namespace failurespot;
 
 // A team at work: annotator processes (teamworker.cpp) loop nextForAnnotator -> save against
-// one database. Afterwards every label a worker acknowledged is in the store with its value,
+// one database, on PostgreSQL each as its own login with the annotator role. Afterwards every label a worker acknowledged is in the store with its value,
 // nothing else is, and no trajectory has more finished labels than its places. The fault test
 // restarts the PostgreSQL server mid-run: the labels kept during the outage are written after
 // the reconnect. Durations: FS_TEAMLOAD_SECONDS (PostgreSQL, default 12),
@@ -78,12 +79,26 @@ private:
                                    k % 3 == 2 ? std::nullopt : std::optional<bool>(k % 3 == 1)});
             store.registerDataset(m_dataset, QStringLiteral("/data/load.h5"), QStringLiteral("pi0"), records);
         }
+        // Roles on: on PostgreSQL each worker connects as its own login holding the annotator
+        // role, so every save goes through the server's checks (schema step 6).
+        const auto workerLocation = [&](const QString &annotator) {
+            if (!StoreBackend::isServerLocation(location))
+                return location;
+            const bool made = m_server->execute(QStringLiteral("postgres"),
+                                                {QStringLiteral("DO $$ BEGIN IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = '%1') "
+                                                                "THEN CREATE ROLE %1 LOGIN; END IF; END $$").arg(annotator)});
+            if (!made)
+                qFatal("%s", qPrintable(m_server->error()));
+            LabelStore(location).grantRole(annotator, TeamRole::Annotator);
+            return location + QStringLiteral("&user=") + annotator;
+        };
         std::vector<std::unique_ptr<QProcess>> processes;
         for (int w = 0; w < workers; ++w) {
             auto p = std::make_unique<QProcess>();
             p->setStandardOutputFile(m_dir.filePath(QStringLiteral("run%1-worker%2.txt").arg(m_run).arg(w)));
             p->setProcessChannelMode(QProcess::MergedChannels);
-            QStringList args{location, m_dataset, QStringLiteral("ann%1").arg(w), QString::number(duration), QString::number(1000 * m_run + w)};
+            QStringList args{workerLocation(QStringLiteral("ann%1").arg(w)), m_dataset, QStringLiteral("ann%1").arg(w), QString::number(duration),
+                             QString::number(1000 * m_run + w)};
             if (resilient)
                 args << QStringLiteral("resilient");
             p->start(QStringLiteral(FS_TEAM_WORKER), args);
