@@ -17,6 +17,15 @@ private:
         return Eigen::Map<const Eigen::VectorXf>(v.begin(), Eigen::Index(v.size()));
     }
 
+    // n one-step curves of the constant values 0, 1, ..., n - 1.
+    static std::vector<Eigen::VectorXf> constantCurves(int n)
+    {
+        std::vector<Eigen::VectorXf> curves;
+        for (int i = 0; i < n; ++i)
+            curves.push_back(curve({float(i)}));
+        return curves;
+    }
+
 private Q_SLOTS:
     void identicalCurvesGiveTheCurve()
     {
@@ -65,9 +74,7 @@ private Q_SLOTS:
         // Constant curves 0..9: with alpha = 0.1, k = ceil(4 * 0.9) = 4 > m = 3, so sigma is
         // the largest residual of Y1; with alpha = 0.5, k = 2, the Y1 curve farthest from mu
         // leaves H and sigma can only shrink.
-        std::vector<Eigen::VectorXf> c;
-        for (int i = 0; i < 10; ++i)
-            c.push_back(curve({float(i)}));
+        const std::vector<Eigen::VectorXf> c = constantCurves(10);
         const ConformalBand wide = calibrateBand(c, 0.1, BandQuantile::Linear, 1);
         const ConformalBand narrow = calibrateBand(c, 0.5, BandQuantile::Linear, 1);
         double maxResidual = 0;
@@ -82,9 +89,7 @@ private Q_SLOTS:
 
     void linearAndRankWidths()
     {
-        std::vector<Eigen::VectorXf> c;
-        for (int i = 0; i < 10; ++i)
-            c.push_back(curve({float(i)}));
+        const std::vector<Eigen::VectorXf> c = constantCurves(10);
         const ConformalBand lin = calibrateBand(c, 0.2, BandQuantile::Linear, 1);
         const ConformalBand rank = calibrateBand(c, 0.2, BandQuantile::Rank, 1);
         std::vector<double> r(lin.scores.data(), lin.scores.data() + lin.scores.size());
