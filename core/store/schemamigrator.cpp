@@ -57,7 +57,16 @@ int SchemaMigrator::currentVersion(QSqlDatabase &db)
     if (!db.tables().contains(QStringLiteral("schema_version")))
         return 0;
     QSqlQuery q(db);
-    if (!q.exec(QStringLiteral("SELECT MAX(version) FROM schema_version")) || !q.next())
+    if (!q.exec(QStringLiteral("SELECT MAX(version) FROM schema_version"))) {
+        // A login with no role in a team database may not even read (docs/label-store.md).
+        if (q.lastError().nativeErrorCode() == QLatin1String("42501"))
+            throw StoreError(StoreError::Permission, StoreBackend::forConnection(db).location(), QString(), QStringLiteral("schema_version"),
+                             QStringLiteral("login %1 holds no role in this label database, so the server refuses it even reads; "
+                                            "an admin grants one (failurespot-cli labels roles DB --grant %1 annotator)")
+                                 .arg(db.userName().isEmpty() ? QStringLiteral("(yours)") : db.userName()));
+        return 0;
+    }
+    if (!q.next())
         return 0;
     return q.value(0).toInt();
 }

@@ -34,7 +34,12 @@ StoreError badUrl(const QString &shown, const QString &why)
 StoreError postgresError(const QSqlError &error, const QString &database, const QString &trajectory)
 {
     const QString code = error.nativeErrorCode();
-    const QString text = error.databaseText().isEmpty() ? error.text() : error.databaseText().trimmed();
+    QString text = error.databaseText().isEmpty() ? error.text() : error.databaseText().trimmed();
+    if (code == QLatin1String("42501") || code == QLatin1String("42704") || code == QLatin1String("22023")) {
+        // The roles' refusals speak for themselves in their first line; the server's CONTEXT
+        // (which PL/pgSQL function raised it) would only bury it.
+        text = text.section(u'\n', 0, 0).remove(QRegularExpression(QStringLiteral("^ERROR:\\s*")));
+    }
     if (code == QLatin1String("55P03") || code == QLatin1String("40001") || code == QLatin1String("40P01"))
         return StoreError(StoreError::Busy, database, trajectory, QString(),
                           QStringLiteral("the database stayed busy (another writer held it too long): %1").arg(text));
@@ -47,7 +52,7 @@ StoreError postgresError(const QSqlError &error, const QString &database, const 
     // The roles' refusals: a missing privilege, or a trigger's check (which names what it refused).
     if (code == QLatin1String("42501"))
         return StoreError(StoreError::Permission, database, trajectory, QString(),
-                          QStringLiteral("refused by the server (your role may not do this): %1. Nothing was written, and this is "
+                          QStringLiteral("refused by the server (your role may not do this): %1 (42501). Nothing was written, and this is "
                                          "not retried: ask the database's admin (failurespot-cli labels roles DB --list)")
                               .arg(text));
     if (code == QLatin1String("42704"))

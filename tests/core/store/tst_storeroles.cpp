@@ -52,22 +52,28 @@ private:
 
     QString as(const QString &login) const { return m_server->urlAs(m_database, login); }
 
+    // `work` fails with a StoreError of `kind` whose text contains `mentions`.
+    static bool failsWith(StoreError::Kind kind, const std::function<void()> &work, const QString &mentions)
+    {
+        try {
+            work();
+        } catch (const StoreError &e) {
+            if (e.kind() == kind && e.text().contains(mentions))
+                return true;
+            qWarning("wrong error (kind %d): %s", int(e.kind()), qPrintable(e.text()));
+            return false;
+        }
+        qWarning("no error: expected one mentioning %s", qPrintable(mentions));
+        return false;
+    }
+
     // The server refuses `work` with a Permission error whose text contains `mentions`.
     bool refused(const std::function<void()> &work, const QString &mentions)
     {
         ++m_tried;
-        try {
-            work();
-        } catch (const StoreError &e) {
-            if (e.kind() != StoreError::Permission || !e.text().contains(mentions)) {
-                qWarning("wrong refusal (kind %d): %s", int(e.kind()), qPrintable(e.text()));
-                return false;
-            }
-            ++m_refused;
-            return true;
-        }
-        qWarning("not refused: expected a refusal mentioning %s", qPrintable(mentions));
-        return false;
+        const bool ok = failsWith(StoreError::Permission, work, mentions);
+        m_refused += int(ok);
+        return ok;
     }
 
     static void sqlOn(LabelStore &store, const QString &statement)
@@ -129,13 +135,8 @@ private Q_SLOTS:
         LabelStore store(freshLocation());
         QCOMPARE(store.role(), TeamRole::SingleUser);
         QVERIFY(store.session().mayAdminister() && store.session().mayWriteAs(QStringLiteral("anyone")));
-        try {
-            store.grantRole(QStringLiteral("alice"), TeamRole::Annotator);
-            QFAIL("a SQLite file has no roles to grant");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::Validation);
-            QVERIFY(e.text().contains(QStringLiteral("single-user")));
-        }
+        QVERIFY(failsWith(StoreError::Validation, [&] { store.grantRole(QStringLiteral("alice"), TeamRole::Annotator); },
+                          QStringLiteral("single-user")));
     }
 
     // An annotator reads everything and writes under its own name only; everything else it
@@ -304,13 +305,8 @@ private Q_SLOTS:
             QSKIP(kSingleUser);
         const QString url = teamDatabase({QStringLiteral("alice")}, TeamRole::Annotator);
         LabelStore admin(url), alice(as(QStringLiteral("alice")));
-        try {
-            admin.grantRole(QStringLiteral("nobody"), TeamRole::Annotator);
-            QFAIL("a missing login must be refused");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::NotFound);
-            QVERIFY(e.text().contains(QStringLiteral("createuser nobody")));
-        }
+        QVERIFY(failsWith(StoreError::NotFound, [&] { admin.grantRole(QStringLiteral("nobody"), TeamRole::Annotator); },
+                          QStringLiteral("createuser nobody")));
         QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
         QVERIFY_THROWS_EXCEPTION(StoreError, alice.save(failureLabel(m_dataset, QStringLiteral("a"), QStringLiteral("alice"), 3)));
         QCOMPARE(alice.unsaved().size(), size_t(1)); // an outage is retryable
@@ -321,6 +317,7 @@ private Q_SLOTS:
         QVERIFY(alice.unsaved().empty());
         QCOMPARE(alice.role(), TeamRole::None);
         QVERIFY(refused([&] { alice.annotations(m_dataset); }, QStringLiteral("permission denied")));
+        QVERIFY(refused([&] { LabelStore again(as(QStringLiteral("alice"))); }, QStringLiteral("alice holds no role")));
         QCOMPARE(admin.roleGrants().size(), size_t(1)); // the migrating superuser's, no longer alice's
         QCOMPARE(admin.roleGrants().front().login, admin.session().login);
     }
