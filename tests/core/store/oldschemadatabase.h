@@ -1,5 +1,6 @@
 #pragma once
 
+#include "store/labelstore.h"
 #include "store/schemamigrator.h"
 #include "store/storebackend.h"
 
@@ -7,6 +8,9 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
+
+#include <memory>
+#include <optional>
 
 // For the upgrade tests: a database at an older schema `version` holding dataset "fp" with the
 // failed trajectory demo_0 (T = 20) and annotator "old"'s labeled failure at t_dev 7, written
@@ -36,4 +40,29 @@ inline QString createOldSchemaDatabase(const QString &location, int version, con
     }
     QSqlDatabase::removeDatabase(connection);
     return error;
+}
+
+// What an upgrade test opens: the database createOldSchemaDatabase wrote at `version`, opened by
+// a LabelStore (which upgrades it), and annotator "old"'s label read back from it.
+struct UpgradedDatabase
+{
+    std::unique_ptr<failurespot::LabelStore> store;
+    std::optional<failurespot::Annotation> old;
+    QString error; // empty when the database was written, is at the latest version and has the label
+};
+
+inline UpgradedDatabase upgradeOldSchemaDatabase(const QString &location, int version, const QString &mode = {})
+{
+    UpgradedDatabase u;
+    u.error = createOldSchemaDatabase(location, version, mode);
+    if (!u.error.isEmpty())
+        return u;
+    u.store = std::make_unique<failurespot::LabelStore>(location);
+    const int latest = failurespot::SchemaMigrator::latestVersion();
+    u.old = u.store->find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
+    if (u.store->schemaVersion() != latest)
+        u.error = QStringLiteral("version %1 opened as version %2, not the latest %3").arg(version).arg(u.store->schemaVersion()).arg(latest);
+    else if (!u.old)
+        u.error = QStringLiteral("annotator old's label on demo_0 is gone after the upgrade from version %1").arg(version);
+    return u;
 }

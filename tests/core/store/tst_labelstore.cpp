@@ -52,6 +52,15 @@ private:
         return failureLabel(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"), tDev);
     }
 
+    // failure(tDev) with what labeling it cost.
+    Annotation timedFailure(int tDev, double seconds, int timesteps) const
+    {
+        Annotation a = failure(tDev);
+        a.secondsSpent = seconds;
+        a.timestepsWatched = timesteps;
+        return a;
+    }
+
 private Q_SLOTS:
     void schemaIsCurrentAndGuarded()
     {
@@ -63,18 +72,13 @@ private Q_SLOTS:
     void upgradesAVersionOneDatabase()
     {
         // A version-1 database made here, with data, then opened by the current code.
-        const QString path = freshLocation();
-        const QString error = createOldSchemaDatabase(path, 1);
-        QVERIFY2(error.isEmpty(), qPrintable(error));
-        LabelStore store(path);
-        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
-        const auto a = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
-        QVERIFY(a);
-        QCOMPARE(a->tDev, 7);
-        QCOMPARE(a->failureMode, QString()); // the column version 2 added
-        Annotation tagged = *a;
+        const UpgradedDatabase u = upgradeOldSchemaDatabase(freshLocation(), 1);
+        QVERIFY2(u.error.isEmpty(), qPrintable(u.error));
+        QCOMPARE(u.old->tDev, 7);
+        QCOMPARE(u.old->failureMode, QString()); // the column version 2 added
+        Annotation tagged = *u.old;
         tagged.failureMode = QStringLiteral("stagnation");
-        QCOMPARE(store.save(tagged).failureMode, QStringLiteral("stagnation"));
+        QCOMPARE(u.store->save(tagged).failureMode, QStringLiteral("stagnation"));
     }
 
     // Step 5 (timesteps_watched): a version-4 database with a tagged label opens as the current
@@ -83,21 +87,18 @@ private Q_SLOTS:
     void upgradesAVersionFourDatabase()
     {
         const QString path = freshLocation();
-        const QString error = createOldSchemaDatabase(path, 4, QStringLiteral("drop"));
-        QVERIFY2(error.isEmpty(), qPrintable(error));
-        LabelStore store(path);
-        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
-        const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
-        QVERIFY(old);
-        QCOMPARE(old->tDev, 7);
-        QCOMPARE(old->failureMode, QStringLiteral("drop"));
-        QCOMPARE(old->status, AnnotationStatus::Labeled);
-        QCOMPARE(old->created, QDateTime::fromString(QStringLiteral("2026-01-01T00:00:00.000Z"), Qt::ISODateWithMs));
-        QCOMPARE(old->timestepsWatched, 0);
-        Annotation watched = *old;
+        const UpgradedDatabase u = upgradeOldSchemaDatabase(path, 4, QStringLiteral("drop"));
+        QVERIFY2(u.error.isEmpty(), qPrintable(u.error));
+        const Annotation &old = *u.old;
+        QCOMPARE(old.tDev, 7);
+        QCOMPARE(old.failureMode, QStringLiteral("drop"));
+        QCOMPARE(old.status, AnnotationStatus::Labeled);
+        QCOMPARE(old.created, QDateTime::fromString(QStringLiteral("2026-01-01T00:00:00.000Z"), Qt::ISODateWithMs));
+        QCOMPARE(old.timestepsWatched, 0);
+        Annotation watched = old;
         watched.timestepsWatched = 20; // T = 20: every timestep
-        store.save(watched);
-        QCOMPARE(store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"))->timestepsWatched, 20);
+        u.store->save(watched);
+        QCOMPARE(u.store->find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"))->timestepsWatched, 20);
         // Opening it again applies nothing twice.
         LabelStore again(path);
         QCOMPARE(again.schemaVersion(), SchemaMigrator::latestVersion());
@@ -209,14 +210,8 @@ private Q_SLOTS:
     void undoRestoresTheRecordedCost()
     {
         auto store = freshStore();
-        Annotation a = failure(4);
-        a.secondsSpent = 8.5;
-        a.timestepsWatched = 5;
-        store->save(a);
-        a.tDev = 6;
-        a.secondsSpent = 21.25;
-        a.timestepsWatched = 12;
-        store->save(a);
+        store->save(timedFailure(4, 8.5, 5));
+        store->save(timedFailure(6, 21.25, 12));
         const auto undone = store->undo(QStringLiteral("ann"));
         QCOMPARE(undone->state->timestepsWatched, 5);
         const auto stored = store->find(m_dataset, QStringLiteral("bad"), QStringLiteral("ann"));
@@ -231,15 +226,10 @@ private Q_SLOTS:
     void recordedTimesAreTheCountingLabels()
     {
         auto store = freshStore();
-        Annotation ann = failure(4);
-        ann.secondsSpent = 30.5;
-        ann.timestepsWatched = 12;
-        store->save(ann);
-        Annotation bob = failure(5);
+        store->save(timedFailure(4, 30.5, 12));
+        Annotation bob = timedFailure(5, 41.0, 11);
         bob.annotator = QStringLiteral("bob");
         bob.status = AnnotationStatus::NeedsReview;
-        bob.secondsSpent = 41.0;
-        bob.timestepsWatched = 11;
         store->save(bob);
         Annotation clean;
         clean.dataset = m_dataset;

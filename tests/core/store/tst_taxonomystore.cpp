@@ -188,19 +188,14 @@ private Q_SLOTS:
     // on to the current version (tst_labelstore's upgradesAVersionFourDatabase guards the newest).
     void upgradesAVersionThreeDatabase()
     {
-        const QString location = freshLocation();
-        const QString error = createOldSchemaDatabase(location, 3, QStringLiteral("swinging"));
-        QVERIFY2(error.isEmpty(), qPrintable(error));
-        LabelStore store(location);
-        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
+        const UpgradedDatabase u = upgradeOldSchemaDatabase(freshLocation(), 3, QStringLiteral("swinging"));
+        QVERIFY2(u.error.isEmpty(), qPrintable(u.error));
         QVERIFY(SchemaMigrator::latestVersion() >= 4);
-        QVERIFY(store.taxonomy().modes() == FailureTaxonomy::builtIn().modes());
-        const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
-        QVERIFY(old);
-        QCOMPARE(old->failureMode, QStringLiteral("swinging"));
-        Annotation edited = *old;
+        QVERIFY(u.store->taxonomy().modes() == FailureTaxonomy::builtIn().modes());
+        QCOMPARE(u.old->failureMode, QStringLiteral("swinging"));
+        Annotation edited = *u.old;
         edited.tDev = 8;
-        QCOMPARE(store.save(edited).failureMode, QStringLiteral("swinging"));
+        QCOMPARE(u.store->save(edited).failureMode, QStringLiteral("swinging"));
     }
 
     void importsAddUnknownModes_data()

@@ -62,16 +62,12 @@ private Q_SLOTS:
     // has the default agreement fraction and its trajectories can be claimed.
     void upgradesAVersionTwoDatabase()
     {
-        const QString location = freshLocation();
-        const QString error = createOldSchemaDatabase(location, 2, QStringLiteral("drop"));
-        QVERIFY2(error.isEmpty(), qPrintable(error));
-        LabelStore store(location);
-        QCOMPARE(store.schemaVersion(), SchemaMigrator::latestVersion());
+        const UpgradedDatabase u = upgradeOldSchemaDatabase(freshLocation(), 2, QStringLiteral("drop"));
+        QVERIFY2(u.error.isEmpty(), qPrintable(u.error));
         QVERIFY(SchemaMigrator::latestVersion() >= 3);
-        const auto old = store.find(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("old"));
-        QVERIFY(old);
-        QCOMPARE(old->tDev, 7);
-        QCOMPARE(old->failureMode, QStringLiteral("drop"));
+        QCOMPARE(u.old->tDev, 7);
+        QCOMPARE(u.old->failureMode, QStringLiteral("drop"));
+        LabelStore &store = *u.store;
         QCOMPARE(store.agreementFraction(QStringLiteral("fp")), kDefaultAgreementFraction);
         // demo_0 is finished by "old"; unless it is in the overlap, nobody else gets a place.
         const ClaimResult r = store.claim(QStringLiteral("fp"), QStringLiteral("demo_0"), QStringLiteral("new"));
