@@ -39,8 +39,10 @@ int runExperiment(const QStringList &arguments)
                                   QStringLiteral("V"));
     const QCommandLineOption features(QStringLiteral("features"),
                                       QStringLiteral("what the feature-based methods read: vla (vla/features, default), "
-                                                     "signals (the named per-step signals as columns) or both (each "
-                                                     "dataset twice, the second named \"<name> (signals)\")"),
+                                                     "signals (the named per-step signals as columns), both (each "
+                                                     "dataset twice, the second named \"<name> (signals)\") or, for "
+                                                     "LeRobot datasets, a per-frame column of meta/info.json "
+                                                     "(e.g. observation.state)"),
                                       QStringLiteral("F"), QStringLiteral("vla"));
     const QCommandLineOption table(QStringLiteral("table"),
                                    QStringLiteral("overall, ablation, scaling, all or learning-curve (default overall; learning-curve "
@@ -111,8 +113,11 @@ int runExperiment(const QStringList &arguments)
         plan.features = {FeatureSource::Signals};
     else if (featureChoice == QLatin1String("both"))
         plan.features = {FeatureSource::Policy, FeatureSource::Signals};
-    const bool okFeatures = featureChoice == QLatin1String("vla") || featureChoice == QLatin1String("signals") ||
-                            featureChoice == QLatin1String("both");
+    // Any other word is a LeRobot column read as the policy features; opening the datasets
+    // checks that it exists.
+    if (featureChoice != QLatin1String("vla") && featureChoice != QLatin1String("signals") && featureChoice != QLatin1String("both"))
+        plan.featureColumn = featureChoice;
+    const bool okFeatures = !featureChoice.isEmpty();
     if (plan.datasets.isEmpty() || !parser.isSet(output) || !okSeeds || plan.seeds < 1 || !okEpochs || scale <= 0 || !okFeatures)
         return usage(parser);
     bool okJobs = true, okThreads = false;
@@ -131,6 +136,9 @@ int runExperiment(const QStringList &arguments)
     std::atomic<bool> &cancel = cancelFlag();
     plan.options.cancel = &cancel;
     if (plan.table == QLatin1String("learning-curve")) {
+        if (!plan.featureColumn.isEmpty())
+            return fail(QStringLiteral("experiment"), QStringLiteral("--features %1: the learning curves read vla/features only, not a "
+                                                                     "LeRobot column").arg(plan.featureColumn));
         LearningCurvePlan curves;
         curves.datasets = plan.datasets;
         curves.outputDir = plan.outputDir;

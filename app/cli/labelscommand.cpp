@@ -1,5 +1,6 @@
 #include "command.h"
 #include "commandoptions.h"
+#include "datasetoption.h"
 #include "labelslerobot.h"
 #include "labelsmigrate.h"
 #include "labelsmodes.h"
@@ -138,7 +139,7 @@ int runImport(const QStringList &arguments)
                                          QStringLiteral("refuse failure modes DB does not know instead of adding them"));
     const QCommandLineOption modeMap(QStringLiteral("mode-map"), QStringLiteral("CSV (name,mode) mapping the file's mode names onto DB's ids"),
                                      QStringLiteral("MAP"));
-    parser.addOptions({format, dataset, groundTruth, annotator, force, dryRun, strictModes, modeMap});
+    parser.addOptions({format, dataset, groundTruth, annotator, force, dryRun, strictModes, modeMap, featuresOption()});
     parser.process(arguments);
     const QStringList positional = parser.positionalArguments();
     const bool fromTruth = parser.isSet(groundTruth);
@@ -161,7 +162,7 @@ int runImport(const QStringList &arguments)
     std::unique_ptr<RolloutDataset> rollouts;
     if (fromTruth) {
         origin = parser.value(groundTruth);
-        rollouts = openRolloutDataset(origin);
+        rollouts = openDataset(parser, origin);
         options.dataset = datasetFingerprint(*rollouts);
         options.rollouts = rollouts.get();
         int skipped = 0;
@@ -179,7 +180,7 @@ int runImport(const QStringList &arguments)
             chosen = *f;
         }
         if (parser.isSet(dataset)) {
-            rollouts = openRolloutDataset(parser.value(dataset));
+            rollouts = openDataset(parser, parser.value(dataset));
             options.dataset = datasetFingerprint(*rollouts);
             options.rollouts = rollouts.get();
         }

@@ -2,6 +2,7 @@
 #include "commandoptions.h"
 
 #include "cliprogress.h"
+#include "datasetoption.h"
 #include "realismtable.h"
 #include "data/dataerror.h"
 #include "experiment/realismjson.h"
@@ -72,7 +73,7 @@ int runRealism(const QStringList &arguments)
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print everything as JSON on stdout"));
     const QCommandLineOption markdown(QStringLiteral("markdown"), QStringLiteral("print the table as Markdown"));
     const QCommandLineOption seeds(QStringLiteral("seeds"), QStringLiteral("SAFE-MLP seeds (default 3)"), QStringLiteral("N"), QStringLiteral("3"));
-    parser.addOptions({against, replicates, json, markdown, seeds});
+    parser.addOptions({against, replicates, json, markdown, seeds, featuresOption()});
     parser.process(arguments);
     bool okSeeds = false;
     RealismOptions options;
@@ -98,7 +99,7 @@ int runRealism(const QStringList &arguments)
         for (size_t c = 0; c < columns.size(); ++c) {
             std::vector<const RolloutDataset *> group;
             for (const QString &path : columns[c]) {
-                inputs[c].push_back({path, openRolloutDataset(path)});
+                inputs[c].push_back({path, openDataset(parser, path)});
                 checkRealismInput(*inputs[c].back().dataset);
                 group.push_back(inputs[c].back().dataset.get());
             }

@@ -54,13 +54,19 @@ QJsonObject planManifest(const ExperimentPlan &plan, const QStringList &methods,
                                     {QStringLiteral("path"), s.dataset->info().path}});
     for (FeatureSource f : plan.features)
         features.append(featuresName(f));
+    // A column changes every cell's features while the fingerprint (the episodes) stays the
+    // same, so it sits among the options a folder's cells must share; only when set, so folders
+    // of earlier runs keep matching.
+    QJsonObject options = experimentOptionsJson(plan.options);
+    if (!plan.featureColumn.isEmpty())
+        options.insert(QStringLiteral("feature_column"), plan.featureColumn);
     return QJsonObject{{QStringLiteral("kind"), QStringLiteral("tables")},
                        {QStringLiteral("table"), plan.table},
                        {QStringLiteral("methods"), QJsonArray::fromStringList(methods)},
                        {QStringLiteral("features"), features},
                        {QStringLiteral("seeds"), plan.seeds},
                        {QStringLiteral("datasets"), datasets},
-                       {QStringLiteral("options"), experimentOptionsJson(plan.options)},
+                       {QStringLiteral("options"), options},
                        {QStringLiteral("threads_per_job"), plan.jobs.threadsPerJob}};
 }
 
@@ -129,7 +135,7 @@ ExperimentRun runExperiments(const ExperimentPlan &plan, const ProgressCallback 
     std::vector<DataSource> sources;
     QJsonArray order; // the datasets in the order given, for the tables (JSON objects sort keys)
     for (const QString &path : plan.datasets) {
-        datasets.push_back(openRolloutDataset(path));
+        datasets.push_back(openRolloutDataset(path, plan.featureColumn));
         for (const FeatureSource features : plan.features) {
             sources.push_back({datasets.back().get(), features, experimentDatasetName(*datasets.back(), features)});
             order.append(sources.back().name);

@@ -21,6 +21,9 @@ struct ExperimentPlan
     // What the feature-based methods read; each choice runs every dataset once, the signals
     // under the name "<dataset> (signals)", so both sit side by side in the tables.
     std::vector<FeatureSource> features{FeatureSource::Policy};
+    // When set: the LeRobot per-frame column every dataset opens with as its policy features
+    // (`--features COLUMN`); empty for the datasets' own features.
+    QString featureColumn;
     QString table = QStringLiteral("overall"); // overall, ablation, scaling or all
     QStringList methods;           // when not empty: only these of the table's methods
     int seeds = 3;

@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 // The data commands on the real LeRobot v2.1 dataset (../shared/data/lerobot-g1), opened as it
 // is: 100 episodes of a Unitree G1, 26 state and 26 action floats per frame, 8 AV1 videos.
 class TestCliLerobot : public QObject
@@ -125,6 +127,76 @@ private Q_SLOTS:
         const QString scores = m_dir.filePath(QStringLiteral("scores.csv"));
         QCOMPARE(run({QStringLiteral("score"), model, m_folder, QStringLiteral("-o"), scores}).code, 0);
         QCOMPARE(lineCount(scores), kFrames + 1);
+    }
+
+    // The smallest experiment (one method, one seed, a twentieth of its epochs) on a LeRobot
+    // column: lerobot-g1 has one task and no outcomes, so the cell is computed but its AUROCs
+    // are undefined; its scores cover the held-out episodes frame by frame.
+    void experimentOnAColumn()
+    {
+        const QString dir = m_dir.filePath(QStringLiteral("experiment"));
+        const QStringList common{QStringLiteral("experiment"), QStringLiteral("--data"), m_folder, QStringLiteral("--seeds"), QStringLiteral("1"),
+                                 QStringLiteral("--epochs"), QStringLiteral("0.05"), QStringLiteral("--methods"), QStringLiteral("SAFE-MLP"),
+                                 QStringLiteral("--no-figures"), QStringLiteral("-o"), dir, QStringLiteral("--features")};
+        const CliResult r = run(common + QStringList{QStringLiteral("observation.state")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QFile manifest(dir + QStringLiteral("/experiment.json"));
+        QVERIFY(manifest.open(QIODevice::ReadOnly));
+        const QJsonObject options = QJsonDocument::fromJson(manifest.readAll()).object().value(QStringLiteral("options")).toObject();
+        QCOMPARE(options.value(QStringLiteral("feature_column")).toString(),
+                 QStringLiteral("observation.state"));
+        QFile results(dir + QStringLiteral("/results.json"));
+        QVERIFY(results.open(QIODevice::ReadOnly));
+        const QJsonObject cell = QJsonDocument::fromJson(results.readAll())
+                                     .object()
+                                     .value(QStringLiteral("datasets"))
+                                     .toObject()
+                                     .value(QStringLiteral("lerobot-g1"))
+                                     .toObject()
+                                     .value(QStringLiteral("SAFE-MLP"))
+                                     .toObject();
+        QVERIFY(cell.value(QStringLiteral("applicable")).toBool());
+        QVERIFY(cell.value(QStringLiteral("single_task")).toBool());
+        QFile scores(dir + QStringLiteral("/scores/lerobot-g1/safe-mlp/seed0.csv"));
+        QVERIFY(scores.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = scores.readAll().trimmed().split('\n');
+        QVERIFY(rows.size() > 1000 && rows.size() < kFrames); // the held-out share of the frames
+        for (qsizetype i = 1; i < rows.size(); ++i) {
+            const QList<QByteArray> cells = rows[i].split(',');
+            QVERIFY2(cells.size() == 8 && cells[0].startsWith("episode_"), rows[i].constData());
+            // score: SAFE's running sum of p, the per-frame failure probability.
+            bool okScore = false, okP = false;
+            const double score = cells[5].toDouble(&okScore), p = cells[6].toDouble(&okP);
+            QVERIFY2(okScore && okP && p >= 0 && p <= 1 && score >= p && std::isfinite(score), rows[i].constData());
+        }
+        // A column changes every cell while the episodes stay the same: the folder refuses it.
+        const CliResult other = run(common + QStringList{QStringLiteral("action")});
+        QVERIFY2(other.code != 0 && other.err.contains("options.feature_column"), other.err.constData());
+        const CliResult bad = run(common + QStringList{QStringLiteral("nope")});
+        QVERIFY2(bad.code != 0 && bad.err.contains("meta/info.json: field 'features.nope'"), bad.err.constData());
+    }
+
+    // realism needs outcomes; lerobot-g1 records none, so it says which field is missing after
+    // opening the dataset on the column asked for.
+    void realismNamesTheMissingOutcome()
+    {
+        const CliResult r = run({QStringLiteral("realism"), m_folder, QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--features"),
+                                 QStringLiteral("action")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("episode_0': field 'success': no outcome"), r.err.constData());
+        const CliResult bad = run({QStringLiteral("realism"), m_folder, QStringLiteral("--features"), QStringLiteral("nope")});
+        QVERIFY2(bad.code == 1 && bad.err.contains("meta/info.json: field 'features.nope'"), bad.err.constData());
+    }
+
+    void labelsImportTakesTheColumn()
+    {
+        const QString db = m_dir.filePath(QStringLiteral("truth.sqlite"));
+        const CliResult bad = run({QStringLiteral("labels"), QStringLiteral("import"), db, QStringLiteral("--from-ground-truth"), m_folder,
+                                   QStringLiteral("--features"), QStringLiteral("nope")});
+        QVERIFY2(bad.code != 0 && bad.err.contains("meta/info.json: field 'features.nope'"), bad.err.constData());
+        const CliResult ok = run({QStringLiteral("labels"), QStringLiteral("import"), db, QStringLiteral("--from-ground-truth"), m_folder,
+                                  QStringLiteral("--features"), QStringLiteral("action")});
+        QVERIFY2(ok.code == 0 || ok.err.contains("carry no ground truth"), ok.err.constData());
     }
 };
 
