@@ -34,6 +34,19 @@ SimulationOptions small(const QString &policy, int threads)
     return o;
 }
 
+// All ten tasks of `policy` with neither features nor frames: what the outcome and action
+// statistics are measured on.
+SimulationOptions actionsOnly(const QString &policy, int rolloutsPerTask)
+{
+    SimulationOptions o;
+    o.policy = policy;
+    o.rolloutsPerTask = rolloutsPerTask;
+    o.featureDim = 0;
+    o.frameSize = 0;
+    o.threads = 2;
+    return o;
+}
+
 } // namespace
 
 class TestSimulator : public QObject
@@ -73,11 +86,7 @@ private Q_SLOTS:
             {QStringLiteral("openvla"), {0.538, FailureMode::Stagnation}}};
         std::array<int, kFailureModeCount> allModes{};
         for (const auto &[policy, target] : targets) {
-            SimulationOptions o;
-            o.policy = policy;
-            o.featureDim = 0;
-            o.frameSize = 0;
-            o.threads = 2;
+            const SimulationOptions o = actionsOnly(policy, 50);
             int successes = 0, recovered = 0;
             std::array<int, kFailureModeCount> failedModes{};
             const int H = PolicyProfile::byName(policy)->chunkSize;
@@ -122,12 +131,7 @@ private Q_SLOTS:
 
     void swingingIsInconsistentAndStagnationIsStill()
     {
-        SimulationOptions o;
-        o.policy = QStringLiteral("pi0");
-        o.featureDim = 0;
-        o.frameSize = 0;
-        o.rolloutsPerTask = 20;
-        o.threads = 2;
+        const SimulationOptions o = actionsOnly(QStringLiteral("pi0"), 20);
         double healthy = 0, swing = 0, moving = 0, still = 0, calm = 0, wild = 0;
         double cleanToggles = 0, retryToggles = 0;
         int swings = 0, stalls = 0, cleans = 0, retries = 0;
