@@ -56,6 +56,9 @@ WorkbenchSession::WorkbenchSession(const QString &datasetPath, const QString &an
     const QString location = databasePath.isEmpty() ? workbenchLabelDatabasePath(m_datasetPath, &elsewhere) : databasePath;
     m_labelsElsewhere = elsewhere;
     m_store = std::make_unique<LabelStore>(location, kGuiBusyTimeoutMs);
+    m_teamRole = m_store->session();
+    if (m_teamRole.role == TeamRole::Annotator)
+        m_annotator = m_teamRole.login;
     m_fingerprint = registerRolloutDataset(*m_store, *m_dataset);
     m_audit = makeAuditSet(*m_dataset, m_fingerprint, kDefaultAuditShare);
     loadAnnotations();
@@ -356,18 +359,38 @@ FailureTaxonomy WorkbenchSession::taxonomy() const
     return m_store->taxonomy();
 }
 
+QString WorkbenchSession::taxonomyRefusal() const
+{
+    if (m_teamRole.mayAdminister())
+        return {};
+    return tr("Only an admin of this database may change its failure modes; you (%1) are %2. Ask an admin "
+              "(failurespot-cli labels roles DB --list shows who).")
+        .arg(m_teamRole.login, teamRoleName(m_teamRole.role));
+}
+
+// The server refuses taxonomy edits below admin anyway; asking first saves the round trip and
+// gives the window's wording.
+void WorkbenchSession::requireTaxonomyRights() const
+{
+    if (!m_teamRole.mayAdminister())
+        throw StoreError(StoreError::Permission, databasePath(), QString(), QStringLiteral("failure_modes"), taxonomyRefusal());
+}
+
 void WorkbenchSession::addMode(const QString &id, const QString &name, const QString &description)
 {
+    requireTaxonomyRights();
     m_store->addMode({id, name, description, 0, false}, m_annotator);
 }
 
 void WorkbenchSession::renameMode(const QString &id, const QString &name)
 {
+    requireTaxonomyRights();
     m_store->renameMode(id, name, m_annotator);
 }
 
 void WorkbenchSession::setModeRetired(const QString &id, bool retired)
 {
+    requireTaxonomyRights();
     m_store->setModeRetired(id, retired, m_annotator);
 }
 

@@ -63,6 +63,13 @@ public:
     const QString &datasetPath() const { return m_datasetPath; }
     const QString &fingerprint() const { return m_fingerprint; }
     const QString &annotator() const { return m_annotator; }
+    // The connection's team role, read at open (docs/label-store.md "Roles in team mode"). On a
+    // server an annotator labels under its login whatever name it was opened with (the server
+    // accepts no other); taxonomy edits below admin are refused here with taxonomyRefusal()'s
+    // text, which is also what a window greying out its controls would show.
+    const SessionRole &teamRole() const { return m_teamRole; }
+    // Why this session may not edit the taxonomy, empty when it may.
+    QString taxonomyRefusal() const;
     // Every trajectory is in the queue; the audit set (a share drawn by hash of the fingerprint
     // and key) is asked like the rest but never trained on.
     const AuditSet &audit() const { return m_audit; }
@@ -151,6 +158,7 @@ Q_SIGNALS:
 
 private:
     void loadAnnotations();
+    void requireTaxonomyRights() const;
     // The label that counts for trajectory `index`, if any (the one rule, with this annotator as viewer).
     std::optional<Annotation> countingLabel(int index) const;
     std::optional<int> applyReverted(const std::optional<UndoResult> &result);
@@ -160,6 +168,7 @@ private:
 
     QString m_datasetPath;
     QString m_annotator;
+    SessionRole m_teamRole;
     bool m_labelsElsewhere = false;
     std::shared_ptr<const RolloutDataset> m_dataset;
     std::unique_ptr<LabelStore> m_store;

@@ -187,6 +187,34 @@ private Q_SLOTS:
 
     // A server database's location is a URL, not a folder: the model files go to the user's
     // data location, and nothing at all appears in the working directory.
+    // Roles on (docs/label-store.md "Roles in team mode"): an annotator login's workbench labels
+    // under the login, whatever name it was opened with, and refuses taxonomy edits with a
+    // message naming the login and its role before the server would.
+    void anAnnotatorLabelsAsItsLoginAndMayNotEditModes()
+    {
+        const QString url = m_server->createDatabase(QStringLiteral("roles"));
+        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        LabelStore admin(url);
+        QVERIFY2(m_server->execute(QStringLiteral("postgres"), {QStringLiteral("DROP ROLE IF EXISTS student"), QStringLiteral("CREATE ROLE student LOGIN")}),
+                 qPrintable(m_server->error()));
+        admin.grantRole(QStringLiteral("student"), TeamRole::Annotator);
+        WorkbenchWindow window;
+        showActive(window);
+        QVERIFY(openAndWait(window, m_path, m_server->urlAs(QStringLiteral("roles"), QStringLiteral("student"))));
+        WorkbenchSession *s = window.controller()->session();
+        QCOMPARE(s->teamRole().role, TeamRole::Annotator);
+        QCOMPARE(s->annotator(), QStringLiteral("student"));
+        QVERIFY(s->taxonomyRefusal().contains(QStringLiteral("you (student) are annotator")));
+        QVERIFY_THROWS_EXCEPTION(StoreError, s->addMode(QStringLiteral("slip"), QStringLiteral("slipped grasp"), QString()));
+        QVERIFY(!admin.taxonomy().find(QStringLiteral("slip")));
+        const int failed = firstInQueue(*s, false);
+        window.queuePanel()->selectTrajectory(failed);
+        window.queuePanel()->view()->setFocus();
+        press(window, Qt::Key_End);
+        press(window, Qt::Key_D);
+        QVERIFY(admin.find(s->fingerprint(), s->dataset()->trajectory(failed).key, QStringLiteral("student")));
+    }
+
     void modelFilesStayOutOfTheWorkingDirectory()
     {
         const QString url = m_server->createDatabase(QStringLiteral("workdir"));
