@@ -396,10 +396,7 @@ PairedDifference pairedDifference(const std::vector<double> &a, const std::vecto
 
 double confidenceHalfWidth(const std::vector<double> &values)
 {
-    std::vector<double> v;
-    for (double x : values)
-        if (std::isfinite(x))
-            v.push_back(x);
+    const std::vector<double> v = finiteValues(values);
     if (v.size() < 2)
         return std::nan("");
     const double m = meanOf(v);

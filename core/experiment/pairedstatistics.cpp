@@ -57,12 +57,18 @@ double studentTwoSidedP(double t, double df)
     return std::clamp(regularisedBeta(df / 2.0, 0.5, df / (df + t * t)), 0.0, 1.0);
 }
 
+std::vector<double> finiteValues(const std::vector<double> &values)
+{
+    std::vector<double> finite;
+    for (double x : values)
+        if (std::isfinite(x))
+            finite.push_back(x);
+    return finite;
+}
+
 double pairedTTestPValue(const std::vector<double> &differences)
 {
-    std::vector<double> d;
-    for (double x : differences)
-        if (std::isfinite(x))
-            d.push_back(x);
+    const std::vector<double> d = finiteValues(differences);
     if (d.size() < 2)
         return 1.0;
     const double n = double(d.size());

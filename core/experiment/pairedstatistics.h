@@ -4,6 +4,10 @@
 
 namespace failurespot {
 
+// The finite entries of `values`, in order: what the statistics are computed on, NaN marking a
+// value that is undefined (an AUROC without both classes, a seed that did not finish).
+std::vector<double> finiteValues(const std::vector<double> &values);
+
 // Two-sided p-value of the paired t-test on `differences` (NaN left out): t = mean / (sd / sqrt(n))
 // with n - 1 degrees of freedom. 1 with fewer than two values; 0 when every difference is the
 // same nonzero value (sd = 0).

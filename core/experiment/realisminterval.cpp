@@ -2,6 +2,7 @@
 #include "data/notanumber.h"
 
 #include "experiment/learningcurvesummary.h"
+#include "experiment/pairedstatistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,18 +12,8 @@ namespace failurespot {
 
 namespace {
 
-
 // The two-sided 95 % quantile of the normal distribution.
 constexpr double kNormal95 = 1.959964;
-
-std::vector<double> definedValues(const std::vector<double> &values)
-{
-    std::vector<double> v;
-    for (double x : values)
-        if (std::isfinite(x))
-            v.push_back(x);
-    return v;
-}
 
 } // namespace
 
@@ -43,7 +34,7 @@ RealismInterval undefinedInterval()
 
 RealismInterval seedInterval(const std::vector<double> &perSeed, double lowest, double highest)
 {
-    const std::vector<double> v = definedValues(perSeed);
+    const std::vector<double> v = finiteValues(perSeed);
     if (v.size() < 2)
         return undefinedInterval();
     double mean = 0.0;
@@ -56,7 +47,7 @@ RealismInterval seedInterval(const std::vector<double> &perSeed, double lowest, 
 
 RealismInterval bootstrapInterval(double value, const std::vector<double> &resampled, double lowest, double highest)
 {
-    const std::vector<double> v = definedValues(resampled);
+    const std::vector<double> v = finiteValues(resampled);
     if (std::isnan(value) || v.size() < 2)
         return undefinedInterval();
     double mean = 0.0;
