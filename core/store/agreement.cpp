@@ -80,10 +80,7 @@ AgreementReport computeAgreement(const LabelSet &labels)
     Table pooled{};
     std::vector<double> allDiffs;
     for (const QString &dataset : labels.datasets) {
-        const auto found = labels.trajectories.find(dataset);
-        if (found == labels.trajectories.end())
-            continue;
-        for (const TrajectoryRecord &t : found->second) {
+        for (const TrajectoryRecord &t : labels.trajectoriesOf(dataset)) {
             std::map<QString, const Annotation *> byAnnotator; // sorted by name
             for (const Annotation &a : labels.annotations)
                 if (a.dataset == dataset && a.trajectory == t.key && a.status == AnnotationStatus::Labeled && a.outcome)

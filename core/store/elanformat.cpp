@@ -38,10 +38,7 @@ QByteArray elanDocument(const LabelSet &labels, int msPerTimestamp)
     std::map<std::pair<QString, QString>, qint64> offsets;
     qint64 offset = 0;
     for (const QString &dataset : labels.datasets) {
-        const auto found = labels.trajectories.find(dataset);
-        if (found == labels.trajectories.end())
-            continue;
-        for (const TrajectoryRecord &t : found->second) {
+        for (const TrajectoryRecord &t : labels.trajectoriesOf(dataset)) {
             offsets[{dataset, t.key}] = offset;
             const qint64 end = offset + qint64(t.length) * msPerTimestamp;
             trajectorySpans.push_back({offset, end, qualify ? dataset.left(12) + QLatin1Char('/') + t.key : t.key});

@@ -28,13 +28,17 @@ std::optional<LabelFormat> parseLabelFormat(const QString &name)
 
 const TrajectoryRecord *LabelSet::trajectory(const QString &dataset, const QString &key) const
 {
-    const auto found = trajectories.find(dataset);
-    if (found == trajectories.end())
-        return nullptr;
-    for (const TrajectoryRecord &t : found->second)
+    for (const TrajectoryRecord &t : trajectoriesOf(dataset))
         if (t.key == key)
             return &t;
     return nullptr;
+}
+
+const std::vector<TrajectoryRecord> &LabelSet::trajectoriesOf(const QString &dataset) const
+{
+    static const std::vector<TrajectoryRecord> none;
+    const auto found = trajectories.find(dataset);
+    return found == trajectories.end() ? none : found->second;
 }
 
 LabelSet collectLabels(LabelStore &store, const QString &fingerprint)

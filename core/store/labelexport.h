@@ -25,6 +25,8 @@ struct LabelSet
     FailureTaxonomy taxonomy; // the store's, so exports carry each mode's name next to its id
 
     const TrajectoryRecord *trajectory(const QString &dataset, const QString &key) const;
+    // The trajectories of `dataset` in file order; none for a dataset the set does not hold.
+    const std::vector<TrajectoryRecord> &trajectoriesOf(const QString &dataset) const;
 };
 
 // All datasets of the store, or only `fingerprint` when given. Throws StoreError(NotFound) for

@@ -25,10 +25,7 @@ QByteArray labelStudioTasks(const LabelSet &labels)
     QJsonArray tasks;
     int taskId = 0;
     for (const QString &dataset : labels.datasets) {
-        const auto found = labels.trajectories.find(dataset);
-        if (found == labels.trajectories.end())
-            continue;
-        for (const TrajectoryRecord &t : found->second) {
+        for (const TrajectoryRecord &t : labels.trajectoriesOf(dataset)) {
             QJsonArray annotations;
             int resultId = 0;
             // The store lists a trajectory's annotations ordered by annotator, so each annotator
