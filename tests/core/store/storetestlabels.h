@@ -8,8 +8,15 @@ inline failurespot::Annotation storeTestLabel(const QString &dataset, const QStr
                                               failurespot::Outcome outcome, int tDev = -1, int tRec = -1,
                                               failurespot::AnnotationStatus status = failurespot::AnnotationStatus::Labeled)
 {
-    return {.dataset = dataset, .trajectory = trajectory, .outcome = outcome, .tDev = tDev, .tRec = tRec, .status = status,
-            .annotator = annotator};
+    failurespot::Annotation a;
+    a.dataset = dataset;
+    a.trajectory = trajectory;
+    a.annotator = annotator;
+    a.outcome = outcome;
+    a.status = status;
+    a.tDev = tDev;
+    a.tRec = tRec;
+    return a;
 }
 
 // The labeled failure the reliability test and its worker process write: every save differs
