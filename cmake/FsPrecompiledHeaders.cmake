@@ -1,8 +1,8 @@
 # Precompiled headers, one set per kind of target, each compiled once and reused by every
-# target of that kind (REUSE_FROM). A precompiled header is only valid with the compile flags
-# and the Qt module macros it was made with (QtTest's header, for one, pulls in its widget
-# helpers when QT_WIDGETS_LIB is defined), so each kind has its own owner target, linking
-# the least its users link: a user may define more Qt module macros (QT_CHARTS_LIB), not fewer. Measured in docs/performance.md ("Build and test").
+# target of that kind (REUSE_FROM). GCC accepts a precompiled header only with the flags it was
+# made with (-fPIC or -fPIE) and with every macro it saw defined the same way, so each kind has
+# its own owner target, linking the least its users link: a user may define more Qt module
+# macros (QT_CHARTS_LIB), not fewer. Measured in docs/performance.md ("Build and test").
 option(FS_PRECOMPILED_HEADERS "Precompile the heavy third-party headers once per kind of target" ON)
 
 set(FS_PCH_STD <algorithm> <cmath> <functional> <map> <memory> <optional> <set> <string> <vector>)

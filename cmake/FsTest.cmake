@@ -1,10 +1,12 @@
-# fs_add_test(NAME tst_x SOURCES ... LIBS ... [TIMEOUT s] [COST s]): one Qt Test executable registered with ctest,
-# run offscreen, with the shared data folder passed as a compile definition rather than
-# relying on the working directory.
-# ctest -j2 already keeps both cores busy; Eigen's OpenMP team of two inside each suite would
-# oversubscribe them, and its barriers then wait on descheduled threads (a suite pair measured
-# 77 s and 51 s with two threads each, 56 s and 18 s with one; docs/performance.md).
+# Every suite's environment. ctest -j2 already keeps both cores busy; Eigen's OpenMP team of two
+# inside each suite would oversubscribe them, and its barriers then wait on descheduled threads
+# (a suite pair measured 77 s and 51 s with two threads each, 56 s and 18 s with one;
+# docs/performance.md).
 set(FS_TEST_ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OMP_NUM_THREADS=1")
+
+# fs_add_test(NAME tst_x SOURCES ... LIBS ... [TIMEOUT s] [COST s]): one Qt Test executable
+# registered with ctest, run offscreen, with the shared data folder passed as a compile
+# definition rather than relying on the working directory.
 set(FS_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared real data")
 function(fs_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})

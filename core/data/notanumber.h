@@ -11,10 +11,11 @@ namespace failurespot {
 // one class only). One definition for every file, so unity batches do not see two.
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// JSON has no NaN or infinity: a statistic that is not finite is written as null.
-inline QJsonValue finiteOrNull(double v)
+// A number for JSON files: null when NaN or infinite (JSON has neither). Here, below every
+// layer that writes JSON (modes/, experiment/, ui/), so there is one.
+inline QJsonValue jsonNumber(double v)
 {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
 } // namespace failurespot

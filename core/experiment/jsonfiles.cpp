@@ -5,14 +5,7 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 
-#include <cmath>
-
 namespace failurespot {
-
-QJsonValue jsonNumber(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
 
 void writeJsonFile(const QString &path, const QJsonObject &o)
 {

@@ -43,7 +43,7 @@ QJsonObject toJson(const ModeAnalysis &a)
         counts.append(QJsonObject{{QStringLiteral("mode"), c.mode},
                                   {QStringLiteral("title"), modeTitle(a, c.mode)},
                                   {QStringLiteral("count"), c.count},
-                                  {QStringLiteral("share"), finiteOrNull(a.deviating > 0 ? double(c.count) / a.deviating : NAN)},
+                                  {QStringLiteral("share"), jsonNumber(a.deviating > 0 ? double(c.count) / a.deviating : NAN)},
                                   {QStringLiteral("sources"), sources}});
     }
     QJsonArray clusters;
@@ -52,9 +52,9 @@ QJsonObject toJson(const ModeAnalysis &a)
                                     {QStringLiteral("description"), a.clusterDescriptions.value(j)}});
     const QJsonObject discovery{{QStringLiteral("k"), a.clusterCount},
                                 {QStringLiteral("criterion"), a.criterion},
-                                {QStringLiteral("silhouette"), finiteOrNull(a.silhouette)},
-                                {QStringLiteral("purity"), finiteOrNull(a.purity)},
-                                {QStringLiteral("adjusted_rand"), finiteOrNull(a.adjustedRand)},
+                                {QStringLiteral("silhouette"), jsonNumber(a.silhouette)},
+                                {QStringLiteral("purity"), jsonNumber(a.purity)},
+                                {QStringLiteral("adjusted_rand"), jsonNumber(a.adjustedRand)},
                                 {QStringLiteral("clustered"), a.clustered},
                                 {QStringLiteral("tagged"), a.tagged},
                                 {QStringLiteral("clusters"), clusters}};

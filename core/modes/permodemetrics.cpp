@@ -89,10 +89,10 @@ QJsonArray modeMetricsToJson(const std::vector<ModeMetrics> &metrics)
             {QStringLiteral("mode"), m.mode},
             {QStringLiteral("count"), m.count},
             {QStringLiteral("detected"), m.detected},
-            {QStringLiteral("detection_rate"), finiteOrNull(m.detectionRate)},
-            {QStringLiteral("median_delay"), finiteOrNull(m.medianDelay)},
-            {QStringLiteral("median_delay_normalised"), finiteOrNull(m.medianDelayNormalised)},
-            {QStringLiteral("timestamp_auroc"), finiteOrNull(m.timestampAuroc)},
+            {QStringLiteral("detection_rate"), jsonNumber(m.detectionRate)},
+            {QStringLiteral("median_delay"), jsonNumber(m.medianDelay)},
+            {QStringLiteral("median_delay_normalised"), jsonNumber(m.medianDelayNormalised)},
+            {QStringLiteral("timestamp_auroc"), jsonNumber(m.timestampAuroc)},
         });
     }
     return out;

@@ -8,5 +8,5 @@ set_tests_properties(tst_python PROPERTIES
 # The example runs as documented (docs/user-guide.md, "From Python").
 add_test(NAME tst_python_example COMMAND ${FS_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/eval_loop.py --output-dir ${CMAKE_CURRENT_BINARY_DIR}/example)
 set_tests_properties(tst_python_example PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${FS_PYTHON_PATH};FS_CLI=$<TARGET_FILE:failurespot-cli>;OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1"
+  ENVIRONMENT "PYTHONPATH=${FS_PYTHON_PATH};FS_CLI=$<TARGET_FILE:failurespot-cli>;${FS_TEST_ENVIRONMENT};PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 300)

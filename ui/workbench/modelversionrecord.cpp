@@ -1,17 +1,10 @@
 #include "modelversionrecord.h"
 
+#include "data/notanumber.h"
+
 #include <cmath>
 
 namespace failurespot {
-
-namespace {
-
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
-} // namespace
 
 QJsonObject versionMetrics(const RoundModel &m, double alpha)
 {
@@ -23,18 +16,18 @@ QJsonObject versionMetrics(const RoundModel &m, double alpha)
                         {QStringLiteral("annotator_seconds"), m.trainingSeconds},
                         {QStringLiteral("audit_seconds"), m.auditSeconds},
                         // Audit estimates: null until there are enough audit labels for them.
-                        {QStringLiteral("timestamp_auroc"), number(e.timestampAuroc.value)},
-                        {QStringLiteral("timestamp_auroc_low"), number(e.timestampAuroc.low)},
-                        {QStringLiteral("timestamp_auroc_high"), number(e.timestampAuroc.high)},
-                        {QStringLiteral("trajectory_auroc"), number(e.trajectoryAuroc)},
+                        {QStringLiteral("timestamp_auroc"), jsonNumber(e.timestampAuroc.value)},
+                        {QStringLiteral("timestamp_auroc_low"), jsonNumber(e.timestampAuroc.low)},
+                        {QStringLiteral("timestamp_auroc_high"), jsonNumber(e.timestampAuroc.high)},
+                        {QStringLiteral("trajectory_auroc"), jsonNumber(e.trajectoryAuroc)},
                         {QStringLiteral("evaluated"), e.labeled},
                         {QStringLiteral("evaluation_source"), QStringLiteral("audit labels")},
-                        {QStringLiteral("alarm_precision"), number(e.alarms.precision.value)},
-                        {QStringLiteral("alarm_recall"), number(e.alarms.recall.value)},
+                        {QStringLiteral("alarm_precision"), jsonNumber(e.alarms.precision.value)},
+                        {QStringLiteral("alarm_recall"), jsonNumber(e.alarms.recall.value)},
                         {QStringLiteral("band"), m.bandNote},
                         {QStringLiteral("alpha"), m.band ? m.band->alpha : alpha}};
     if (m.truth.trajectories > 0)
-        metrics.insert(QStringLiteral("truth_timestamp_auroc"), number(m.truth.timestampAuroc));
+        metrics.insert(QStringLiteral("truth_timestamp_auroc"), jsonNumber(m.truth.timestampAuroc));
     if (m.autoArm)
         metrics.insert(QStringLiteral("auto_arm"), strategyName(*m.autoArm));
     if (m.autoReward)
