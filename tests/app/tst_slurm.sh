@@ -105,8 +105,20 @@ args=(--data "$tmp/pi0.h5" --data "$tmp/pi0-fast.h5" --methods MLP,FailureSpot-M
 submitted="$("$source/scripts/slurm/submit" --shards 3 --cpus-per-task 1 --mem 256M --cli "$cli" -- "${args[@]}" -o "$tmp/out")"
 echo "$submitted"
 read -r array merge <"$tmp/out/slurm/jobs"
-scontrol show job "$array" | grep -q "Requeue=1" || { echo "FAIL: the array's tasks are not requeued when they die"; exit 1; }
-scontrol show job "$merge" | grep -q "Dependency=afterok:$array" || { echo "FAIL: the merge job does not wait for the array (afterok)"; exit 1; }
+# scontrol can answer a query with an error while slurmctld is splitting the array into tasks
+# (seen once in a fresh clone), so a job's record is read until it answers, and shown on failure.
+job_record() {
+  local record=""
+  for _ in $(seq 20); do
+    record="$(scontrol show job "$1" 2>&1)" && [ -n "$record" ] && break
+    sleep 0.2
+  done
+  printf '%s\n' "$record"
+}
+array_record="$(job_record "$array")"
+grep -q "Requeue=1" <<<"$array_record" || { echo "FAIL: the array's tasks are not requeued when they die"; echo "$array_record"; exit 1; }
+merge_record="$(job_record "$merge")"
+grep -q "Dependency=afterok:$array" <<<"$merge_record" || { echo "FAIL: the merge job does not wait for the array (afterok)"; echo "$merge_record"; exit 1; }
 
 # Preemption: task 1 is requeued while it runs. SLURM makes a requeued job wait about two
 # minutes before it is eligible again; StartTime=now lifts that, so the test does not wait.
