@@ -47,4 +47,10 @@ bool canWriteAv1(const QString &scratchFolder);
 void writeV21(const QString &root, const Spec &spec);
 void writeV30(const QString &root, const Spec &spec);
 
+// The real LeRobot v2.1 dataset of the shared data folder (../shared/data/lerobot-g1).
+inline QString sharedLerobotG1()
+{
+    return QStringLiteral(FS_SHARED_DATA_DIR "/lerobot-g1");
+}
+
 } // namespace lerobotfixture

@@ -19,8 +19,6 @@ using namespace failurespot;
 
 namespace {
 
-const QString kLerobot = QStringLiteral(FS_SHARED_DATA_DIR "/lerobot-g1");
-
 QString errorOpening(const QString &path, const QString &features = QString())
 {
     try {
@@ -252,12 +250,12 @@ void TestLerobotDataset::badMetadataNamesFileAndField()
 // decodes: every feature's min, max and mean of every episode.
 void TestLerobotDataset::realDatasetMatchesItsOwnStatistics()
 {
-    if (!QDir(kLerobot).exists())
+    if (!QDir(lerobotfixture::sharedLerobotG1()).exists())
         QSKIP("../shared/data/lerobot-g1 is absent: the real LeRobot dataset is not checked");
-    const auto opened = openRolloutDataset(kLerobot);
+    const auto opened = openRolloutDataset(lerobotfixture::sharedLerobotG1());
     const auto &d = dynamic_cast<const LerobotDataset &>(*opened);
     QCOMPARE(d.size(), 100);
-    QFile lengths(kLerobot + QStringLiteral("/meta/episodes.jsonl"));
+    QFile lengths(lerobotfixture::sharedLerobotG1() + QStringLiteral("/meta/episodes.jsonl"));
     QVERIFY(lengths.open(QIODevice::ReadOnly));
     int i = 0;
     while (!lengths.atEnd()) {
@@ -268,7 +266,7 @@ void TestLerobotDataset::realDatasetMatchesItsOwnStatistics()
         ++i;
     }
     QCOMPARE(i, 100);
-    QFile stats(kLerobot + QStringLiteral("/meta/episodes_stats.jsonl"));
+    QFile stats(lerobotfixture::sharedLerobotG1() + QStringLiteral("/meta/episodes_stats.jsonl"));
     QVERIFY(stats.open(QIODevice::ReadOnly));
     int checked = 0;
     while (!stats.atEnd()) {
@@ -298,9 +296,9 @@ void TestLerobotDataset::realDatasetMatchesItsOwnStatistics()
 
 void TestLerobotDataset::realDatasetVideos()
 {
-    if (!QDir(kLerobot).exists())
+    if (!QDir(lerobotfixture::sharedLerobotG1()).exists())
         QSKIP("../shared/data/lerobot-g1 is absent: the real LeRobot dataset is not checked");
-    const auto d = openRolloutDataset(kLerobot);
+    const auto d = openRolloutDataset(lerobotfixture::sharedLerobotG1());
     QCOMPARE(d->info().cameraNames, QStringList{QStringLiteral("cam_high")});
     int withVideo = 0;
     for (const TrajectoryInfo &t : d->trajectories())

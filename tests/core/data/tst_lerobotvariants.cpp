@@ -34,8 +34,6 @@ private Q_SLOTS:
 
 namespace {
 
-const QString kLerobot = QStringLiteral(FS_SHARED_DATA_DIR "/lerobot-g1");
-
 int greyAt(const cv::Mat &frame)
 {
     return frame.at<cv::Vec3b>(8, 8)[0];
@@ -175,9 +173,9 @@ void TestLerobotVariants::missingVideoNamesTheFile()
     QVERIFY(d->trajectory(0).missingCameras.isEmpty());
     QCOMPARE(d->cameraCount(0), 1);
 
-    if (!QDir(kLerobot).exists())
+    if (!QDir(lerobotfixture::sharedLerobotG1()).exists())
         QSKIP("../shared/data/lerobot-g1 is absent: its missing videos are not checked");
-    const auto real = openRolloutDataset(kLerobot);
+    const auto real = openRolloutDataset(lerobotfixture::sharedLerobotG1());
     QCOMPARE(real->trajectory(0).missingCameras.size(), 1);
     QVERIFY2(real->trajectory(0).missingCameras.first().endsWith(
                  QStringLiteral("videos/chunk-000/observation.images.cam_high/episode_000000.mp4 is missing")),

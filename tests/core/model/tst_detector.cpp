@@ -1,4 +1,5 @@
 #include "detectorloaderror.h"
+#include "modelmetatypes.h"
 
 #include "data/dataerror.h"
 #include "model/onlinemonitor.h"
@@ -12,8 +13,6 @@
 #include <random>
 
 using namespace failurespot;
-Q_DECLARE_METATYPE(DetectorKind)
-Q_DECLARE_METATYPE(LabelSource)
 
 // Training, the model file and the online monitor on a small synthetic problem whose failure
 // signal is a shift of two features after an onset.

@@ -1,3 +1,5 @@
+#include "modelmetatypes.h"
+
 #include "model/loss.h"
 #include "model/network.h"
 
@@ -6,8 +8,6 @@
 #include <random>
 
 using namespace failurespot;
-Q_DECLARE_METATYPE(DetectorKind)
-Q_DECLARE_METATYPE(LabelSource)
 
 // Back-propagation against central finite differences, every architecture and loss mode.
 class TestGradients : public QObject

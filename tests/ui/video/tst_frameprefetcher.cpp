@@ -1,4 +1,5 @@
 #include "fakedataset.h"
+#include "frameimage.h"
 #include "frameprefetcher.h"
 
 #include "data/rolloutdataset.h"
@@ -13,11 +14,6 @@
 using namespace failurespot;
 
 namespace {
-
-QImage toQImage(const cv::Mat &mat)
-{
-    return QImage(mat.data, mat.cols, mat.rows, int(mat.step), QImage::Format_RGB888).copy();
-}
 
 bool hasFrames(const FramePrefetcher &p, int from, int to, int camera = 0)
 {
@@ -93,7 +89,7 @@ private Q_SLOTS:
         p.setPlayhead(frame);
 
         QTRY_VERIFY(p.frame(frame).has_value());
-        const QImage expected = toQImage(m_dataset->frame(trajectory, frame));
+        const QImage expected = frameImage(m_dataset->frame(trajectory, frame));
         QCOMPARE(*p.frame(frame), expected);
         QTRY_VERIFY(ready.contains(QList<QVariant>{trajectory, frame}));
     }
@@ -134,7 +130,7 @@ private Q_SLOTS:
         const int count = std::min(m_dataset->frameCount(0), m_dataset->frameCount(1));
         int probe = -1;
         for (int f = 0; f < count && probe < 0; ++f) {
-            if (toQImage(m_dataset->frame(0, f)) != toQImage(m_dataset->frame(1, f)))
+            if (frameImage(m_dataset->frame(0, f)) != frameImage(m_dataset->frame(1, f)))
                 probe = f;
         }
         QVERIFY(probe >= 0);
@@ -153,7 +149,7 @@ private Q_SLOTS:
         ready.clear();
         p.setPlayhead(probe);
         QTRY_VERIFY(p.frame(probe).has_value());
-        QCOMPARE(*p.frame(probe), toQImage(m_dataset->frame(1, probe)));
+        QCOMPARE(*p.frame(probe), frameImage(m_dataset->frame(1, probe)));
         QTRY_VERIFY(ready.contains(QList<QVariant>{1, probe}));
         for (const QList<QVariant> &args : std::as_const(ready))
             QCOMPARE(args.at(0).toInt(), 1);

@@ -1,4 +1,5 @@
 #include "fakedataset.h"
+#include "frameimage.h"
 #include "frameprefetcher.h"
 #include "playbackcontroller.h"
 #include "videopanel.h"
@@ -19,11 +20,6 @@
 using namespace failurespot;
 
 namespace {
-
-QImage toQImage(const cv::Mat &mat)
-{
-    return QImage(mat.data, mat.cols, mat.rows, int(mat.step), QImage::Format_RGB888).copy();
-}
 
 std::shared_ptr<const RolloutDataset> simulate(const QTemporaryDir &dir, const QString &name, int frameSize,
                                                std::vector<SimCamera> cameras = {SimCamera::AgentView})
@@ -131,7 +127,7 @@ private Q_SLOTS:
         rig.playback.seek(17);
         for (int slot = 0; slot < 2; ++slot) {
             QTRY_COMPARE(rig.panel.view(slot)->displayedFrame(), 17);
-            QCOMPARE(rig.panel.view(slot)->image(), toQImage(m_twoCameras->frame(0, slot, 17)));
+            QCOMPARE(rig.panel.view(slot)->image(), frameImage(m_twoCameras->frame(0, slot, 17)));
         }
         QVERIFY(rig.panel.view(0)->image() != rig.panel.view(1)->image());
     }
@@ -157,8 +153,8 @@ private Q_SLOTS:
         QCOMPARE(rig.frames.primaryCamera(), 1);
         QCOMPARE(rig.panel.view(0)->caption(), QStringLiteral("wrist"));
         QCOMPARE(rig.panel.view(1)->caption(), QStringLiteral("agentview"));
-        QTRY_COMPARE(rig.panel.view(0)->image(), toQImage(m_twoCameras->frame(0, 1, 9)));
-        QTRY_COMPARE(rig.panel.view(1)->image(), toQImage(m_twoCameras->frame(0, 0, 9)));
+        QTRY_COMPARE(rig.panel.view(0)->image(), frameImage(m_twoCameras->frame(0, 1, 9)));
+        QTRY_COMPARE(rig.panel.view(1)->image(), frameImage(m_twoCameras->frame(0, 0, 9)));
     }
 
     void buttonsAndFrameSpinMoveThePlayhead()

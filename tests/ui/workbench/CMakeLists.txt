@@ -6,8 +6,8 @@ fs_add_test(NAME tst_workbencherrors SOURCES tst_workbencherrors.cpp workbenchte
 fs_add_test(NAME tst_workbenchwindow SOURCES tst_workbenchwindow.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_workbenchcameras SOURCES tst_workbenchcameras.cpp workbenchtestdata.h LIBS ui)
 # The workbench against a throwaway PostgreSQL server (tests/core/store/pgtestserver.h).
-fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h LIBS ui fs_pgtestserver)
-target_include_directories(tst_workbenchteam PRIVATE ../../core/store)
+fs_add_test(NAME tst_workbenchteam SOURCES tst_workbenchteam.cpp workbenchtestdata.h LIBS ui fs_pgtestserver
+            INCLUDES ../../core/store)
 # It asserts the GUI thread never stalls for 100 ms while a retrain runs: a measurement that
 # needs the machine to itself, not shared with the 20-process team load test.
 set_tests_properties(tst_workbenchretraining PROPERTIES RUN_SERIAL TRUE)
@@ -20,15 +20,13 @@ fs_add_test(NAME tst_resumecontroller SOURCES tst_resumecontroller.cpp workbench
 fs_add_test(NAME tst_projectopener SOURCES tst_projectopener.cpp workbenchtestdata.h LIBS ui)
 # The LeRobot features column, on a folder the core tests' fixture writes.
 fs_add_test(NAME tst_featurecolumncontroller SOURCES tst_featurecolumncontroller.cpp workbenchtestdata.h
-            ../../core/data/lerobotfixture.cpp ../../core/data/parquettestwriter.cpp LIBS ui PkgConfig::FS_PARQUET_CODECS)
-target_include_directories(tst_featurecolumncontroller PRIVATE ../../core/data)
+            ../../core/data/lerobotfixture.cpp ../../core/data/parquettestwriter.cpp LIBS ui PkgConfig::FS_PARQUET_CODECS
+            INCLUDES ../../core/data)
 fs_add_test(NAME tst_retrainingcontroller SOURCES tst_retrainingcontroller.cpp workbenchtestdata.h LIBS ui)
 fs_add_test(NAME tst_pendingedits SOURCES tst_pendingedits.cpp workbenchtestdata.h LIBS ui)
 # kill -9 at random points of the labeling loop (retrainworker: label, retrain, save, record).
 add_executable(retrainworker retrainworker.cpp workbenchtestdata.h)
 target_link_libraries(retrainworker PRIVATE fs_common ui Qt6::Test) # workbenchtestdata.h: useTestSettings
 target_include_directories(retrainworker PRIVATE ../../core/store)
-fs_add_test(NAME tst_workbenchcrash SOURCES tst_workbenchcrash.cpp workbenchtestdata.h LIBS ui COST 30)
-target_include_directories(tst_workbenchcrash PRIVATE ../../core/store)
-add_dependencies(tst_workbenchcrash retrainworker)
-target_compile_definitions(tst_workbenchcrash PRIVATE FS_RETRAIN_WORKER="$<TARGET_FILE:retrainworker>")
+fs_add_test(NAME tst_workbenchcrash SOURCES tst_workbenchcrash.cpp workbenchtestdata.h LIBS ui COST 30
+            INCLUDES ../../core/store DEFINES FS_RETRAIN_WORKER="$<TARGET_FILE:retrainworker>" DEPENDS retrainworker)
