@@ -69,7 +69,9 @@ fs_core_layer(data
     data/parquet/parquetcodec.cpp
     data/parquet/rlehybrid.cpp
     data/parquet/columnvalues.cpp
-    data/parquet/plaindecoding.cpp
+    data/parquet/valuecursor.cpp
+    data/parquet/columnvaluesbuilder.cpp
+    data/parquet/chunkpagereader.cpp
     data/parquet/columnchunkdecoder.cpp
     data/parquet/parquetfile.cpp
     data/parquet/columnarfile.cpp

@@ -1,5 +1,6 @@
 #include "columnarfile.h"
 
+#include "columnvaluesbuilder.h"
 #include "parquetfile.h"
 
 namespace failurespot::parquet {
@@ -9,6 +10,13 @@ ColumnarFile::~ColumnarFile() = default;
 std::unique_ptr<ColumnarFile> openColumnarFile(const QString &path)
 {
     return std::make_unique<ParquetFile>(path);
+}
+
+ColumnValues ColumnarFile::readColumn(const QString &name, int rowGroup) const
+{
+    ColumnValuesBuilder builder;
+    readColumnInto(name, rowGroup, builder);
+    return builder.take();
 }
 
 ColumnValues ColumnarFile::readWholeColumn(const QString &name) const

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "columnsink.h"
 #include "columnvalues.h"
 
 #include <QString>
@@ -28,7 +29,12 @@ public:
     virtual int64_t rowCount() const = 0;
     virtual int rowGroupCount() const = 0;
     virtual int64_t rowGroupRows(int rowGroup) const = 0;
-    virtual ColumnValues readColumn(const QString &name, int rowGroup) const = 0;
+    // One row group of one column handed to `sink` row by row as it is decoded, for a caller
+    // that puts the values somewhere of its own without a copy of the column in between.
+    virtual void readColumnInto(const QString &name, int rowGroup, ColumnSink &sink) const = 0;
+
+    // The same collected into ColumnValues.
+    ColumnValues readColumn(const QString &name, int rowGroup) const;
 
     // Every row group of one column, appended in order: for small files and callers that
     // want the whole column.

@@ -1,11 +1,10 @@
 #pragma once
 
-#include "columnvalues.h"
+#include "chunkpagereader.h"
+#include "columnsink.h"
 #include "parquetmetadata.h"
 
 #include <QString>
-
-#include <vector>
 
 namespace failurespot::parquet {
 
@@ -22,12 +21,12 @@ struct LeafColumn
     int index = 0;             // position among the leaves = column chunk index in a row group
 };
 
-// Decodes the pages of one column chunk (its bytes as read from the file, dictionary page
-// first) into ColumnValues of `rows` rows. Supports data pages v1 and v2, PLAIN and dictionary
-// (RLE_DICTIONARY, PLAIN_DICTIONARY) values, RLE levels, and the codecs of parquetcodec.h.
-// Throws DataError naming `file` and the column. Takes the bytes over to free them as soon as
-// the last page is decompressed.
-ColumnValues decodeColumnChunk(const QString &file, const LeafColumn &leaf, const ColumnChunk &chunk,
-                               std::vector<uint8_t> bytes, int64_t rows);
+// Decodes the pages of one column chunk, read one at a time by `pages` (dictionary page
+// first), handing its `rows` rows to `sink` as each data page is decoded: a page's levels and
+// values are walked side by side, so neither is held beyond the page's own bytes. Supports data
+// pages v1 and v2, PLAIN and dictionary (RLE_DICTIONARY, PLAIN_DICTIONARY) values, RLE levels,
+// and the codecs of parquetcodec.h. Throws DataError naming `file` and the column.
+void decodeColumnChunk(const QString &file, const LeafColumn &leaf, const ColumnChunk &chunk, ChunkPageReader &pages,
+                       int64_t rows, ColumnSink &sink);
 
 } // namespace failurespot::parquet

@@ -134,7 +134,7 @@ const LeafColumn &ParquetFile::leafOf(const QString &name) const
     }
 }
 
-ColumnValues ParquetFile::readColumn(const QString &name, int rowGroup) const
+void ParquetFile::readColumnInto(const QString &name, int rowGroup, ColumnSink &sink) const
 {
     const LeafColumn &leaf = leafOf(name);
     const int64_t rows = rowGroupRows(rowGroup);
@@ -153,13 +153,8 @@ ColumnValues ParquetFile::readColumn(const QString &name, int rowGroup) const
         throw DataError(m_path, QString(), name,
                         QStringLiteral("column chunk at byte %1 of %2 bytes runs past the end of the file (%3 bytes)")
                             .arg(start).arg(chunk.totalCompressedSize).arg(m_fileSize));
-    QFile file(m_path);
-    if (!file.open(QIODevice::ReadOnly) || !file.seek(start))
-        throw DataError(m_path, QString(), name, QStringLiteral("cannot read: %1").arg(file.errorString()));
-    std::vector<uint8_t> bytes(size_t(chunk.totalCompressedSize));
-    if (file.read(reinterpret_cast<char *>(bytes.data()), qint64(bytes.size())) != qint64(bytes.size()))
-        throw DataError(m_path, QString(), name, QStringLiteral("the file ends inside the column chunk"));
-    return decodeColumnChunk(m_path, leaf, chunk, std::move(bytes), rows);
+    ChunkPageReader pages(m_path, leaf.name, start, chunk.totalCompressedSize);
+    decodeColumnChunk(m_path, leaf, chunk, pages, rows, sink);
 }
 
 } // namespace failurespot::parquet

@@ -23,7 +23,7 @@ public:
     int64_t rowCount() const override { return m_meta.numRows; }
     int rowGroupCount() const override { return int(m_meta.rowGroups.size()); }
     int64_t rowGroupRows(int rowGroup) const override;
-    ColumnValues readColumn(const QString &name, int rowGroup) const override;
+    void readColumnInto(const QString &name, int rowGroup, ColumnSink &sink) const override;
 
     const FileMetaData &metaData() const { return m_meta; }
 
