@@ -399,9 +399,9 @@ bool startsGroup(const std::vector<Column> &columns, size_t i)
     return !columns[i].group.isEmpty() && (i == 0 || columns[i - 1].group != columns[i].group);
 }
 
-void writeSchema(Compact &m, const std::vector<Column> &columns)
+void writeSchema(Compact &m, const std::vector<Column> &columns, int nestFirstColumn)
 {
-    int elements = 1, fields = 0;
+    int elements = 1 + nestFirstColumn, fields = 0;
     for (size_t i = 0; i < columns.size(); ++i) {
         elements += (columns[i].list ? 3 : 1) + startsGroup(columns, i);
         fields += columns[i].group.isEmpty() || startsGroup(columns, i);
@@ -411,6 +411,8 @@ void writeSchema(Compact &m, const std::vector<Column> &columns)
     for (size_t i = 0; i < columns.size(); ++i) {
         const Column &c = columns[i];
         const int type = int(c.type);
+        for (int g = 0; g < (i == 0 ? nestFirstColumn : 0); ++g) // only the schema says so: the pages do not
+            schemaElement(m, QStringLiteral("nest%1").arg(g), -1, 1, 1, -1);
         if (startsGroup(columns, i))
             schemaElement(m, c.group, -1, 1, fieldsOfGroup(columns, i), -1); // optional struct group
         if (!c.list) {
@@ -432,7 +434,7 @@ QByteArray writeParquet(const std::vector<Column> &columns, const Options &optio
     Compact m;
     m.beginStruct();
     m.i32(1, 2);
-    writeSchema(m, columns);
+    writeSchema(m, columns, options.nestFirstColumn);
     m.i64(3, rows);
     const int groups = rows == 0 ? 0 : (rows + options.rowsPerGroup - 1) / options.rowsPerGroup;
     m.listHeader(4, groups, 12);

@@ -52,6 +52,7 @@ struct Options
     bool chunkTypeDisagrees = false;        // column metadata's type differs from the schema's
     int declaredEncoding = -1;              // >= 0: data pages claim this encoding (DELTA_... )
     int declaredCodec = -1;                 // >= 0: metadata claims this codec (LZ4, ...)
+    int nestFirstColumn = 0;                // > 0: the first column sits in this many nested optional groups
 };
 
 QByteArray writeParquet(const std::vector<Column> &columns, const Options &options);

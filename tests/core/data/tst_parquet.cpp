@@ -1,5 +1,7 @@
 #include "data/dataerror.h"
+#include "data/lerobotcolumns.h"
 #include "data/parquet/columnarfile.h"
+#include "data/parquet/parquetmetadata.h"
 #include "parquettestwriter.h"
 
 #include <QDir>
@@ -116,6 +118,34 @@ QString errorOf(const QString &path, const QString &column = QString())
     return QString();
 }
 
+// Twelve doubles in one required column, uncompressed, dictionary-encoded: 1.5 eight times
+// (an RLE run of index 0) then 2.5, 3.5, 1.5, 2.5 (one bit-packed group), so the data page's
+// values are [bit width 2][run header 0x10][index 0][group header 0x03][two packed bytes].
+// `at` is where they begin in `bytes`, found through the footer as a reader would.
+struct DictionaryFile
+{
+    QByteArray bytes;
+    qsizetype at = 0;
+};
+
+DictionaryFile dictionaryFile()
+{
+    Options o;
+    o.codec = Codec::Uncompressed;
+    o.dictionary = true;
+    std::vector<double> values(8, 1.5);
+    values.insert(values.end(), {2.5, 3.5, 1.5, 2.5});
+    DictionaryFile f;
+    f.bytes = testparquet::writeParquet({testparquet::scalarColumn(QStringLiteral("x"), PhysicalType::Double, values)}, o);
+    uint32_t footer = 0;
+    std::memcpy(&footer, f.bytes.constData() + f.bytes.size() - 8, 4);
+    const auto *data = reinterpret_cast<const uint8_t *>(f.bytes.constData());
+    const FileMetaData meta = decodeFileMetaData(data + f.bytes.size() - 8 - footer, footer);
+    const int64_t page = meta.rowGroups.at(0).columns.at(0).dataPageOffset;
+    f.at = qsizetype(page) + qsizetype(decodePageHeader(data + page, size_t(f.bytes.size() - page)).headerSize);
+    return f;
+}
+
 } // namespace
 
 class TestParquet : public QObject
@@ -129,6 +159,9 @@ private Q_SLOTS:
     void readsOnlyTheColumnsAskedFor();
     void brokenFilesGiveNamedErrors();
     void unsupportedFeaturesAreNamed();
+    void levelsAbove255AreUnsupported();
+    void dictionaryIndexErrorsAreNamed();
+    void readsEpisodeRowsStraightIntoAMatrix();
     void readsTheRealLerobotFiles();
 };
 
@@ -275,6 +308,95 @@ void TestParquet::unsupportedFeaturesAreNamed()
     const QString lz4 = writeSample(dir, QStringLiteral("lz4.parquet"), 10, codec);
     QCOMPARE(errorOf(lz4, QStringLiteral("timestamp")),
              QStringLiteral("unsupported parquet feature compression LZ4 in %1, column timestamp").arg(lz4));
+}
+
+void TestParquet::levelsAbove255AreUnsupported()
+{
+    QTemporaryDir dir;
+    Options deep;
+    deep.nestFirstColumn = 256; // the column "index" (required) under 256 optional groups: 256 levels
+    const QString path = writeSample(dir, QStringLiteral("deep.parquet"), 10, deep);
+    QCOMPARE(errorOf(path, QStringLiteral("nest0")),
+             QStringLiteral("unsupported parquet feature definition levels above 255 (here 256) in %1, column nest0").arg(path));
+    // 255 levels are not refused for their depth (the pages, written without levels, then fail as corrupt).
+    deep.nestFirstColumn = 255;
+    const QString limit = writeSample(dir, QStringLiteral("limit.parquet"), 10, deep);
+    const QString limitError = errorOf(limit, QStringLiteral("nest0"));
+    QVERIFY2(!limitError.isEmpty() && !limitError.contains(QStringLiteral("above 255")), qPrintable(limitError));
+}
+
+void TestParquet::dictionaryIndexErrorsAreNamed()
+{
+    QTemporaryDir dir;
+    const DictionaryFile good = dictionaryFile();
+    QCOMPARE(good.bytes.mid(good.at, 4), QByteArray("\x02\x10\x00\x03", 4)); // the layout the cases below break
+    auto write = [&](const QString &name, const QByteArray &bytes) {
+        const QString path = dir.filePath(name);
+        QFile f(path);
+        f.open(QIODevice::WriteOnly | QIODevice::Truncate);
+        f.write(bytes);
+        return path;
+    };
+    const auto x = openColumnarFile(write(QStringLiteral("good.parquet"), good.bytes))->readColumn(QStringLiteral("x"), 0);
+    QCOMPARE(x.doubles.size(), size_t(12));
+    QCOMPARE(x.doubles[8], 2.5);
+    QCOMPARE(x.doubles[9], 3.5);
+
+    QByteArray beyond = good.bytes;
+    beyond[good.at + 4] = char(0xff); // the group's first index becomes 3, of a dictionary of 3 values
+    const QString beyondPath = write(QStringLiteral("beyond.parquet"), beyond);
+    QCOMPARE(errorOf(beyondPath, QStringLiteral("x")),
+             QStringLiteral("%1: field 'x': dictionary index 3 is beyond the dictionary's 3 values").arg(beyondPath));
+
+    QByteArray cut = good.bytes;
+    cut[good.at + 3] = char(0x05); // the group header claims two groups (4 bytes) where one (2 bytes) is left
+    const QString cutPath = write(QStringLiteral("cut.parquet"), cut);
+    QCOMPARE(errorOf(cutPath, QStringLiteral("x")),
+             QStringLiteral("%1: field 'x': dictionary indices end after 8 values, fewer than the page's levels promise").arg(cutPath));
+
+    QByteArray wide = good.bytes;
+    wide[good.at + 2] = char(0x07); // the run's index needs 3 bits, the bit width is 2
+    const QString widePath = write(QStringLiteral("wide.parquet"), wide);
+    QVERIFY2(errorOf(widePath, QStringLiteral("x")).contains(QStringLiteral("field 'x': dictionary indices are corrupt")),
+             qPrintable(errorOf(widePath, QStringLiteral("x"))));
+}
+
+// readEpisodeRows, which takes the decoder's rows as they come (no ColumnValues): a row range
+// across row groups and pages, and each row it must refuse, named by its frame in the episode.
+void TestParquet::readsEpisodeRowsStraightIntoAMatrix()
+{
+    QTemporaryDir dir;
+    for (bool dictionary : {false, true}) {
+        Options o;
+        o.dictionary = dictionary;
+        o.rowsPerGroup = 4;
+        o.rowsPerPage = 3;
+        const auto file = openColumnarFile(writeSample(dir, QStringLiteral("rows.parquet"), 20, o));
+        const QString state = QStringLiteral("observation.state");
+        const QString episode = QStringLiteral("episode_7");
+        const RowMatrixXf rows = readEpisodeRows(*file, state, 2, 3, 3, episode); // rows 2..4: groups 0 and 1
+        QCOMPARE(rows.rows(), Eigen::Index(3));
+        for (int r = 0; r < 3; ++r) {
+            QCOMPARE(rows(r, 0), float(r + 2));
+            QCOMPARE(rows(r, 1), float(-(r + 2) * 2.0));
+            QCOMPARE(rows(r, 2), float((r + 2) * 0.25));
+        }
+        QCOMPARE(readEpisodeRows(*file, state, 11, 0, 3, episode).rows(), Eigen::Index(0));
+        auto errorReading = [&](int64_t first, int64_t count, int width, const QString &column) {
+            try {
+                readEpisodeRows(*file, column, first, count, width, episode);
+            } catch (const DataError &e) {
+                return e.text();
+            }
+            return QString();
+        };
+        const QString prefix = file->path() + QStringLiteral(": trajectory 'episode_7': field 'observation.state': ");
+        QCOMPARE(errorReading(2, 8, 3, state), prefix + QStringLiteral("frame 3 holds 0 values, info.json says 3")); // row 5: empty
+        QCOMPARE(errorReading(6, 4, 3, state), prefix + QStringLiteral("frame 1, element 1 is null")); // row 7
+        QCOMPARE(errorReading(8, 2, 3, state), prefix + QStringLiteral("frame 1 holds null values, info.json says 3")); // row 9
+        QCOMPARE(errorReading(2, 2, 2, state), prefix + QStringLiteral("frame 0 holds 3 values, info.json says 2"));
+        QVERIFY(errorReading(0, 2, 1, QStringLiteral("task")).endsWith(QStringLiteral("wrong type: BYTE_ARRAY, where info.json promises numbers")));
+    }
 }
 
 void TestParquet::readsTheRealLerobotFiles()
