@@ -5,8 +5,9 @@
 set(FS_SANITIZE "" CACHE STRING "Sanitizers for this tree: address,undefined or thread (empty: none)")
 set(FS_SANITIZER_ENVIRONMENT "")
 set(FS_SANITIZER_PYTHON_ENVIRONMENT "")
-# How much slower a sanitized suite runs: its ctest timeout, Qt Test's per-function timeout
-# (QTEST_FUNCTION_TIMEOUT) and a suite's own time budgets (FS_TEST_TIME_FACTOR) are multiplied.
+# How much slower a sanitized suite runs: its ctest timeout, Qt Test's watchdog
+# (QTEST_FUNCTION_TIMEOUT; fs_add_test sets it per suite, this value is for the other tests)
+# and a suite's own time budgets (FS_TEST_TIME_FACTOR) are multiplied.
 set(FS_SANITIZER_TIME_FACTOR 1)
 if(FS_SANITIZE STREQUAL "")
   return()

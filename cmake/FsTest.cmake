@@ -160,8 +160,17 @@ function(fs_add_test)
     set(ARG_TIMEOUT 300)
   endif()
   math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${FS_SANITIZER_TIME_FACTOR}")
+  set(environment ${FS_TEST_ENVIRONMENT})
+  if(FS_SANITIZER_TIME_FACTOR GREATER 1)
+    # Qt 6.4's watchdog restarts its clock only if it wakes between two test functions, and it
+    # does not (they follow at once; tests/sanitizers/watchdogclock.cpp shows it), so
+    # QTEST_FUNCTION_TIMEOUT bounds the whole suite. A sanitized suite gets its ctest TIMEOUT,
+    # less 5% so that Qt's watchdog, which prints the stacks, fires before ctest kills silently.
+    math(EXPR qtest_timeout_ms "${ARG_TIMEOUT} * 950")
+    list(APPEND environment "QTEST_FUNCTION_TIMEOUT=${qtest_timeout_ms}")
+  endif()
   set_tests_properties(${ARG_NAME} PROPERTIES
-    ENVIRONMENT "${FS_TEST_ENVIRONMENT}"
+    ENVIRONMENT "${environment}"
     TIMEOUT ${ARG_TIMEOUT})
   fs_label_test(${ARG_NAME})
   # COST: the suite's seconds, roughly. A fresh clone has no timing history, and ctest -j2 would
