@@ -14,6 +14,17 @@ T load(const uint8_t *data)
     return v;
 }
 
+// A little-endian value of a fixed-width type at `pos`, handed to the sink as `Handed`.
+template<typename Stored, typename Handed = Stored>
+ValueCursor::Result takeFixed(const uint8_t *data, size_t size, size_t &pos, ColumnSink &sink)
+{
+    if (size - pos < sizeof(Stored))
+        return ValueCursor::Result::PageEnds;
+    sink.value(Handed(load<Stored>(data + pos)));
+    pos += sizeof(Stored);
+    return ValueCursor::Result::Ok;
+}
+
 } // namespace
 
 ColumnValues::Kind valueKind(PhysicalType type)
@@ -39,6 +50,7 @@ ValueCursor ValueCursor::fromDictionary(const ColumnValues &dictionary, const ui
 {
     ValueCursor c;
     c.m_dictionary = &dictionary;
+    c.m_dictionarySize = dictionary.valueCount();
     c.m_data = data;
     c.m_size = size;
     return c;
@@ -53,7 +65,6 @@ ValueCursor::Result ValueCursor::next(ColumnSink &sink)
 
 ValueCursor::Result ValueCursor::nextPlain(ColumnSink &sink)
 {
-    const size_t left = m_size - m_pos;
     switch (m_type) {
     case PhysicalType::Boolean: // one bit each, LSB first; m_pos counts bits
         if (m_pos / 8 >= m_size)
@@ -61,31 +72,12 @@ ValueCursor::Result ValueCursor::nextPlain(ColumnSink &sink)
         sink.value(int64_t((m_data[m_pos / 8] >> (m_pos % 8)) & 1));
         ++m_pos;
         return Result::Ok;
-    case PhysicalType::Int32:
-        if (left < 4)
-            return Result::PageEnds;
-        sink.value(int64_t(load<int32_t>(m_data + m_pos)));
-        m_pos += 4;
-        return Result::Ok;
-    case PhysicalType::Int64:
-        if (left < 8)
-            return Result::PageEnds;
-        sink.value(load<int64_t>(m_data + m_pos));
-        m_pos += 8;
-        return Result::Ok;
-    case PhysicalType::Float:
-        if (left < 4)
-            return Result::PageEnds;
-        sink.value(load<float>(m_data + m_pos));
-        m_pos += 4;
-        return Result::Ok;
-    case PhysicalType::Double:
-        if (left < 8)
-            return Result::PageEnds;
-        sink.value(load<double>(m_data + m_pos));
-        m_pos += 8;
-        return Result::Ok;
+    case PhysicalType::Int32: return takeFixed<int32_t, int64_t>(m_data, m_size, m_pos, sink);
+    case PhysicalType::Int64: return takeFixed<int64_t>(m_data, m_size, m_pos, sink);
+    case PhysicalType::Float: return takeFixed<float>(m_data, m_size, m_pos, sink);
+    case PhysicalType::Double: return takeFixed<double>(m_data, m_size, m_pos, sink);
     case PhysicalType::ByteArray: { // a 4-byte length before each value
+        const size_t left = m_size - m_pos;
         if (left < 4)
             return Result::PageEnds;
         const uint32_t length = load<uint32_t>(m_data + m_pos);
@@ -112,7 +104,7 @@ ValueCursor::Result ValueCursor::nextFromDictionary(ColumnSink &sink)
     if (!m_indices.next(index))
         return m_indices.status() == RleHybridReader::Status::Truncated ? Result::IndicesCutShort : Result::CorruptIndices;
     const ColumnValues &d = *m_dictionary;
-    if (size_t(index) >= d.valueCount()) {
+    if (size_t(index) >= m_dictionarySize) {
         m_badIndex = index;
         return Result::IndexBeyondDictionary;
     }

@@ -44,6 +44,7 @@ private:
     size_t m_size = 0;
     size_t m_pos = 0; // PLAIN: the next value's byte (BOOLEAN: its bit)
     const ColumnValues *m_dictionary = nullptr;
+    size_t m_dictionarySize = 0; // its valueCount(), asked once rather than per index
     RleHybridReader m_indices;
     bool m_indicesStarted = false;
     uint32_t m_badIndex = 0;
