@@ -3,7 +3,9 @@
 // trajectory's features, and the median time to read that trajectory's features. For a
 // task-normalised detector (the recommended transfer method) also its peer: the same weights
 // with the pooled z-scoring instead of the task's statistics, so the ratio is what the
-// per-task mapping costs a step; and the time to add one unlabeled rollout to a task.
+// per-task mapping costs a step; and the time to add one unlabeled rollout to a task. For a
+// projected detector (TaskProject-MLP) its peer without the projection (the same weights and
+// z-scoring), so the ratio is what projecting out its r directions costs a step.
 // Usage: bench_monitor ROLLOUTS.h5 MODEL.fsdet [MODEL.fsdet ...]
 
 #include "benchutil.h"
@@ -43,6 +45,13 @@ int main(int argc, char **argv)
         const double stepUs = stepMedianUs(detector, sink);
         std::printf("monitor %s F=%d method=%s step_us median=%.2f (checksum %.3f)\n", qPrintable(detectorKindName(detector.config.kind)),
                     detector.config.inputDim, detector.method.isEmpty() ? "-" : qPrintable(detector.method), stepUs, double(sink));
+        if (detector.taskProjection) {
+            Detector peer = detector;
+            peer.taskProjection.reset();
+            const double peerUs = stepMedianUs(peer, sink);
+            std::printf("  peer (same weights, no projection) step_us median=%.2f ratio=%.2f; %d directions removed (checksum %.3f)\n",
+                        peerUs, stepUs / peerUs, detector.taskProjection->removedDirections(), double(sink));
+        }
         if (!detector.taskNormalizer)
             continue;
         Detector peer = detector;

@@ -128,6 +128,7 @@ fs_core_layer(model
     model/trainingdata.cpp
     model/onlinemonitor.cpp
     model/tasknormalizer.cpp
+    model/taskprojection.cpp
     model/trajectorymethod.cpp
 )
 fs_core_layer(store

@@ -63,7 +63,7 @@ QString methodNames()
 }
 
 // The trajectory method `--labels trajectory` trains: --method's, else the recommended one.
-// Its loss, head, epochs and normalisation go into the training request; a --model that
+// Its loss, head, epochs, normalisation and projection go into the training request; a --model that
 // contradicts its head is refused rather than silently overridden.
 std::optional<TrajectoryMethod> chooseMethod(const QCommandLineParser &parser, const QCommandLineOption &methodOption,
                                              const QCommandLineOption &modelOption, const QCommandLineOption &epochsOption,
@@ -85,8 +85,7 @@ std::optional<TrajectoryMethod> chooseMethod(const QCommandLineParser &parser, c
     if (method->head)
         config.kind = *method->head;
     source = method->loss;
-    options.taskNormalization = method->taskNormalization;
-    options.balanceOutcomes = method->balanceOutcomes;
+    method->configure(options);
     if (!parser.isSet(epochsOption))
         options.epochs = method->epochs;
     return method;

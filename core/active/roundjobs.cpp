@@ -51,8 +51,7 @@ TrainingResult trainOnTrajectoryLabels(const DatasetArrays &d, const std::vector
     if (chosen->head)
         head.kind = *chosen->head;
     TrainingOptions o = options;
-    o.taskNormalization = chosen->taskNormalization;
-    o.balanceOutcomes = chosen->balanceOutcomes;
+    chosen->configure(o);
     TrainingResult r = trainDetector(head, chosen->loss, set, nullptr, o, callback);
     r.detector.method = chosen->name;
     return r;

@@ -22,8 +22,11 @@ namespace {
 constexpr char kMagic[8] = {'F', 'S', 'D', 'E', 'T', 'E', 'C', 'T'};
 // Version 2 appends the trajectory method's name and the task statistics to version 1's
 // payload; a detector without them is still written as version 1, which every build reads.
+// Version 3 appends the task projection to version 2's: written only for a projected detector,
+// so version 2 builds refuse it rather than score without the projection.
 constexpr quint32 kPlainVersion = 1;
 constexpr quint32 kTransferVersion = 2;
+constexpr quint32 kProjectionVersion = 3;
 
 void writeVector(QDataStream &out, const float *data, Eigen::Index size)
 {
@@ -118,6 +121,44 @@ void readTransferState(QDataStream &in, Detector &d)
         checkStatistics(statistics, QStringLiteral("task_normalizer.tasks[%1]").arg(task));
 }
 
+// The projection as float vectors (what apply() reads, so a loaded one maps bit for bit).
+void writeProjection(QDataStream &out, const TaskProjection &p)
+{
+    writeVector(out, p.mean().data(), p.mean().size());
+    writeVector(out, p.scale().data(), p.scale().size());
+    out << qint32(p.removedDirections());
+    writeVector(out, p.directions().data(), p.directions().size());
+}
+
+void readProjection(QDataStream &in, Detector &d)
+{
+    Eigen::RowVectorXf mean, scale;
+    Eigen::VectorXf directions;
+    qint32 count = 0;
+    try {
+        readVector(in, mean);
+        readVector(in, scale);
+        in >> count;
+        readVector(in, directions);
+    } catch (const std::exception &e) {
+        throw std::runtime_error(QStringLiteral("task_projection: %1").arg(QString::fromUtf8(e.what())).toStdString());
+    }
+    if (in.status() != QDataStream::Ok)
+        throw std::runtime_error("task_projection is truncated");
+    const Eigen::Index width = d.config.inputDim;
+    if (mean.size() != width)
+        throw std::runtime_error(QStringLiteral("task_projection.mean has %1 values, but the detector reads F = %2")
+                                     .arg(mean.size()).arg(width).toStdString());
+    if (count < 0 || count > width || directions.size() != width * count)
+        throw std::runtime_error(QStringLiteral("task_projection.directions holds %1 values, not F = %2 times the count %3")
+                                     .arg(directions.size()).arg(width).arg(count).toStdString());
+    try {
+        d.taskProjection = TaskProjection(mean, scale, directions.reshaped(width, count));
+    } catch (const std::exception &e) {
+        throw std::runtime_error(QStringLiteral("task_projection.%1").arg(QString::fromUtf8(e.what()).remove(QLatin1Char('\''))).toStdString());
+    }
+}
+
 } // namespace
 
 QString taskKey(int taskId)
@@ -133,8 +174,20 @@ void FeatureScaler::applyTo(Eigen::Ref<RowMatrixXf> rows) const
     rows.array().rowwise() *= inverseStd.array();
 }
 
+void Detector::requireTaskStatistics() const
+{
+    if (taskNormalizer)
+        return;
+    if (taskProjection)
+        throw std::invalid_argument("this detector maps every task by one projection (TaskProject-MLP needs nothing of a new "
+                                    "task): it has no task statistics to update");
+    throw std::invalid_argument("this detector has no task statistics to update (train it with a task-normalised method)");
+}
+
 void Detector::normalise(Eigen::Ref<RowMatrixXf> rows, const QString &task) const
 {
+    if (taskProjection)
+        taskProjection->applyTo(rows);
     if (taskNormalizer)
         taskNormalizer->applyTo(task, rows);
     else
@@ -175,7 +228,8 @@ Eigen::VectorXf Detector::probabilities(const Eigen::Ref<const RowMatrixXf> &fea
 
 void Detector::save(const QString &path) const
 {
-    const bool hasTransferState = taskNormalizer || !method.isEmpty();
+    const bool hasTransferState = taskNormalizer || taskProjection || !method.isEmpty();
+    const quint32 version = taskProjection ? kProjectionVersion : hasTransferState ? kTransferVersion : kPlainVersion;
     QByteArray payload;
     {
         QDataStream out(&payload, QIODevice::WriteOnly);
@@ -192,13 +246,15 @@ void Detector::save(const QString &path) const
         writeVector(out, parameters.data(), parameters.size());
         if (hasTransferState)
             writeTransferState(out, *this);
+        if (taskProjection)
+            writeProjection(out, *taskProjection);
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         throw DataError(path, QString(), QString(), QStringLiteral("cannot write the model: %1").arg(file.errorString()));
     QDataStream header(&file);
     header.writeRawData(kMagic, sizeof(kMagic));
-    header << (hasTransferState ? kTransferVersion : kPlainVersion) << QCryptographicHash::hash(payload, QCryptographicHash::Sha256) << payload;
+    header << version << QCryptographicHash::hash(payload, QCryptographicHash::Sha256) << payload;
     if (!file.commit())
         throw DataError(path, QString(), QString(), QStringLiteral("cannot write the model: %1").arg(file.errorString()));
 }
@@ -215,13 +271,13 @@ Detector Detector::load(const QString &path)
     quint32 version = 0;
     QByteArray digest, payload;
     header >> version;
-    if (version != kPlainVersion && version != kTransferVersion)
+    if (version < kPlainVersion || version > kProjectionVersion)
         throw DataError(path, QString(), QStringLiteral("version"),
-                        QStringLiteral("model file version %1 is not supported (this build reads versions %2 and %3; a newer "
+                        QStringLiteral("model file version %1 is not supported (this build reads versions %2 to %3; a newer "
                                        "FailureSpot wrote it)")
                             .arg(version)
                             .arg(kPlainVersion)
-                            .arg(kTransferVersion));
+                            .arg(kProjectionVersion));
     header >> digest >> payload;
     if (header.status() != QDataStream::Ok || QCryptographicHash::hash(payload, QCryptographicHash::Sha256) != digest)
         throw DataError(path, QString(), QString(), QStringLiteral("the model file is corrupt (checksum mismatch or truncated)"));
@@ -256,8 +312,10 @@ Detector Detector::load(const QString &path)
         in >> source >> d.parent >> d.notes;
         d.trainedOn = LabelSource(source);
         readVector(in, d.parameters);
-        if (version == kTransferVersion)
+        if (version >= kTransferVersion)
             readTransferState(in, d);
+        if (version >= kProjectionVersion)
+            readProjection(in, d);
         if (in.status() != QDataStream::Ok)
             throw std::runtime_error("truncated");
         if (minimumParameters(d.config) > d.parameters.size())

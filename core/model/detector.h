@@ -3,6 +3,7 @@
 #include "detectorconfig.h"
 #include "loss.h"
 #include "tasknormalizer.h"
+#include "taskprojection.h"
 
 #include "data/trajectory.h"
 #include "signals/weaksupervision.h"
@@ -34,11 +35,14 @@ QString taskKey(int taskId);
 struct Detector
 {
     DetectorConfig config;
-    FeatureScaler scaler;          // pooled z-scoring; unused when taskNormalizer is set
+    FeatureScaler scaler;          // pooled z-scoring (after taskProjection); unused when taskNormalizer is set
     // Per-task statistics of h_t (docs/method.md, "Training from trajectory outcomes"): each
     // row is mapped by its task's statistics, a task never observed by the pooled ones. A new
     // task's statistics come from its unlabeled rollouts (OnlineMonitor::observeUnlabeled).
     std::optional<TaskNormalizer> taskNormalizer;
+    // The task-predictive directions projected out of h_t before the pooled z-scoring
+    // (TaskProject-MLP): the same for every task, so it needs nothing of a new one.
+    std::optional<TaskProjection> taskProjection;
     QString method;                // the trajectory method it was trained by (trajectorymethod.h); "" otherwise
     Eigen::VectorXf parameters;
     WeakSupervision weak;          // the pseudo-label percentiles of the pretraining data
@@ -47,9 +51,13 @@ struct Detector
     QString notes;
 
     bool isValid() const { return parameters.size() > 0; }
+    // Throws std::invalid_argument saying why when there are no task statistics to update
+    // from unlabeled rollouts (a projected detector needs none: it maps every task alike).
+    void requireTaskStatistics() const;
 
-    // Maps raw rows of one task the way training did (its task's statistics, else the pooled
-    // z-scoring). `task` is the trajectory's task key (taskKeyOf); "" uses the pooled statistics.
+    // Maps raw rows of one task the way training did (the projection if any, then its task's
+    // statistics, else the pooled z-scoring). `task` is the trajectory's task key (taskKeyOf);
+    // "" uses the pooled statistics.
     void normalise(Eigen::Ref<RowMatrixXf> rows, const QString &task) const;
 
     // p_t = sigmoid(logit_t) for every row of one trajectory's features (T x F, raw, in time
@@ -69,7 +77,9 @@ struct Detector
 
     // Versioned binary file with a checksum, written atomically (docs/method.md, "Model file"):
     // version 1 without a method and task statistics, so older builds keep reading such files,
-    // version 2 with them. Throws DataError naming the file and the field.
+    // version 2 with them, version 3 also with a task projection (so a build that cannot apply
+    // the projection refuses the file instead of scoring without it). Throws DataError naming
+    // the file and the field.
     void save(const QString &path) const;
     static Detector load(const QString &path);
 };

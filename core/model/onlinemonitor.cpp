@@ -35,8 +35,7 @@ void OnlineMonitor::reset(const QString &task)
 
 void OnlineMonitor::observeUnlabeled(const QString &task, const Eigen::Ref<const RowMatrixXf> &rows)
 {
-    if (!m_detector.taskNormalizer)
-        throw std::invalid_argument("this detector has no task statistics to update (train it with a task-normalised method)");
+    m_detector.requireTaskStatistics();
     m_detector.taskNormalizer->observe(task, rows);
     m_detector.taskNormalizer->finalize();
 }

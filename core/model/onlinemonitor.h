@@ -18,8 +18,9 @@ class LstmNetwork;
 //
 // A task-normalised detector maps h_t by the statistics of the episode's task (reset(task));
 // observeUnlabeled() adds a finished rollout of a task to them, so a new task's own statistics
-// replace the pooled fallback once it has rollouts, with no label. The monitor keeps its own
-// copy of the detector: updates change this monitor only (detector() is what to save).
+// replace the pooled fallback once it has rollouts, with no label. A projected detector
+// (TaskProject-MLP) maps every step by its one projection, whatever the task. The monitor keeps
+// its own copy of the detector: updates change this monitor only (detector() is what to save).
 class OnlineMonitor
 {
 public:
@@ -38,7 +39,8 @@ public:
 
     // Adds the unlabeled rows (T x F) of one rollout of `task` to the detector's statistics
     // and recomputes them, effective from the next step. Throws std::invalid_argument for a
-    // detector without task statistics, a wrong width or a non-finite value. Not during step()
+    // detector without task statistics (Detector::requireTaskStatistics), a wrong width or a
+    // non-finite value. Not during step()
     // from another thread (one monitor is one stream).
     void observeUnlabeled(const QString &task, const Eigen::Ref<const RowMatrixXf> &rows);
     const Detector &detector() const { return m_detector; }

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 namespace failurespot {
 
@@ -64,7 +66,69 @@ double validationAuroc(Network &network, const TrainingSet &set, const Detector 
     return auroc(scores, labels);
 }
 
+// The task keys of `trajectories` as the indices TaskProjection::fit reads, ordered as their
+// task ids (a key is taskKey(id); other keys after them, as text), so a TrainingSet orders its
+// tasks as the experiment's DatasetArrays does.
+std::vector<int> taskIndices(const TrainingSet &set, const std::vector<int> &trajectories)
+{
+    const auto before = [](const QString &a, const QString &b) {
+        bool idA = false, idB = false;
+        const long long x = a.toLongLong(&idA), y = b.toLongLong(&idB);
+        if (idA && idB)
+            return x < y;
+        return idA != idB ? idA : a < b;
+    };
+    std::vector<QString> keys;
+    for (int i : trajectories)
+        keys.push_back(set.taskOf(i));
+    std::vector<QString> distinct = keys;
+    std::sort(distinct.begin(), distinct.end(), before);
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    std::vector<int> indices;
+    for (const QString &key : keys)
+        indices.push_back(int(std::lower_bound(distinct.begin(), distinct.end(), key, before) - distinct.begin()));
+    return indices;
+}
+
+// `set` with its labeled trajectories' rows projected once, block by block as a trajectory is
+// scored (Detector::probabilities), into `storage`.
+TrainingSet projectedSet(const TrainingSet &set, const TaskProjection &projection, RowMatrixXf &storage)
+{
+    storage = *set.features;
+    for (int i = 0; i < set.trajectories(); ++i)
+        if (set.labeled[size_t(i)])
+            projection.applyTo(storage.middleRows(set.offsets[size_t(i)], set.offsets[size_t(i) + 1] - set.offsets[size_t(i)]));
+    TrainingSet projected = set;
+    projected.features = &storage;
+    return projected;
+}
+
 } // namespace
+
+TaskProjection fitTaskProjection(const TrainingSet &set)
+{
+    std::vector<int> trajectories;
+    std::map<QString, int> shortest;
+    for (int i = 0; i < set.trajectories(); ++i) {
+        const int length = set.offsets[size_t(i) + 1] - set.offsets[size_t(i)];
+        if (!set.labeled[size_t(i)] || length == 0)
+            continue;
+        trajectories.push_back(i);
+        const auto [it, added] = shortest.emplace(set.taskOf(i), length);
+        if (!added)
+            it->second = std::min(it->second, length);
+    }
+    if (trajectories.empty())
+        throw std::invalid_argument("task projection: no labeled rows to fit on");
+    std::vector<int> offsets{0};
+    for (int i : trajectories)
+        offsets.push_back(offsets.back() + shortest.at(set.taskOf(i)));
+    RowMatrixXf early(offsets.back(), set.features->cols());
+    for (size_t k = 0; k < trajectories.size(); ++k)
+        early.middleRows(offsets[k], offsets[k + 1] - offsets[k]) =
+            set.features->middleRows(set.offsets[size_t(trajectories[k])], offsets[k + 1] - offsets[k]);
+    return TaskProjection::fit(early, offsets, taskIndices(set, trajectories), TaskProjection::Options());
+}
 
 FeatureScaler fitScaler(const RowMatrixXf &rows, const std::vector<int> *subset)
 {
@@ -97,29 +161,44 @@ TaskNormalizer fitTaskNormalizer(const TrainingSet &set, TaskNormalization mode)
     return normalizer;
 }
 
-TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source, const TrainingSet &train,
-                             const TrainingSet *validation, const TrainingOptions &options,
+TrainingResult trainDetector(const DetectorConfig &configIn, LabelSource source, const TrainingSet &given,
+                             const TrainingSet *givenValidation, const TrainingOptions &options,
                              const TrainingCallback &callback, const Detector *start)
 {
+    if (options.taskProjection && options.taskNormalization)
+        throw std::invalid_argument("training: a task projection and per-task statistics do not combine");
     DetectorConfig config = start ? start->config : configIn;
-    config.inputDim = int(train.features->cols());
+    config.inputDim = int(given.features->cols());
     std::mt19937 rng(options.seed);
     auto network = Network::create(config);
     TrainingResult result;
     Detector &best = result.detector;
     best.config = config;
     best.trainedOn = source;
+    bool anyTraining = false;
+    for (int i = 0; i < given.trajectories() && !anyTraining; ++i)
+        anyTraining = given.labeled[size_t(i)] && given.offsets[size_t(i) + 1] > given.offsets[size_t(i)];
     if (start) {
         best.scaler = start->scaler;
         best.taskNormalizer = start->taskNormalizer;
+        best.taskProjection = start->taskProjection;
         best.method = start->method;
         best.weak = start->weak;
         network->parameters() = start->parameters;
     } else {
         network->initialise(rng);
-        bool anyTraining = false;
-        for (int i = 0; i < train.trajectories() && !anyTraining; ++i)
-            anyTraining = train.labeled[size_t(i)] && train.offsets[size_t(i) + 1] > train.offsets[size_t(i)];
+        if (options.taskProjection && anyTraining)
+            best.taskProjection = fitTaskProjection(given);
+    }
+    // A projected detector trains on its rows projected once, as it scores them, and its pooled
+    // z-scoring is that of the projected rows (the experiment's TaskProject-MLP does the same).
+    RowMatrixXf projectedRows, projectedValidationRows;
+    const TrainingSet train = best.taskProjection ? projectedSet(given, *best.taskProjection, projectedRows) : given;
+    std::optional<TrainingSet> projectedValidation;
+    if (best.taskProjection && givenValidation)
+        projectedValidation = projectedSet(*givenValidation, *best.taskProjection, projectedValidationRows);
+    const TrainingSet *validation = projectedValidation ? &*projectedValidation : givenValidation;
+    if (!start) {
         if (options.taskNormalization && anyTraining) {
             // Statistics of the training trajectories only, as below; a task met later gets its
             // own from its unlabeled rollouts (OnlineMonitor::observeUnlabeled).

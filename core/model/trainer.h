@@ -41,6 +41,9 @@ struct TrainingOptions
     // Instead of the pooled z-scoring: map each training trajectory's rows by its own task's
     // statistics (TrainingSet::tasks), the pooled ones as the fallback of a task never seen.
     std::optional<TaskNormalization> taskNormalization;
+    // Before the pooled z-scoring: project out the directions that predict the task
+    // (TaskProjection, fitted by fitTaskProjection). Not together with taskNormalization.
+    bool taskProjection = false;
     // Weights each trajectory's loss by the inverse frequency of its outcome in the training
     // set, as SAFE does for both its detectors. Always on for the cumulative loss (SAFE-MLP);
     // with this set, also for trajectory batches of the BCE losses (SAFE-LSTM).
@@ -85,5 +88,11 @@ FeatureScaler fitScaler(const RowMatrixXf &rows, const std::vector<int> *subset 
 // Per-task statistics of the labeled trajectories of `set` (each under TrainingSet::taskOf),
 // finalized. Throws std::invalid_argument for non-finite features.
 TaskNormalizer fitTaskNormalizer(const TrainingSet &set, TaskNormalization mode);
+
+// The task projection of the labeled trajectories of `set`, fitted on their early window (the
+// first rows up to the shortest labeled rollout of their task, TrainingSet::taskOf, so a long
+// failure adds no more rows than a short success). Task keys are ordered numerically when they
+// are task ids. Throws std::invalid_argument for non-finite features or no labeled rows.
+TaskProjection fitTaskProjection(const TrainingSet &set);
 
 } // namespace failurespot

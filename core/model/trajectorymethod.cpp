@@ -4,9 +4,17 @@ namespace failurespot {
 
 QString recommendedTrajectoryMethod()
 {
-    // Until issue 28's pre-registered rule has picked (results.json "recommended_method"), the
-    // candidate the issue names first: SAFE-MLP on hidden states standardised per task.
-    return QStringLiteral("TaskNorm-SAFE-MLP");
+    // Issue 28's pre-registered rule (the highest mean leave-one-task-out AUROC inside the seen
+    // tasks) picked TaskProject-MLP on the real pi0.5 RoboCasa hidden states: results.json's
+    // "recommended_method" of that run, docs/results.md. It needs nothing of a new task.
+    return QStringLiteral("TaskProject-MLP");
+}
+
+void TrajectoryMethod::configure(TrainingOptions &options) const
+{
+    options.taskNormalization = taskNormalization;
+    options.taskProjection = taskProjection;
+    options.balanceOutcomes = balanceOutcomes;
 }
 
 const std::vector<TrajectoryMethod> &trajectoryMethods()
@@ -15,7 +23,14 @@ const std::vector<TrajectoryMethod> &trajectoryMethods()
     // 16-trajectory batches are about as many (ExperimentOptions::safeMlpEpochs), and SAFE-LSTM
     // keeps the experiments' 12.
     static const std::vector<TrajectoryMethod> methods = {
+        // The experiment runner's candidate of the same name (core/experiment/transfertaskremoval),
+        // trained the same way: the projection fitted on the training rollouts' early window, then
+        // the outcome BCE head on the projected rows, z-scored.
         {recommendedTrajectoryMethod(),
+         QStringLiteral("BCE of p_t against the outcome at every step, h_t with the task-predictive directions projected "
+                        "out (INLP; nothing of a new task needed)"),
+         LabelSource::Trajectory, DetectorKind::Mlp, std::nullopt, false, 30, true},
+        {QStringLiteral("TaskNorm-SAFE-MLP"),
          QStringLiteral("SAFE-MLP's cumulative loss on h_t standardised by its own task's statistics (a new task's from its "
                         "unlabeled rollouts)"),
          LabelSource::Cumulative, DetectorKind::Mlp, TaskNormalization::Standardise, false, 300},

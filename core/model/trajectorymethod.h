@@ -3,6 +3,7 @@
 #include "detectorconfig.h"
 #include "loss.h"
 #include "tasknormalizer.h"
+#include "trainer.h"
 
 #include <QString>
 
@@ -25,10 +26,17 @@ struct TrajectoryMethod
     std::optional<TaskNormalization> taskNormalization;
     bool balanceOutcomes = false;    // SAFE's inverse outcome frequency weights on BCE batches
     int epochs = 30;                 // the experiments' epochs for it
+    // The task-predictive directions projected out of h_t (TrainingOptions::taskProjection).
+    bool taskProjection = false;
+
+    // Sets what this method decides in a training request: the normalisation, the projection
+    // and the outcome weights (the caller keeps its epochs, seed and learning rate).
+    void configure(TrainingOptions &options) const;
 };
 
-// The method trained when nothing else is asked: the one results.json's "recommended_method"
-// names (docs/method.md, "Training from trajectory outcomes").
+// The method trained when nothing else is asked: the one issue 28's pre-registered rule names
+// as "recommended_method" in the results.json of the real pi0.5 RoboCasa hidden states
+// (docs/results.md; docs/method.md, "Training from trajectory outcomes").
 QString recommendedTrajectoryMethod();
 
 // Every method the product can train from outcomes, the recommended one first.

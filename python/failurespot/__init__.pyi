@@ -122,6 +122,11 @@ class Detector:
     @property
     def task_normalised(self) -> bool: ...
     @property
+    def task_projected(self) -> bool:
+        """True for a detector that projects the task-predictive directions out of h_t (TaskProject-MLP)."""
+    @property
+    def removed_directions(self) -> int: ...
+    @property
     def tasks(self) -> list[str]: ...
 
 class Monitor:

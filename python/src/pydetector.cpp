@@ -53,8 +53,7 @@ public:
     }
     void observeUnlabeled(const py::handle &task, const py::handle &features)
     {
-        if (!detector->taskNormalizer)
-            throw py::value_error("this detector has no task statistics to update (train it with a task-normalised method)");
+        detector->requireTaskStatistics(); // std::invalid_argument: ValueError
         const QString key = taskArgument(task);
         const auto f = floatArray(features, "features", -1, featureDim());
         auto updated = std::make_shared<Detector>(*detector);
@@ -189,6 +188,12 @@ void bindDetector(py::module_ &m)
                                "The trajectory method it was trained by (e.g. the recommended transfer method), or ''.")
         .def_property_readonly("task_normalised", [](const PyDetector &d) { return bool(d.detector->taskNormalizer); },
                                "True when it maps h_t by per-task statistics.")
+        .def_property_readonly("task_projected", [](const PyDetector &d) { return bool(d.detector->taskProjection); },
+                               "True when it projects the task-predictive directions out of h_t (TaskProject-MLP): the "
+                               "same for every task, no task statistics.")
+        .def_property_readonly("removed_directions",
+                               [](const PyDetector &d) { return d.detector->taskProjection ? d.detector->taskProjection->removedDirections() : 0; },
+                               "How many task-predictive directions its projection removes (0 without one).")
         .def_property_readonly("tasks", &PyDetector::tasks, "The task keys it holds statistics of (task ids as text).")
         .def_property_readonly("feature_dim", &PyDetector::featureDim, "F, the width of h_t it reads.")
         .def_property_readonly("kind", [](const PyDetector &d) { return detectorKindName(d.detector->config.kind).toStdString(); },

@@ -128,7 +128,9 @@ private Q_SLOTS:
         const failurespot::Detector d = failurespot::Detector::load(m);
         QCOMPARE(d.method, failurespot::recommendedTrajectoryMethod());
         const failurespot::TrajectoryMethod expected = *failurespot::findTrajectoryMethod(d.method);
+        QCOMPARE(d.method, QStringLiteral("TaskProject-MLP")); // the pre-registered rule's pick (docs/results.md)
         QCOMPARE(d.taskNormalizer.has_value(), expected.taskNormalization.has_value());
+        QCOMPARE(d.taskProjection.has_value(), expected.taskProjection);
         QCOMPARE(d.scoresCumulatively(), expected.loss == failurespot::LabelSource::Cumulative);
         QCOMPARE(d.config.kind, expected.head.value_or(failurespot::DetectorKind::Mlp));
         // score maps each trajectory by its own task's statistics, as Detector::score with its task.
@@ -161,6 +163,8 @@ private Q_SLOTS:
                                             << QStringLiteral("SAFE-LSTM") << QByteArray();
         QTest::newRow("--method alone implies --labels trajectory") << QStringList{QStringLiteral("--method"), QStringLiteral("safe-mlp")}
                                                                    << 0 << QStringLiteral("SAFE-MLP") << QByteArray();
+        QTest::newRow("--method taskproject-mlp") << QStringList{QStringLiteral("--method"), QStringLiteral("taskproject-mlp")} << 0
+                                                  << QStringLiteral("TaskProject-MLP") << QByteArray();
         QTest::newRow("unknown method") << QStringList{QStringLiteral("--method"), QStringLiteral("nope")} << 2 << QString()
                                         << QByteArray("unknown --method 'nope'");
         QTest::newRow("--model against the method's head")
@@ -192,6 +196,7 @@ private Q_SLOTS:
         QCOMPARE(d.method, method);
         QCOMPARE(d.config.kind, *failurespot::findTrajectoryMethod(method)->head);
         QVERIFY(!d.taskNormalizer);
+        QCOMPARE(d.taskProjection.has_value(), failurespot::findTrajectoryMethod(method)->taskProjection);
     }
 
     void scoringWithTheWrongWidthFails()

@@ -73,7 +73,9 @@ void writeRollouts(const QString &path)
 void writeModels(const QString &folder)
 {
     QDir().mkpath(folder);
-    for (DetectorKind kind : {DetectorKind::Mlp, DetectorKind::Lstm}) {
+    for (int variant = 0; variant < 3; ++variant) {
+        // An MLP, an LSTM, and an MLP with a task projection (a version 3 file).
+        const DetectorKind kind = variant == 1 ? DetectorKind::Lstm : DetectorKind::Mlp;
         Detector d;
         d.config.kind = kind;
         d.config.inputDim = 3;
@@ -82,16 +84,22 @@ void writeModels(const QString &folder)
         d.scaler.mean = Eigen::RowVectorXf::Zero(3);
         d.scaler.inverseStd = Eigen::RowVectorXf::Ones(3);
         d.parameters = Eigen::VectorXf::Constant(Network::create(d.config)->parameters().size(), 0.1f);
-        const QString name = kind == DetectorKind::Mlp ? QStringLiteral("mlp") : QStringLiteral("lstm");
+        if (variant == 2) {
+            d.method = QStringLiteral("TaskProject-MLP");
+            d.taskProjection = TaskProjection(Eigen::RowVectorXf::Zero(3), Eigen::RowVectorXf::Ones(3), Eigen::MatrixXf::Identity(3, 1));
+        }
+        const QString name = variant == 0 ? QStringLiteral("mlp") : variant == 1 ? QStringLiteral("lstm") : QStringLiteral("projected");
         const QString model = QDir(folder).filePath(name + QStringLiteral(".fsmodel"));
         d.save(model);
         const QByteArray file = readFile(model);
         QFile::remove(model);
         // fuzz_model_file: an odd first byte takes the rest as the file; an even one takes the
-        // bytes after the second as the payload (after magic, version, digest and length).
+        // bytes after the second as the payload (after magic, version, digest and length), the
+        // second choosing the version (1 + byte % 3).
         writeFile(QDir(folder).filePath(name + QStringLiteral("-file")), QByteArray(1, '\1') + file);
         const qsizetype header = 8 + 4 + 4 + 32 + 4;
-        writeFile(QDir(folder).filePath(name + QStringLiteral("-payload")), QByteArray(2, '\0') + file.mid(header));
+        const QByteArray version(1, char(variant == 2 ? 2 : 0));
+        writeFile(QDir(folder).filePath(name + QStringLiteral("-payload")), QByteArray(1, '\0') + version + file.mid(header));
     }
 }
 

@@ -1,6 +1,8 @@
-"""The recommended transfer method from Python: a detector trained by `failurespot-cli train
---labels trajectory` maps h_t by its task's statistics, and a new task's statistics are updated
-online from its unlabeled rollouts through the Detector and the Monitor. Run by ctest
+"""The transfer methods from Python. The recommended one, what `failurespot-cli train --labels
+trajectory` trains by default (TaskProject-MLP), projects the task-predictive directions out of
+h_t, the same for every task, its projection travelling in the model file. A task-normalised one
+(--method TaskNorm-SAFE-MLP) maps h_t by its task's statistics, and a new task's statistics are
+updated online from its unlabeled rollouts through the Detector and the Monitor. Run by ctest
 (tests/python/CMakeLists.txt) with PYTHONPATH at build/python and FS_CLI naming the CLI."""
 
 import csv
@@ -48,8 +50,10 @@ class TestTransfer(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.file = os.path.join(cls.tmp.name, "tasks.h5")
         cls.written = record(cls.file, np.random.default_rng(3))
+        cls.projected = os.path.join(cls.tmp.name, "projected.fsdet")
+        cls.out = cli("train", cls.file, "--labels", "trajectory", "--epochs", 6, "--hidden", 8, "--validation", 0, "-o", cls.projected)
         cls.model = os.path.join(cls.tmp.name, "transfer.fsdet")
-        cls.out = cli("train", cls.file, "--labels", "trajectory", "--epochs", 6, "--hidden", 8, "--validation", 0, "-o", cls.model)
+        cli("train", cls.file, "--method", "TaskNorm-SAFE-MLP", "--epochs", 6, "--hidden", 8, "--validation", 0, "-o", cls.model)
 
     @classmethod
     def tearDownClass(cls):
@@ -59,23 +63,56 @@ class TestTransfer(unittest.TestCase):
         monitor.reset(task=task)
         return np.array([monitor.step(h)[0] for h in features], dtype=np.float32)
 
+    def cli_scores(self, model):
+        scores = os.path.join(self.tmp.name, "scores.csv")
+        cli("score", model, self.file, "-o", scores)
+        with open(scores) as f:
+            rows = list(csv.DictReader(f))
+        return lambda key: np.array([float(r["score"]) for r in rows if r["trajectory"] == key], dtype=np.float32)
+
     def test_trained_by_the_recommended_method(self):
-        det = fs.Detector.load(self.model)
+        det = fs.Detector.load(self.projected)
+        self.assertEqual(fs.recommended_method, "TaskProject-MLP")
         self.assertEqual(det.method, fs.recommended_method)
         self.assertIn(f"method {fs.recommended_method}", self.out)
-        self.assertTrue(det.task_normalised)
-        self.assertEqual(det.tasks, ["0", "1"])
+        self.assertTrue(det.task_projected)
+        self.assertFalse(det.task_normalised)
+        self.assertEqual(det.tasks, [])
+        self.assertTrue(1 <= det.removed_directions <= F // 4)
+
+    def test_projected_scores_as_the_cli_for_every_task(self):
+        det = fs.Detector.load(self.projected)
+        theirs = self.cli_scores(self.projected)
+        for traj in fs.open(self.file):
+            mine = det.score(traj.features, task=traj.task_id)
+            np.testing.assert_allclose(mine, theirs(traj.key), rtol=1e-5, atol=1e-6)
+            # One projection for every task: no task, or one never seen, scores the same.
+            np.testing.assert_array_equal(det.score(traj.features), mine)
+            np.testing.assert_array_equal(det.score(traj.features, task=7), mine)
+            monitor = fs.Monitor(det, task=7)
+            np.testing.assert_allclose(self.stream(monitor, traj.features, 7), mine, rtol=1e-5, atol=1e-6)
+        # The projection travels in the file.
+        path = os.path.join(self.tmp.name, "projected-again.fsdet")
+        det.save(path)
+        probe = self.written[0][1]
+        np.testing.assert_array_equal(fs.Detector.load(path).score(probe), det.score(probe))
+
+    def test_projected_has_no_task_statistics_to_update(self):
+        det = fs.Detector.load(self.projected)
+        for target in (det, fs.Monitor(det)):
+            with self.assertRaisesRegex(ValueError, "needs nothing of a new task"):
+                target.observe_unlabeled(0, self.written[0][1])
 
     def test_scores_by_task_as_the_cli(self):
         det = fs.Detector.load(self.model)
-        scores = os.path.join(self.tmp.name, "scores.csv")
-        cli("score", self.model, self.file, "-o", scores)
-        with open(scores) as f:
-            rows = list(csv.DictReader(f))
+        self.assertTrue(det.task_normalised)
+        self.assertFalse(det.task_projected)
+        self.assertEqual(det.tasks, ["0", "1"])
+        theirs_of = self.cli_scores(self.model)
         ds = fs.open(self.file)
         for traj in ds:
             mine = det.score(traj.features, task=traj.task_id)
-            theirs = np.array([float(r["score"]) for r in rows if r["trajectory"] == traj.key], dtype=np.float32)
+            theirs = theirs_of(traj.key)
             np.testing.assert_allclose(mine, theirs, rtol=1e-5, atol=1e-6)
             monitor = fs.Monitor(det, task=traj.task_id)
             self.assertEqual(monitor.task, str(traj.task_id))

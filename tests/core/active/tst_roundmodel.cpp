@@ -340,10 +340,12 @@ private Q_SLOTS:
         const RoundModel m = trainRoundModel(data, audit, r);
         QCOMPARE(trainingPhaseId(m.phase), QStringLiteral("trajectory labels"));
         QVERIFY(m.startNote.contains(QStringLiteral("recorded outcomes")));
-        // The start is the recommended transfer method, with its task statistics.
+        // The start is the recommended transfer method (TaskProject-MLP), with its projection.
         QCOMPARE(m.pretrained.method, recommendedTrajectoryMethod());
         QVERIFY(m.startNote.contains(recommendedTrajectoryMethod()));
-        QCOMPARE(m.pretrained.taskNormalizer.has_value(), findTrajectoryMethod(recommendedTrajectoryMethod())->taskNormalization.has_value());
+        const TrajectoryMethod recommended = *findTrajectoryMethod(recommendedTrajectoryMethod());
+        QCOMPARE(m.pretrained.taskNormalizer.has_value(), recommended.taskNormalization.has_value());
+        QCOMPARE(m.pretrained.taskProjection.has_value(), recommended.taskProjection);
         QCOMPARE(int(m.ranking.order.size()), dataset->size());
         for (int i = 0; i < dataset->size(); ++i) {
             QVERIFY(m.ranking.rank[size_t(i)] > 0);

@@ -9,6 +9,9 @@
 #include "experiment/transferreport.h"
 #include "experiment/transfertaskremoval.h"
 
+#include "active/roundjobs.h"
+#include "model/trajectorymethod.h"
+
 #include <QJsonArray>
 #include <QTest>
 
@@ -185,6 +188,53 @@ private Q_SLOTS:
             gram.diagonal().array() += 0.5;
             const Eigen::MatrixXd primal = gram.ldlt().solve(x.transpose() * y);
             QVERIFY((ridgeWeights(x, y, 0.5) - primal).cwiseAbs().maxCoeff() < 1e-9);
+        }
+    }
+
+    void productTrainsTaskProjectMlpAsTheExperiment()
+    {
+        // Four tasks whose ids sort differently as text ("10" < "2"), rollouts of 8 to 12 steps
+        // (so the early window is shorter than most), 16 features with task offsets.
+        MemoryDataset dataset;
+        std::mt19937 rng(11);
+        std::normal_distribution<float> normal;
+        for (int task : {2, 9, 10, 11}) {
+            Eigen::RowVectorXf offset(16);
+            for (int j = 0; j < 16; ++j)
+                offset[j] = 3.0f * normal(rng);
+            for (int r = 0; r < 12; ++r) {
+                const bool failed = r % 3 == 0;
+                RowMatrixXf x(8 + (r * 7 + task) % 5, 16);
+                for (int t = 0; t < x.rows(); ++t)
+                    for (int j = 0; j < 16; ++j)
+                        x(t, j) = offset[j] + normal(rng) + (failed && j < 2 && t >= 4 ? 1.5f : 0.0f);
+                dataset.add(task, failed, x, Eigen::VectorXf::Constant(x.rows(), 0.1f));
+            }
+        }
+        const DatasetArrays data = loadDatasetArrays(dataset);
+        const std::vector<int> all = allTrajectories(data);
+        ExperimentOptions options;
+        options.mlpEpochs = 4;
+        options.seed = 3;
+        const TrajectoryScores experiment = taskProjectedCandidate(data, options)(all)(all);
+
+        // The product: the default of `train --labels trajectory` and the workbench's
+        // outcome-only start, with the experiment head's epochs and seed.
+        QCOMPARE(recommendedTrajectoryMethod(), QStringLiteral("TaskProject-MLP"));
+        QVERIFY(transferCandidates().contains(recommendedTrajectoryMethod()));
+        TrainingOptions training;
+        training.epochs = options.mlpEpochs;
+        training.learningRate = options.learningRate;
+        training.seed = options.seed * 1000u + 47u;
+        const Detector product = trainOnTrajectoryLabels(data, all, recommendedTrajectoryMethod(), DetectorConfig(), training, {}).detector;
+        QVERIFY(product.taskProjection);
+        QCOMPARE(product.taskProjection->removedDirections(), 4); // F / 4
+        const TaskProjection fitted = fitEarlyWindowProjection(data, all);
+        QCOMPARE(product.taskProjection->directions(), fitted.directions());
+        QCOMPARE(product.taskProjection->scale(), fitted.scale());
+        for (int i : all) {
+            const RowMatrixXf rows = data.features.rows.middleRows(data.features.offsets[size_t(i)], data.rows(i));
+            QCOMPARE(product.probabilities(rows, data.taskKeyOf(i)), experiment.at(i)); // the same floats
         }
     }
 

@@ -12,14 +12,16 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cstring>
 #include <functional>
 #include <random>
 
 using namespace failurespot;
 
-// A detector trained with per-task statistics (the recommended transfer method's
-// normalisation): the model file with and without that state, a damaged state refused, and
-// a new task's statistics updated from its unlabeled rollouts through the monitor.
+// A detector trained with per-task statistics (TaskNorm-SAFE-MLP): the model file with and
+// without that state, a damaged state refused, and a new task's statistics updated from its
+// unlabeled rollouts through the monitor. And one trained by the recommended transfer method,
+// TaskProject-MLP: its projection in the model file (version 3), applied alike to every task.
 class TestTransferDetector : public QObject
 {
     Q_OBJECT
@@ -28,6 +30,7 @@ private:
     RowMatrixXf m_features;
     TrainingSet m_set;
     Detector m_detector; // trained once on tasks "0" and "1"
+    Detector m_projected; // the recommended method on the same rollouts
     QTemporaryDir m_dir;
 
     static constexpr int kF = 10;
@@ -100,21 +103,43 @@ private:
         return version;
     }
 
-private Q_SLOTS:
-    void initTestCase()
+    Detector trainBy(const QString &name) const
     {
-        buildProblem();
-        const TrajectoryMethod method = *findTrajectoryMethod(recommendedTrajectoryMethod());
-        QVERIFY(method.taskNormalization.has_value());
+        const TrajectoryMethod method = *findTrajectoryMethod(name);
         DetectorConfig config;
         config.hiddenLayers = {16};
         TrainingOptions options;
         options.epochs = 20;
         options.batchTrajectories = 8;
         options.learningRate = 1e-2f;
-        options.taskNormalization = method.taskNormalization;
-        m_detector = trainDetector(config, method.loss, m_set, nullptr, options).detector;
-        m_detector.method = method.name;
+        method.configure(options);
+        Detector d = trainDetector(config, method.loss, m_set, nullptr, options).detector;
+        d.method = method.name;
+        return d;
+    }
+
+    // The projection's part of a version 3 payload, from its end: the mean and scale (a count
+    // and F floats each), the direction count, the directions (a count and F x r floats).
+    static qsizetype projectionOffset(const QByteArray &payload, const QByteArray &part, int directions)
+    {
+        const qsizetype directionsBytes = 8 + 4 * qsizetype(kF) * directions;
+        const qsizetype scaleAt = payload.size() - directionsBytes - 4 - (8 + 4 * kF);
+        if (part == "mean")
+            return scaleAt - (8 + 4 * kF) + 8;
+        if (part == "scale")
+            return scaleAt + 8;
+        if (part == "count")
+            return payload.size() - directionsBytes - 4;
+        return payload.size() - directionsBytes + 8; // the first direction's first value
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        buildProblem();
+        m_detector = trainBy(QStringLiteral("TaskNorm-SAFE-MLP"));
+        QVERIFY(m_detector.taskNormalizer);
+        m_projected = trainBy(recommendedTrajectoryMethod());
     }
 
     void trainingFitsEachTasksStatistics()
@@ -139,7 +164,7 @@ private Q_SLOTS:
         m_detector.save(path);
         QCOMPARE(versionOf(path), quint32(2));
         const Detector loaded = Detector::load(path);
-        QCOMPARE(loaded.method, recommendedTrajectoryMethod());
+        QCOMPARE(loaded.method, QStringLiteral("TaskNorm-SAFE-MLP"));
         QVERIFY(loaded.taskNormalizer);
         QCOMPARE(loaded.taskNormalizer->tasks().size(), m_detector.taskNormalizer->tasks().size());
         QCOMPARE(loaded.taskNormalizer->pooled().count, m_detector.taskNormalizer->pooled().count);
@@ -167,9 +192,9 @@ private Q_SLOTS:
     {
         const QString path = m_dir.filePath(QStringLiteral("future.fsdet"));
         m_detector.save(path);
-        rewrite(path, 3, {});
+        rewrite(path, 4, {});
         const QString error = detectorLoadError(path);
-        QVERIFY2(error.contains(QStringLiteral("version 3 is not supported")) && error.contains(path), qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("version 4 is not supported")) && error.contains(path), qPrintable(error));
     }
 
     void damagedStateIsRefusedNamingTheField_data()
@@ -274,6 +299,99 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, normalised.observeUnlabeled(QStringLiteral("0"), bad));
     }
 
+    void theRecommendedMethodProjectsOutTheTaskDirections()
+    {
+        QCOMPARE(m_projected.method, QStringLiteral("TaskProject-MLP"));
+        QVERIFY(m_projected.taskProjection);
+        QVERIFY(!m_projected.taskNormalizer);
+        const TaskProjection &p = *m_projected.taskProjection;
+        QCOMPARE(p.width(), kF);
+        QVERIFY(p.removedDirections() >= 1 && p.removedDirections() <= kF / 4);
+        // Task "1" sits kTaskOneOffset away in every feature: after the projection the two
+        // tasks' mean rows are far closer than after the z-scoring alone.
+        const TaskProjection zscoreOnly(p.mean(), p.scale(), Eigen::MatrixXf());
+        auto taskGap = [&](const TaskProjection &mapping) {
+            Eigen::RowVectorXd sum[2] = {Eigen::RowVectorXd::Zero(kF), Eigen::RowVectorXd::Zero(kF)};
+            double count[2] = {0, 0};
+            for (int i = 0; i < m_set.trajectories(); ++i) {
+                RowMatrixXf rows = rowsOf(i);
+                mapping.applyTo(rows);
+                const int task = m_set.tasks[size_t(i)] == QLatin1String("1");
+                sum[task] += rows.cast<double>().colwise().sum();
+                count[task] += double(rows.rows());
+            }
+            return (sum[1] / count[1] - sum[0] / count[0]).norm();
+        };
+        QVERIFY2(taskGap(p) < 0.2 * taskGap(zscoreOnly), qPrintable(QStringLiteral("%1 vs %2").arg(taskGap(p)).arg(taskGap(zscoreOnly))));
+        // Its scores need no task: every key maps alike.
+        QCOMPARE(m_projected.score(rowsOf(3), QStringLiteral("1")), m_projected.score(rowsOf(3), QString()));
+        QCOMPARE(m_projected.score(rowsOf(3), QStringLiteral("never seen")), m_projected.score(rowsOf(3), QString()));
+    }
+
+    void projectionRoundTripsThroughTheFile()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("projected.fsdet"));
+        m_projected.save(path);
+        QCOMPARE(versionOf(path), quint32(3));
+        const Detector loaded = Detector::load(path);
+        QCOMPARE(loaded.method, m_projected.method);
+        QVERIFY(loaded.taskProjection);
+        QCOMPARE(loaded.taskProjection->mean(), m_projected.taskProjection->mean());
+        QCOMPARE(loaded.taskProjection->scale(), m_projected.taskProjection->scale());
+        QCOMPARE(loaded.taskProjection->directions(), m_projected.taskProjection->directions());
+        QCOMPARE(loaded.scaler.mean, m_projected.scaler.mean);
+        for (int i : {0, 3})
+            QCOMPARE(loaded.score(rowsOf(i)), m_projected.score(rowsOf(i))); // bit for bit
+        // A file without the projection's part is refused, not scored unprojected.
+        const QString truncated = m_dir.filePath(QStringLiteral("projected-cut.fsdet"));
+        m_projected.save(truncated);
+        rewrite(truncated, 3, [](QByteArray &payload) { payload.chop(8); });
+        QVERIFY2(detectorLoadError(truncated).contains(QStringLiteral("task_projection")), qPrintable(detectorLoadError(truncated)));
+    }
+
+    void projectedMonitorMatchesBatchScoringAndHasNoTaskStatistics()
+    {
+        const Eigen::VectorXf batch = m_projected.score(rowsOf(2), QStringLiteral("1"));
+        OnlineMonitor monitor(m_projected, QStringLiteral("5"));
+        for (Eigen::Index t = 0; t < batch.size(); ++t)
+            QVERIFY(std::abs(monitor.step(rowsOf(2).row(t)) - batch[t]) < 1e-5f * std::max(1.0f, batch[t]));
+        try {
+            monitor.observeUnlabeled(QStringLiteral("5"), rowsOf(2));
+            QFAIL("a projected detector has no task statistics to update");
+        } catch (const std::invalid_argument &e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("needs nothing of a new task")), e.what());
+        }
+    }
+
+    void damagedProjectionIsRefusedNamingTheField_data()
+    {
+        QTest::addColumn<QByteArray>("part");
+        QTest::addColumn<QByteArray>("value"); // 4 bytes: a float as written raw (native order), the count big-endian
+        QTest::addColumn<QString>("expected");
+        const float nan = std::numeric_limits<float>::quiet_NaN(), negative = -1.0f;
+        auto bytes = [](float v) {
+            char raw[4];
+            std::memcpy(raw, &v, 4);
+            return QByteArray(raw, 4);
+        };
+        QTest::newRow("NaN mean") << QByteArray("mean") << bytes(nan) << QStringLiteral("task_projection.mean");
+        QTest::newRow("negative scale") << QByteArray("scale") << bytes(negative) << QStringLiteral("task_projection.scale[0] is not a positive number");
+        QTest::newRow("NaN direction") << QByteArray("directions") << bytes(nan) << QStringLiteral("task_projection.directions holds a non-finite value");
+        QTest::newRow("count beyond F") << QByteArray("count") << QByteArray("\0\0\0\x7f", 4) << QStringLiteral("task_projection.directions holds");
+    }
+    void damagedProjectionIsRefusedNamingTheField()
+    {
+        QFETCH(QByteArray, part);
+        QFETCH(QByteArray, value);
+        QFETCH(QString, expected);
+        const QString path = m_dir.filePath(QStringLiteral("projected-damaged.fsdet"));
+        m_projected.save(path);
+        const int directions = m_projected.taskProjection->removedDirections();
+        rewrite(path, 3, [&](QByteArray &payload) { payload.replace(projectionOffset(payload, part, directions), 4, value); });
+        const QString error = detectorLoadError(path);
+        QVERIFY2(error.contains(expected) && error.contains(path), qPrintable(error));
+    }
+
     void fineTuningKeepsTheTaskStatisticsAndMethod()
     {
         TrainingOptions options;
@@ -282,6 +400,11 @@ private Q_SLOTS:
         QVERIFY(tuned.detector.taskNormalizer);
         QCOMPARE(tuned.detector.method, m_detector.method);
         QCOMPARE(tuned.detector.taskNormalizer->pooled().mean, m_detector.taskNormalizer->pooled().mean);
+        // And the projection: fine-tuning trains on the rows it projects, as it scores them.
+        const TrainingResult projected = trainDetector(m_projected.config, LabelSource::Timestamp, m_set, nullptr, options, {}, &m_projected);
+        QVERIFY(projected.detector.taskProjection);
+        QCOMPARE(projected.detector.taskProjection->directions(), m_projected.taskProjection->directions());
+        QCOMPARE(projected.detector.scaler.mean, m_projected.scaler.mean);
     }
 };
 
