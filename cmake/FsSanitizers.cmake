@@ -65,6 +65,18 @@ if(FS_SANITIZE STREQUAL "thread")
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
     OUTPUT_VARIABLE FS_LIBTSAN OUTPUT_STRIP_TRAILING_WHITESPACE)
   get_filename_component(FS_LIBTSAN "${FS_LIBTSAN}" REALPATH)
-  list(APPEND FS_SANITIZER_PYTHON_ENVIRONMENT "LD_PRELOAD=${FS_LIBTSAN}")
+  # QProcess's clone(CLONE_VM) would switch the runtime off in the thread that started a process
+  # (tests/sanitizers/tsanclone.c says why): every suite, and every program it runs, preloads the
+  # shim, built here at configure time like the runtime lookups above; it comes before the
+  # runtime in the Python suites' list so that its clone is the one Qt calls.
+  set(FS_TSAN_CLONE "${CMAKE_BINARY_DIR}/tsanclone.so")
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -O1 -shared -fPIC -o "${FS_TSAN_CLONE}" "${supp}/tsanclone.c" -ldl
+    RESULT_VARIABLE clone_status)
+  if(NOT clone_status EQUAL 0)
+    message(FATAL_ERROR "could not build ${FS_TSAN_CLONE} from ${supp}/tsanclone.c")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${supp}/tsanclone.c")
+  list(APPEND FS_SANITIZER_ENVIRONMENT "LD_PRELOAD=${FS_TSAN_CLONE}")
+  list(APPEND FS_SANITIZER_PYTHON_ENVIRONMENT "LD_PRELOAD=${FS_TSAN_CLONE}:${FS_LIBTSAN}")
 endif()
 message(STATUS "FS_SANITIZE=${FS_SANITIZE}: ${FS_SANITIZER_ENVIRONMENT}")
