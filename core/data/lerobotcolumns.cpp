@@ -2,6 +2,7 @@
 
 #include "dataerror.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace failurespot {
@@ -90,6 +91,9 @@ public:
     void value(float v) override { put(v); }
     void value(double v) override { put(float(v)); }
     void value(QByteArray) override { ++m_element; } // never called: begin() refuses a bytes column
+    void values(const int64_t *v, size_t count) override { putAll(v, count); }
+    void values(const float *v, size_t count) override { putAll(v, count); }
+    void values(const double *v, size_t count) override { putAll(v, count); }
 
 private:
     void put(float v)
@@ -97,6 +101,18 @@ private:
         if (m_inRange && m_element < m_width)
             m_out(m_at + m_row - m_from, m_element) = v;
         ++m_element;
+    }
+    // A row's values are contiguous in the row-major matrix; what lies past its width is only counted.
+    template<typename T>
+    void putAll(const T *v, size_t count)
+    {
+        if (m_inRange && m_element < m_width) {
+            const int64_t fit = std::min<int64_t>(int64_t(count), m_width - m_element);
+            float *row = m_out.row(m_at + m_row - m_from).data() + m_element;
+            for (int64_t i = 0; i < fit; ++i)
+                row[i] = float(v[i]);
+        }
+        m_element += int64_t(count);
     }
     void closeRow()
     {
@@ -122,9 +138,9 @@ private:
     int64_t m_from = 0, m_rows = 0, m_at = 0;
     int64_t m_row = -1;
     bool m_inRange = false;
-    int m_element = 0;
+    int64_t m_element = 0;
     bool m_null = false;
-    int m_firstNullElement = -1;
+    int64_t m_firstNullElement = -1;
 };
 
 } // namespace

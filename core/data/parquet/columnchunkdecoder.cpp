@@ -56,7 +56,8 @@ private:
     LevelStream levels(const uint8_t *data, size_t size, int maxLevel, const char *what) const;
     size_t prefixedLevelsSize(const uint8_t *data, size_t size, int maxLevel, const char *what) const;
     ValueCursor values(Encoding encoding, const uint8_t *data, size_t size) const;
-    uint32_t nextLevel(LevelStream &levels, size_t slot, size_t slots) const;
+    inline uint32_t nextLevel(LevelStream &levels, size_t slot, size_t slots) const;
+    [[noreturn]] void failLevel(const LevelStream &levels, uint32_t level, size_t slot, size_t slots) const;
     void walkSlots(size_t slots, LevelStream &repetitions, LevelStream &definitions, ValueCursor &values);
     [[noreturn]] void failValue(ValueCursor::Result result, const ValueCursor &values) const;
 
@@ -96,9 +97,8 @@ void ChunkDecoder::readDictionaryPage(const PageHeader &h, std::vector<uint8_t> 
     dictionary.reserveValues(std::min(size_t(h.numValues), page.size()));
     dictionary.beginRow();
     ValueCursor plain = ValueCursor::plain(m_leaf.type, page.data(), page.size());
-    for (int32_t i = 0; i < h.numValues; ++i)
-        if (plain.next(dictionary) != ValueCursor::Result::Ok)
-            fail(QStringLiteral("dictionary page of %1 values ends after %2 of them").arg(h.numValues).arg(i));
+    if (plain.take(size_t(h.numValues), dictionary) != ValueCursor::Result::Ok)
+        fail(QStringLiteral("dictionary page of %1 values ends after %2 of them").arg(h.numValues).arg(plain.taken()));
     m_dictionary = dictionary.take();
     m_hasDictionary = true;
 }
@@ -183,14 +183,18 @@ void ChunkDecoder::readDataPage(const PageHeader &h, std::vector<uint8_t> stored
 uint32_t ChunkDecoder::nextLevel(LevelStream &levels, size_t slot, size_t slots) const
 {
     uint32_t level = 0;
-    if (!levels.reader.next(level)) {
-        if (levels.reader.status() == RleHybridReader::Status::Truncated)
-            fail(QStringLiteral("%1 levels end after %2 of the page's %3 values").arg(QLatin1String(levels.what)).arg(slot).arg(slots));
+    if (levels.reader.next(level) && level <= uint32_t(levels.maxLevel)) [[likely]]
+        return level;
+    failLevel(levels, level, slot, slots);
+}
+
+void ChunkDecoder::failLevel(const LevelStream &levels, uint32_t level, size_t slot, size_t slots) const
+{
+    if (levels.reader.status() == RleHybridReader::Status::Truncated)
+        fail(QStringLiteral("%1 levels end after %2 of the page's %3 values").arg(QLatin1String(levels.what)).arg(slot).arg(slots));
+    if (levels.reader.status() == RleHybridReader::Status::Corrupt)
         fail(QStringLiteral("%1 levels are corrupt").arg(QLatin1String(levels.what)));
-    }
-    if (level > uint32_t(levels.maxLevel))
-        fail(QStringLiteral("%1 level %2 exceeds the column's maximum %3").arg(QLatin1String(levels.what)).arg(level).arg(levels.maxLevel));
-    return level;
+    fail(QStringLiteral("%1 level %2 exceeds the column's maximum %3").arg(QLatin1String(levels.what)).arg(level).arg(levels.maxLevel));
 }
 
 void ChunkDecoder::failValue(ValueCursor::Result result, const ValueCursor &values) const
@@ -213,14 +217,26 @@ void ChunkDecoder::failValue(ValueCursor::Result result, const ValueCursor &valu
 
 // One slot per level pair: a value, a null, or a list boundary. A row begins at repetition 0;
 // a list present but empty is one slot at definition repeatedDefinition - 1, a null list one
-// below that; a null element or scalar one below the maximum.
+// below that; a null element or scalar one below the maximum. Consecutive present values go to
+// the sink at once, before whatever comes next.
 void ChunkDecoder::walkSlots(size_t slots, LevelStream &repetitions, LevelStream &definitions, ValueCursor &values)
 {
     const int maxRep = m_leaf.maxRepetition, maxDef = m_leaf.maxDefinition;
     const int listDef = m_leaf.repeatedDefinition - 1;
+    size_t pending = 0;
+    auto handOver = [&] {
+        if (pending == 0)
+            return;
+        if (const ValueCursor::Result r = values.take(pending, m_sink); r != ValueCursor::Result::Ok)
+            failValue(r, values);
+        pending = 0;
+    };
     for (size_t i = 0; i < slots; ++i) {
         const uint32_t rep = maxRep > 0 ? nextLevel(repetitions, i, slots) : 0;
         const int def = maxDef > 0 ? int(nextLevel(definitions, i, slots)) : 0;
+        const bool present = !(maxRep > 0 && def <= listDef) && def >= maxDef;
+        if (rep == 0 || !present)
+            handOver();
         if (rep == 0) {
             if (m_begun == m_rows)
                 fail(QStringLiteral("holds more rows than its row group's %1").arg(m_rows));
@@ -229,17 +245,18 @@ void ChunkDecoder::walkSlots(size_t slots, LevelStream &repetitions, LevelStream
         } else if (m_begun == 0) {
             fail(QStringLiteral("first value continues a row that never began"));
         }
-        if (maxRep > 0 && def <= listDef) {
+        if (present) {
+            ++pending;
+        } else if (maxRep > 0 && def <= listDef) {
             if (def < listDef)
                 m_sink.nullRow();
-        } else if (def < maxDef) {
+        } else {
             m_sink.nullValue();
             if (maxRep == 0)
                 m_sink.nullRow();
-        } else if (const ValueCursor::Result r = values.next(m_sink); r != ValueCursor::Result::Ok) {
-            failValue(r, values);
         }
     }
+    handOver();
     m_slots += int64_t(slots);
 }
 

@@ -5,6 +5,7 @@
 #include <QByteArray>
 #include <QString>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace failurespot::parquet {
@@ -30,6 +31,20 @@ public:
     virtual void value(float v) = 0;
     virtual void value(double v) = 0;
     virtual void value(QByteArray v) = 0;
+
+    // `count` numbers at once, a run of present values of one row as a page hands them over: a
+    // sink that can take them in bulk overrides these; by default they go one at a time.
+    virtual void values(const int64_t *v, size_t count) { forEach(v, count); }
+    virtual void values(const float *v, size_t count) { forEach(v, count); }
+    virtual void values(const double *v, size_t count) { forEach(v, count); }
+
+private:
+    template<typename T>
+    void forEach(const T *v, size_t count)
+    {
+        for (size_t i = 0; i < count; ++i)
+            value(v[i]);
+    }
 };
 
 } // namespace failurespot::parquet

@@ -1,10 +1,14 @@
 #include "valuecursor.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace failurespot::parquet {
 
 namespace {
+
+// Values handed to a sink at once: a stack buffer of 2 KB at most.
+constexpr size_t kBatch = 256;
 
 template<typename T>
 T load(const uint8_t *data)
@@ -63,6 +67,75 @@ ValueCursor::Result ValueCursor::next(ColumnSink &sink)
     return r;
 }
 
+template<typename T>
+ValueCursor::Result ValueCursor::gather(const std::vector<T> &dictionary, size_t count, ColumnSink &sink)
+{
+    if (!startIndices())
+        return Result::NoBitWidth;
+    T batch[kBatch];
+    while (count > 0) {
+        const size_t n = std::min(count, kBatch);
+        for (size_t i = 0; i < n; ++i) {
+            uint32_t index = 0;
+            Result failed = Result::Ok;
+            if (!m_indices.next(index))
+                failed = m_indices.status() == RleHybridReader::Status::Truncated ? Result::IndicesCutShort
+                                                                                  : Result::CorruptIndices;
+            else if (size_t(index) >= m_dictionarySize)
+                failed = Result::IndexBeyondDictionary;
+            if (failed != Result::Ok) {
+                m_badIndex = index;
+                sink.values(batch, i);
+                m_taken += i;
+                return failed;
+            }
+            batch[i] = dictionary[index];
+        }
+        sink.values(batch, n);
+        m_taken += n;
+        count -= n;
+    }
+    return Result::Ok;
+}
+
+template<typename T>
+ValueCursor::Result ValueCursor::copyPlain(size_t count, ColumnSink &sink)
+{
+    const size_t present = std::min(count, (m_size - m_pos) / sizeof(T));
+    T batch[kBatch]; // a page's values need not be aligned: copied out in batches
+    for (size_t done = 0; done < present;) {
+        const size_t n = std::min(present - done, kBatch);
+        std::memcpy(batch, m_data + m_pos, n * sizeof(T));
+        sink.values(batch, n);
+        m_pos += n * sizeof(T);
+        m_taken += n;
+        done += n;
+    }
+    return present == count ? Result::Ok : Result::PageEnds;
+}
+
+ValueCursor::Result ValueCursor::take(size_t count, ColumnSink &sink)
+{
+    if (m_dictionary) {
+        switch (m_dictionary->kind) {
+        case ColumnValues::Kind::Int: return gather(m_dictionary->ints, count, sink);
+        case ColumnValues::Kind::Float: return gather(m_dictionary->floats, count, sink);
+        case ColumnValues::Kind::Double: return gather(m_dictionary->doubles, count, sink);
+        case ColumnValues::Kind::Bytes: break;
+        }
+    } else if (m_type == PhysicalType::Float) {
+        return copyPlain<float>(count, sink);
+    } else if (m_type == PhysicalType::Double) {
+        return copyPlain<double>(count, sink);
+    } else if (m_type == PhysicalType::Int64) {
+        return copyPlain<int64_t>(count, sink);
+    }
+    for (size_t i = 0; i < count; ++i)
+        if (const Result r = next(sink); r != Result::Ok)
+            return r;
+    return Result::Ok;
+}
+
 ValueCursor::Result ValueCursor::nextPlain(ColumnSink &sink)
 {
     switch (m_type) {
@@ -92,14 +165,22 @@ ValueCursor::Result ValueCursor::nextPlain(ColumnSink &sink)
     }
 }
 
-ValueCursor::Result ValueCursor::nextFromDictionary(ColumnSink &sink)
+// The bit width is read at the first value: a page of nulls may have none.
+bool ValueCursor::startIndices()
 {
-    if (!m_indicesStarted) { // the bit width is read at the first value: a page of nulls may have none
+    if (!m_indicesStarted) {
         if (m_size < 1)
-            return Result::NoBitWidth;
+            return false;
         m_indices = RleHybridReader(m_data + 1, m_size - 1, m_data[0]);
         m_indicesStarted = true;
     }
+    return true;
+}
+
+ValueCursor::Result ValueCursor::nextFromDictionary(ColumnSink &sink)
+{
+    if (!startIndices())
+        return Result::NoBitWidth;
     uint32_t index = 0;
     if (!m_indices.next(index))
         return m_indices.status() == RleHybridReader::Status::Truncated ? Result::IndicesCutShort : Result::CorruptIndices;

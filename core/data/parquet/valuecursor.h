@@ -30,6 +30,9 @@ public:
 
     // Hands the next value to `sink`.
     Result next(ColumnSink &sink);
+    // Hands the next `count` values to `sink`, numbers in bulk (ColumnSink::values); stops at
+    // the first that cannot be read.
+    Result take(size_t count, ColumnSink &sink);
     // After IndexBeyondDictionary: the index read.
     uint32_t badIndex() const { return m_badIndex; }
     // The values handed out so far.
@@ -38,6 +41,11 @@ public:
 private:
     Result nextPlain(ColumnSink &sink);
     Result nextFromDictionary(ColumnSink &sink);
+    bool startIndices();
+    template<typename T>
+    Result gather(const std::vector<T> &dictionary, size_t count, ColumnSink &sink);
+    template<typename T>
+    Result copyPlain(size_t count, ColumnSink &sink);
 
     PhysicalType m_type = PhysicalType::Int32;
     const uint8_t *m_data = nullptr;
