@@ -7,6 +7,7 @@ add_library(ui_common STATIC
   textinputshortcutguard.cpp
   textinputshortcutguard.h
   settingvalue.h
+  queuedcall.h
   workbenchsettings.cpp
   workbenchsettings.h
   shortcutseditor.cpp

@@ -2,6 +2,8 @@
 
 #include "retrainingworker.h"
 
+#include "queuedcall.h"
+
 #include "data/rolloutdataset.h"
 
 namespace failurespot {
@@ -71,10 +73,10 @@ void RetrainingController::launch(Job job)
     m_scoreOnly = job.request.scoreOnly;
     const quint64 id = ++m_job;
     Q_EMIT started(m_scoreOnly);
-    QMetaObject::invokeMethod(m_worker, [worker = m_worker, id, cancel = m_cancel, job = std::move(job)]() mutable {
+    invokeQueued(m_worker, [worker = m_worker, id, cancel = m_cancel, job = std::move(job)]() mutable {
         worker->run(id, std::move(cancel), std::move(job.dataset), std::move(job.audit), std::move(job.request),
                     std::move(job.saveDirectory));
-    }, Qt::QueuedConnection);
+    });
 }
 
 void RetrainingController::launchPending()
