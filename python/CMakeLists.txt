@@ -18,6 +18,9 @@ pybind11_add_module(_failurespot
   src/pydetector.cpp
   src/pylabels.cpp)
 target_link_libraries(_failurespot PRIVATE fs_common core)
+# One translation unit for the six binding files: each includes pybind11 and numpy's headers, and
+# pybind11's link-time optimisation of one object is far shorter than of six (docs/performance.md).
+fs_use_unity(_failurespot)
 set_target_properties(_failurespot PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FS_PYTHON_PACKAGE})
 
 set(FS_PYTHON_FILES __init__.py __init__.pyi py.typed)
