@@ -22,6 +22,10 @@ endforeach()
 add_executable(tst_fuzzregressions fuzzreplay.cpp ${sources})
 target_compile_definitions(tst_fuzzregressions PRIVATE FS_FUZZ_REPLAY FS_FUZZ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tst_fuzzregressions PRIVATE fs_fuzz_ui_support)
+# The targets and their fixtures in unity batches: each is small beside the headers it includes
+# (66 -> 19 CPU s to rebuild them, docs/performance.md); a fuzzing tree still builds each alone.
+fs_use_unity(tst_fuzzregressions)
+fs_use_unity(fs_fuzz_support)
 foreach(name ${FS_FUZZ_CORE_TARGETS} ${FS_FUZZ_UI_TARGETS})
   add_test(NAME fuzz_${name} COMMAND tst_fuzzregressions ${name})
   set_tests_properties(fuzz_${name} PROPERTIES ENVIRONMENT "${FS_TEST_ENVIRONMENT}" TIMEOUT 120 LABELS fuzz)
