@@ -35,9 +35,7 @@ private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
-        m_server = std::make_unique<PgTestServer>();
-        if (!m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
+        FS_START_PG_TEST_SERVER_OR_SKIP(m_server);
         m_sample = testfiles::writeSample(path("sample.h5"), testfiles::makeSample());
     }
 

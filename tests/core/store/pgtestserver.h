@@ -2,6 +2,9 @@
 
 #include <QString>
 #include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
 
 // A throwaway PostgreSQL server for tests: initdb into a temporary folder, listening only on a
 // Unix socket in that folder (no TCP port, so parallel test runs never collide), trust
@@ -43,3 +46,13 @@ private:
     bool m_running = false;
     QString m_error;
 };
+
+// Starts a throwaway server into `server` (a std::unique_ptr<PgTestServer>) and skips the calling
+// test function, naming why, when none can run on this machine. A macro because QSKIP returns
+// from the function it is written in.
+#define FS_START_PG_TEST_SERVER_OR_SKIP(server)                                                       \
+    do {                                                                                               \
+        (server) = std::make_unique<PgTestServer>();                                                   \
+        if (!(server)->isRunning())                                                                    \
+            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg((server)->error())));   \
+    } while (false)

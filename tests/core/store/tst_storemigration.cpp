@@ -90,9 +90,7 @@ private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
-        m_server = std::make_unique<PgTestServer>();
-        if (!m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
+        FS_START_PG_TEST_SERVER_OR_SKIP(m_server);
     }
 
     void roundTripIsIdentical()

@@ -23,13 +23,9 @@ class TestAnnotationController : public QObject
 
     QTemporaryDir m_dir;
     QString m_path;
-    int m_serial = 0;
+    FreshSessions m_sessions{m_dir, QStringLiteral("labels")};
 
-    std::unique_ptr<WorkbenchSession> newSession()
-    {
-        return std::make_unique<WorkbenchSession>(m_path, QStringLiteral("tester"),
-                                                  m_dir.filePath(QStringLiteral("labels%1.db").arg(++m_serial)));
-    }
+    std::unique_ptr<WorkbenchSession> newSession() { return m_sessions.open(m_path); }
 
     static std::optional<Annotation> stored(const WorkbenchSession &session, int index)
     {

@@ -20,13 +20,9 @@ class TestPendingEdits : public QObject
 
     QTemporaryDir m_dir;
     QString m_path;
-    int m_serial = 0;
+    FreshSessions m_sessions{m_dir, QStringLiteral("pending")};
 
-    std::unique_ptr<WorkbenchSession> newSession()
-    {
-        const QString db = m_dir.filePath(QStringLiteral("pending%1.db").arg(++m_serial));
-        return std::make_unique<WorkbenchSession>(m_path, QStringLiteral("tester"), db);
-    }
+    std::unique_ptr<WorkbenchSession> newSession() { return m_sessions.open(m_path); }
 
     // A colleague labels a failure (t_dev 9) after this annotator's edit of it (t_dev 4) was
     // made but before it could be saved; the edit is then retried once.

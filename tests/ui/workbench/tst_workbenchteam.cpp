@@ -62,16 +62,25 @@ class TestWorkbenchTeam : public QObject
         return url;
     }
 
-    void labelDuringAnOutage(WorkbenchWindow &window, const QString &database, int retryMs, QString &url, int &index)
+    // Where labelDuringAnOutage labelled: the database, the trajectory and its key.
+    struct Outage
     {
-        url = m_server->createDatabase(database);
-        QVERIFY2(!url.isEmpty(), qPrintable(m_server->error()));
+        QString url;
+        int index = -1;
+        QString key;
+    };
+
+    void labelDuringAnOutage(WorkbenchWindow &window, const QString &database, int retryMs, Outage &outage)
+    {
+        outage.url = m_server->createDatabase(database);
+        QVERIFY2(!outage.url.isEmpty(), qPrintable(m_server->error()));
         showActive(window);
-        QVERIFY(openAndWait(window, m_path, url));
+        QVERIFY(openAndWait(window, m_path, outage.url));
         WorkbenchController *c = window.controller();
         c->pendingEdits()->setRetryInterval(retryMs);
-        index = firstInQueue(*c->session(), false);
-        window.queuePanel()->selectTrajectory(index);
+        outage.index = firstInQueue(*c->session(), false);
+        outage.key = c->session()->dataset()->trajectory(outage.index).key;
+        window.queuePanel()->selectTrajectory(outage.index);
         QVERIFY2(m_server->stop(), qPrintable(m_server->error()));
         c->annotation()->setOutcome(Outcome::Failure);
         QCOMPARE(c->pendingEdits()->count(), 1);
@@ -84,9 +93,7 @@ private Q_SLOTS:
     void initTestCase()
     {
         useTestSettings(QStringLiteral("team"));
-        m_server = std::make_unique<PgTestServer>();
-        if (!m_server->isRunning())
-            QSKIP(qPrintable(QStringLiteral("no PostgreSQL test server: %1").arg(m_server->error())));
+        FS_START_PG_TEST_SERVER_OR_SKIP(m_server);
         m_path = simulate(m_dir, 2, 12);
     }
 
@@ -138,19 +145,15 @@ private Q_SLOTS:
     void editDuringAnOutageIsSavedWhenTheServerIsBack()
     {
         WorkbenchWindow window;
-        QString url;
-        int index = -1;
-        labelDuringAnOutage(window, QStringLiteral("outage"), 200, url, index);
+        Outage outage;
+        labelDuringAnOutage(window, QStringLiteral("outage"), 200, outage);
         if (QTest::currentTestFailed())
             return;
-        WorkbenchController *c = window.controller();
-        WorkbenchSession *s = c->session();
-        const QString key = s->dataset()->trajectory(index).key;
-
-        LabelStore other(url);
-        QTRY_VERIFY_WITH_TIMEOUT(other.find(s->fingerprint(), key, QStringLiteral("tester")).has_value(), 30000);
-        QCOMPARE(*other.find(s->fingerprint(), key, QStringLiteral("tester"))->outcome, Outcome::Failure);
-        QCOMPARE(c->pendingEdits()->count(), 0);
+        const QString fingerprint = window.controller()->session()->fingerprint();
+        LabelStore other(outage.url);
+        QTRY_VERIFY_WITH_TIMEOUT(other.find(fingerprint, outage.key, QStringLiteral("tester")).has_value(), 30000);
+        QCOMPARE(*other.find(fingerprint, outage.key, QStringLiteral("tester"))->outcome, Outcome::Failure);
+        QCOMPARE(window.controller()->pendingEdits()->count(), 0);
     }
 
     // Someone else changed the trajectory during the outage: nothing is overwritten; the
@@ -158,17 +161,16 @@ private Q_SLOTS:
     void editThatMetANewerChangeAsksWhichStays()
     {
         WorkbenchWindow window;
-        QString url;
-        int index = -1;
-        labelDuringAnOutage(window, QStringLiteral("conflict"), 3600 * 1000, url, index); // the test retries by hand
+        Outage outage;
+        labelDuringAnOutage(window, QStringLiteral("conflict"), 3600 * 1000, outage); // the test retries by hand
         if (QTest::currentTestFailed())
             return;
         WorkbenchController *c = window.controller();
         WorkbenchSession *s = c->session();
-        const QString key = s->dataset()->trajectory(index).key;
-        LabelStore other(url);
+        const QString &key = outage.key;
+        LabelStore other(outage.url);
         try {
-            other.save(labelBy(*s, index, QStringLiteral("alice"), Outcome::Failure, 3));
+            other.save(labelBy(*s, outage.index, QStringLiteral("alice"), Outcome::Failure, 3));
         } catch (const StoreError &e) {
             QFAIL(qPrintable(e.text()));
         }

@@ -19,7 +19,28 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <memory>
+
 namespace failurespot::testing {
+
+// Sessions on one simulated file, each with a label database of its own (labels1.db,
+// labels2.db, ...), so a test function never sees another's labels.
+class FreshSessions
+{
+public:
+    FreshSessions(const QTemporaryDir &dir, const QString &prefix) : m_dir(dir), m_prefix(prefix) {}
+
+    std::unique_ptr<WorkbenchSession> open(const QString &path)
+    {
+        const QString database = m_dir.filePath(QStringLiteral("%1%2.db").arg(m_prefix).arg(++m_serial));
+        return std::make_unique<WorkbenchSession>(path, QStringLiteral("tester"), database);
+    }
+
+private:
+    const QTemporaryDir &m_dir;
+    QString m_prefix;
+    int m_serial = 0;
+};
 
 // Test mode keeps the real user's settings untouched; each test starts from defaults.
 inline void useTestSettings(const QString &name)
