@@ -3,10 +3,9 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
 fs_pch_owner(fs_pch_ui LIBRARY HEADERS ${FS_PCH_UI}
   LIBS core Qt6::Widgets)
+# The panels' folders, lowest first; tests/ui has a folder of suites for each.
+set(FS_UI_PANEL_FOLDERS common video score queue features workbench CACHE INTERNAL "ui's panel folders")
 add_subdirectory(figures)
-add_subdirectory(common)
-add_subdirectory(video)
-add_subdirectory(score)
-add_subdirectory(queue)
-add_subdirectory(features)
-add_subdirectory(workbench)
+foreach(folder ${FS_UI_PANEL_FOLDERS})
+  add_subdirectory(${folder})
+endforeach()

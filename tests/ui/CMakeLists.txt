@@ -1,7 +1,4 @@
 fs_add_test(NAME tst_figures SOURCES tst_figures.cpp LIBS figures)
-add_subdirectory(common)
-add_subdirectory(video)
-add_subdirectory(score)
-add_subdirectory(queue)
-add_subdirectory(features)
-add_subdirectory(workbench)
+foreach(folder ${FS_UI_PANEL_FOLDERS}) # ui/CMakeLists.txt
+  add_subdirectory(${folder})
+endforeach()
