@@ -1,7 +1,6 @@
 #include "tasknormalizer.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <QJsonArray>
 
 #include <cmath>
@@ -128,14 +127,6 @@ void TaskNormalizer::observe(const QString &task, const Eigen::Ref<const RowMatr
     m_finalized = false;
 }
 
-void TaskNormalizer::setRemovedDirections(const Eigen::MatrixXd &directions)
-{
-    if (directions.size() > 0 && directions.rows() != m_width)
-        throw std::invalid_argument("task normaliser: removed directions must have one row per feature");
-    m_removedDirections = directions;
-    m_finalized = false;
-}
-
 TaskNormalizer::Transform TaskNormalizer::makeTransform(const TaskStatistics &s) const
 {
     Transform t;
@@ -174,13 +165,6 @@ void TaskNormalizer::finalize()
         if (s.count >= m_options.minRows)
             m_transforms.emplace(task, makeTransform(s));
     m_pooledTransform = makeTransform(m_pooled);
-    m_removed.resize(0, 0);
-    if (m_removedDirections.size() > 0) {
-        // An orthonormal basis of the directions' span (rank-revealing, so dependent ones drop).
-        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m_removedDirections);
-        const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(m_width, qr.rank());
-        m_removed = q.cast<float>();
-    }
     m_finalized = true;
 }
 
@@ -220,8 +204,6 @@ void TaskNormalizer::applyTo(const QString &task, Eigen::Ref<RowMatrixXf> rows) 
         rows = rows * t.whitening; // symmetric, so rows W = (W rows^T)^T
     else
         rows.array().rowwise() *= t.scale.array();
-    if (m_removed.size() > 0)
-        rows -= (rows * m_removed) * m_removed.transpose();
 }
 
 QJsonObject TaskNormalizer::toJson() const
@@ -236,10 +218,6 @@ QJsonObject TaskNormalizer::toJson() const
                   {QStringLiteral("variance_floor"), m_options.varianceFloor},
                   {QStringLiteral("tasks"), tasks},
                   {QStringLiteral("pooled"), statisticsJson(m_pooled)}};
-    if (m_removedDirections.size() > 0) {
-        o.insert(QStringLiteral("removed_count"), int(m_removedDirections.cols()));
-        o.insert(QStringLiteral("removed"), normalizerArray(m_removedDirections.data(), m_removedDirections.size()));
-    }
     return o;
 }
 
@@ -259,12 +237,6 @@ TaskNormalizer TaskNormalizer::fromJson(const QJsonObject &json)
     for (auto it = tasks.begin(); it != tasks.end(); ++it)
         n.m_tasks[it.key()] = statisticsFromJson(it.value().toObject(), width, whiten);
     n.m_pooled = statisticsFromJson(json.value(QStringLiteral("pooled")).toObject(), width, whiten);
-    if (json.contains(QStringLiteral("removed"))) {
-        const int r = json.value(QStringLiteral("removed_count")).toInt(0);
-        if (r <= 0)
-            throw std::invalid_argument("task normaliser: 'removed_count' is missing or not positive");
-        n.setRemovedDirections(normalizerVector(json, QStringLiteral("removed"), Eigen::Index(width) * r).reshaped(width, r));
-    }
     if (n.m_pooled.count > 0)
         n.finalize();
     return n;

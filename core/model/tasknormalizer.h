@@ -35,10 +35,10 @@ struct TaskStatistics
 // calls, any order: the result is that of all rows at once), finalize() turns the statistics
 // into transforms, apply() maps a row by its task's transform; a task never observed, or with
 // fewer than minRows rows, is mapped by the pooled statistics of every observed row (the
-// fallback a monitor uses before a new task's first rollout ends). Optionally a set of
-// directions (for example the ones that predict the task) is projected out after the
-// normalisation. Serialises to JSON with its statistics, so a loaded normaliser keeps
-// updating. Value type; apply() is const and thread-safe.
+// fallback a monitor uses before a new task's first rollout ends). (Projecting out the
+// directions that predict the task is TaskProjection's, taskprojection.h.) Serialises to JSON
+// with its statistics, so a loaded normaliser keeps updating. Value type; apply() is const and
+// thread-safe.
 class TaskNormalizer
 {
 public:
@@ -59,11 +59,7 @@ public:
     // Adds rows (n x width) to the task's statistics and to the pooled ones. Throws
     // std::invalid_argument for a wrong width or a non-finite value.
     void observe(const QString &task, const Eigen::Ref<const RowMatrixXf> &rows);
-    // Directions (width x r, need not be orthonormal) removed after the normalisation:
-    // y <- y - y Q Q^T with Q an orthonormal basis of their span. An empty matrix removes none.
-    void setRemovedDirections(const Eigen::MatrixXd &directions);
-    // Recomputes the transforms from the statistics; needed after observe() or
-    // setRemovedDirections() before apply().
+    // Recomputes the transforms from the statistics; needed after observe() before apply().
     void finalize();
     bool isFinalized() const { return m_finalized; }
 
@@ -96,8 +92,6 @@ private:
     Options m_options;
     std::map<QString, TaskStatistics> m_tasks;
     TaskStatistics m_pooled;
-    Eigen::MatrixXf m_removed; // width x r orthonormal
-    Eigen::MatrixXd m_removedDirections;
     std::map<QString, Transform> m_transforms;
     Transform m_pooledTransform;
     bool m_finalized = false;

@@ -1,4 +1,5 @@
 #include "model/tasknormalizer.h"
+#include "model/taskprojection.h"
 
 #include <QJsonArray>
 #include <QTest>
@@ -125,20 +126,35 @@ private Q_SLOTS:
         QVERIFY2((c - Eigen::MatrixXd::Identity(3, 3)).cwiseAbs().maxCoeff() < 1e-3, qPrintable(QString::number((c - Eigen::MatrixXd::Identity(3, 3)).cwiseAbs().maxCoeff())));
     }
 
-    void removedDirectionsLeaveNoComponent()
+    void projectionLeavesNoComponentAlongItsDirections()
     {
-        const RowMatrixXf a = rows(300, 4, 1.0f, 1.0f, 8);
-        TaskNormalizer n(4, mode(TaskNormalization::Standardise));
-        n.observe(QStringLiteral("a"), a);
-        Eigen::MatrixXd d(4, 2);
-        d << 1, 1, 1, 0, 0, 0, 0, 0; // spans e0, e1 (given non-orthonormal)
-        n.setRemovedDirections(d);
-        QVERIFY(!n.isFinalized());
-        n.finalize();
-        RowMatrixXf y = a;
-        n.applyTo(QStringLiteral("a"), y);
-        QVERIFY(y.leftCols(2).cwiseAbs().maxCoeff() < 1e-5f);
-        QVERIFY(y.rightCols(2).cwiseAbs().maxCoeff() > 0.5f);
+        // Two tasks apart in features 0 and 1 only: the fitted projection removes (nearly all
+        // of) those two and keeps the others.
+        RowMatrixXf a = rows(300, 4, 1.0f, 1.0f, 8), b = rows(300, 4, 1.0f, 1.0f, 11);
+        b.leftCols(2).array() += 5.0f;
+        RowMatrixXf both(600, 4);
+        both << a, b;
+        TaskProjection::Options o;
+        o.maxDirections = 2;
+        const TaskProjection p = TaskProjection::fit(both, {0, 300, 600}, {0, 1}, o);
+        QVERIFY(p.removedDirections() >= 1 && p.removedDirections() <= 2); // two tasks: one direction a round
+        auto taskGap = [&](const TaskProjection &mapping) {
+            RowMatrixXf y = both;
+            mapping.applyTo(y);
+            return (y.bottomRows(300).colwise().mean() - y.topRows(300).colwise().mean()).norm();
+        };
+        const TaskProjection zscoreOnly(p.mean(), p.scale(), Eigen::MatrixXf());
+        QVERIFY2(taskGap(p) < 0.25f * taskGap(zscoreOnly), qPrintable(QStringLiteral("%1 vs %2").arg(taskGap(p)).arg(taskGap(zscoreOnly))));
+        // The removed span lies (nearly) in features 0 and 1.
+        QVERIFY2(p.directions().bottomRows(2).squaredNorm() < 0.1f * float(p.removedDirections()),
+                 qPrintable(QString::number(p.directions().bottomRows(2).squaredNorm())));
+        // Given directions: no component along their span is left.
+        const TaskProjection given(Eigen::RowVectorXf::Zero(4), Eigen::RowVectorXf::Ones(4), Eigen::MatrixXf::Identity(4, 2));
+        RowMatrixXf z = a;
+        given.applyTo(z);
+        QVERIFY(z.leftCols(2).cwiseAbs().maxCoeff() < 1e-6f);
+        QCOMPARE(z.rightCols(2), a.rightCols(2));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, TaskProjection(Eigen::RowVectorXf::Zero(4), -Eigen::RowVectorXf::Ones(4), Eigen::MatrixXf()));
     }
 
     void jsonRoundTripKeepsTransformsAndUpdates()
@@ -147,9 +163,6 @@ private Q_SLOTS:
             const RowMatrixXf a = rows(120, 3, 2.0f, 1.0f, 9), b = rows(80, 3, -1.0f, 2.0f, 10);
             TaskNormalizer n(3, mode(m));
             n.observe(QStringLiteral("a"), a);
-            Eigen::MatrixXd d(3, 1);
-            d << 0.0, 1.0, 1.0;
-            n.setRemovedDirections(d);
             n.finalize();
             TaskNormalizer loaded = TaskNormalizer::fromJson(n.toJson());
             QCOMPARE(loaded.options().mode, m);
