@@ -262,6 +262,10 @@ void ChunkDecoder::walkSlots(size_t slots, LevelStream &repetitions, LevelStream
 
 void ChunkDecoder::run(ChunkPageReader &pages, int64_t rows)
 {
+    // Every row has at least one slot (an empty or null list is one), so a row group claiming
+    // more rows than the chunk has values is corrupt (fuzz_parquet: a count near 2^63).
+    if (rows < 0 || rows > m_chunk.numValues)
+        fail(QStringLiteral("its row group claims %1 rows for %2 values").arg(rows).arg(m_chunk.numValues));
     m_rows = rows;
     m_sink.begin(valueKind(m_leaf.type), physicalTypeName(m_leaf.type), rows);
     std::vector<uint8_t> stored;

@@ -1,5 +1,6 @@
 #include "columnvaluesbuilder.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace failurespot::parquet {
@@ -10,7 +11,10 @@ void ColumnValuesBuilder::begin(ColumnValues::Kind kind, const QString &typeName
     m_values.kind = kind;
     m_values.typeName = typeName;
     m_values.offsets.clear();
-    m_values.offsets.reserve(size_t(rows) + 1);
+    // A hint only: the offsets grow as rows come, so a row count read from a file never sizes an
+    // allocation beyond what a real row group holds.
+    constexpr int64_t kReservedRowsAtMost = int64_t(1) << 20;
+    m_values.offsets.reserve(size_t(std::min(rows, kReservedRowsAtMost)) + 1);
 }
 
 void ColumnValuesBuilder::reserveValues(size_t count)
