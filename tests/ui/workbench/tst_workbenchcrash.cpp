@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QSignalSpy>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -107,7 +108,10 @@ private Q_SLOTS:
                 break;
         }
         QVERIFY2(warm.out.filter(QStringLiteral("ack version")).size() >= 2, qPrintable(warm.err.join(u'\n')));
-        const int spanMs = int(std::min<qint64>(clock.elapsed(), 8000));
+        // Capped so the suite stays near its 30 s; a sanitized tree is slower by its time factor
+        // (under AddressSanitizer the second version came after more than the plain cap).
+        const qint64 capMs = 8000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+        const int spanMs = int(std::min<qint64>(clock.elapsed(), capMs));
 
         auto trials = crashTrials("workbench retrain and save", 12);
         std::map<QString, int> ackedLabels;
