@@ -78,5 +78,18 @@ if(FS_SANITIZE STREQUAL "thread")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${supp}/tsanclone.c")
   list(APPEND FS_SANITIZER_ENVIRONMENT "LD_PRELOAD=${FS_TSAN_CLONE}")
   list(APPEND FS_SANITIZER_PYTHON_ENVIRONMENT "LD_PRELOAD=${FS_TSAN_CLONE}:${FS_LIBTSAN}")
+  # Debian's QtCore is not instrumented, so the runtime would not see Qt's own hand-offs between
+  # threads and would report their two sides in our code as races: the suites, and every program
+  # they start, load the instrumented QtCore and QtConcurrent that scripts/tsan-qtcore builds
+  # (scripts/test --sanitize thread runs it first, into this tree).
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-multiarch OUTPUT_VARIABLE multiarch OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(FS_TSAN_QT_LIBDIR "${CMAKE_BINARY_DIR}/qtcore-tsan/build/lib/${multiarch}" CACHE PATH
+      "Folder of the ThreadSanitizer-instrumented libQt6Core.so.6 (scripts/tsan-qtcore)")
+  if(NOT EXISTS "${FS_TSAN_QT_LIBDIR}/libQt6Core.so.6")
+    message(WARNING "no instrumented libQt6Core.so.6 in ${FS_TSAN_QT_LIBDIR}: run scripts/tsan-qtcore "
+                    "${CMAKE_BINARY_DIR}/qtcore-tsan (scripts/test --sanitize thread does), or the suites "
+                    "will report Qt's own hand-offs as races")
+  endif()
+  list(APPEND FS_SANITIZER_ENVIRONMENT "LD_LIBRARY_PATH=${FS_TSAN_QT_LIBDIR}")
 endif()
 message(STATUS "FS_SANITIZE=${FS_SANITIZE}: ${FS_SANITIZER_ENVIRONMENT}")

@@ -84,7 +84,8 @@ private Q_SLOTS:
         c->retrainNow();
         clock.start();
         ticker.start(10);
-        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 300000);
+        // 300 s, times FS_TEST_TIME_FACTOR under a sanitizer (ThreadSanitizer's took 425 s).
+        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 300000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR")));
         ticker.stop();
         qInfo("retraining took %lld ms, %d ticks, longest GUI gap %lld ms ending at %lld ms", clock.elapsed(), ticks,
               longestGap, longestAt);
