@@ -160,6 +160,27 @@ QString typeClassName(H5T_class_t typeClass)
     }
 }
 
+namespace {
+
+// The most values one dataset may hold to be read at once: 2^28 (1 GiB of float), hundreds of
+// times a real trajectory's largest array. An HDF5 dataset's extent is only a declaration (a
+// chunked dataset may store nothing and read as fill values), so a file of a few bytes can
+// declare 2^60 values; this is checked before allocating, never after.
+constexpr hsize_t maxValuesRead = hsize_t(1) << 28;
+
+hsize_t checkedValueCount(const std::vector<hsize_t> &shape)
+{
+    hsize_t count = 1;
+    for (hsize_t d : shape) {
+        if (d != 0 && count > maxValuesRead / d)
+            throw FieldError{QStringLiteral("implausibly large: shape %1 holds more than 2^28 values").arg(shapeText(shape))};
+        count *= d;
+    }
+    return count;
+}
+
+} // namespace
+
 RowMatrixXf readFloatRows(const H5::DataSet &dataset)
 {
     const H5T_class_t typeClass = typeClassOf(dataset);
@@ -169,9 +190,8 @@ RowMatrixXf readFloatRows(const H5::DataSet &dataset)
     const std::vector<hsize_t> shape = shapeOf(dataset);
     if (shape.empty())
         throw FieldError{QStringLiteral("expected an array, found a scalar")};
-    hsize_t cols = 1;
-    for (size_t i = 1; i < shape.size(); ++i)
-        cols *= shape[i];
+    checkedValueCount(shape);
+    const hsize_t cols = checkedValueCount(std::vector<hsize_t>(shape.begin() + 1, shape.end()));
     RowMatrixXf values(static_cast<Eigen::Index>(shape[0]), static_cast<Eigen::Index>(cols));
     if (values.size() > 0)
         dataset.read(values.data(), H5::PredType::NATIVE_FLOAT);
@@ -184,10 +204,7 @@ std::vector<int> readIntegers(const H5::DataSet &dataset)
     if (typeClass != H5T_INTEGER)
         throw FieldError{QStringLiteral("wrong dtype: expected integers, found %1")
                              .arg(typeClassName(typeClass))};
-    const std::vector<hsize_t> shape = shapeOf(dataset);
-    hsize_t count = 1;
-    for (hsize_t d : shape)
-        count *= d;
+    const hsize_t count = checkedValueCount(shapeOf(dataset));
     std::vector<int> values(count);
     if (count > 0)
         dataset.read(values.data(), H5::PredType::NATIVE_INT);

@@ -218,13 +218,20 @@ TrajectoryData LerobotDataset::loadTrajectory(int index) const
     TrajectoryData out;
     out.chunkSize = 1;
     out.actionDim = m_info.actionDim;
+    // The columns are read before the matrix is allocated: the episode's length and the
+    // features' widths are the metadata's claims, and only a read of the data file shows that
+    // the rows exist (a few bytes of episodes.jsonl can claim billions of them).
+    std::vector<RowMatrixXf> parts;
+    parts.reserve(m_featureColumns.size());
+    for (const LerobotFeature *f : m_featureColumns)
+        parts.push_back(loadColumn(index, f->key));
     out.features.resize(t.numSamples, m_info.featureDim);
     int col = 0;
-    for (const LerobotFeature *f : m_featureColumns) {
-        const RowMatrixXf part = loadColumn(index, f->key);
+    for (const RowMatrixXf &part : parts) {
         out.features.middleCols(col, part.cols()) = part;
         col += int(part.cols());
     }
+    parts.clear();
     if (m_actionOffset >= 0) // the action is one of the features: no second read
         out.actions = out.features.middleCols(m_actionOffset, m_action->width());
     else if (m_action)

@@ -246,7 +246,9 @@ QJsonObject summariseStart(QJsonObject start)
         }
     QJsonObject mean, ci, summary;
     for (const auto &[strategy, seeds] : all) {
-        size_t rounds = SIZE_MAX;
+        // The rounds every seed's curve has; a strategy without any seed's curve has none (not
+        // SIZE_MAX rounds: fuzz_experiment_manifest ran the loop below out of memory that way).
+        size_t rounds = seeds.empty() ? 0 : SIZE_MAX;
         for (const auto &[seed, c] : seeds)
             rounds = std::min(rounds, c.labels.size());
         QJsonObject m, h, s;
