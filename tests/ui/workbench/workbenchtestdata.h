@@ -19,6 +19,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <memory>
 
 namespace failurespot::testing {
@@ -87,7 +88,10 @@ inline int firstInQueue(const WorkbenchSession &session, bool success)
 // ready: a model ranks the queue and the first trajectory is on screen.
 inline bool openAndWait(WorkbenchWindow &window, const QString &path, const QString &database = {})
 {
-    return window.openDataset(path, database) && QTest::qWaitFor([&] { return window.isReady(); }, 60000);
+    // 60 s, times FS_TEST_TIME_FACTOR in a sanitized tree (ThreadSanitizer's first model came
+    // later than that on a loaded machine).
+    const int readyMs = 60000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+    return window.openDataset(path, database) && QTest::qWaitFor([&] { return window.isReady(); }, readyMs);
 }
 
 // A finished label of trajectory `index` by another annotator, as their own tool would save it.
