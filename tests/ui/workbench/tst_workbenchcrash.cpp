@@ -110,7 +110,7 @@ private Q_SLOTS:
         QVERIFY2(warm.out.filter(QStringLiteral("ack version")).size() >= 2, qPrintable(warm.err.join(u'\n')));
         // Capped so the suite stays near its 30 s; a sanitized tree is slower by its time factor
         // (under AddressSanitizer the second version came after more than the plain cap).
-        const qint64 capMs = 8000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+        const qint64 capMs = 8000 * testTimeFactor();
         const int spanMs = int(std::min<qint64>(clock.elapsed(), capMs));
 
         auto trials = crashTrials("workbench retrain and save", 12);

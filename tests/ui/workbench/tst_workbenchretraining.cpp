@@ -85,7 +85,7 @@ private Q_SLOTS:
         clock.start();
         ticker.start(10);
         // 300 s, times FS_TEST_TIME_FACTOR under a sanitizer (ThreadSanitizer's took 425 s).
-        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 300000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR")));
+        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 300000 * testTimeFactor());
         ticker.stop();
         qInfo("retraining took %lld ms, %d ticks, longest GUI gap %lld ms ending at %lld ms", clock.elapsed(), ticks,
               longestGap, longestAt);
@@ -93,7 +93,7 @@ private Q_SLOTS:
         QCOMPARE(adopted.count(), 2);
         QVERIFY2(ticks > 20, "training finished too fast to measure anything");
         // 100 ms, times FS_TEST_TIME_FACTOR under a sanitizer, whose GUI thread is slower too.
-        const qint64 allowedGap = 100 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+        const qint64 allowedGap = 100 * testTimeFactor();
         QVERIFY2(longestGap < allowedGap, qPrintable(QStringLiteral("the GUI thread stalled for %1 ms").arg(longestGap)));
 
         // A new version, fine-tuned on the labels, ranks the queue.

@@ -266,7 +266,7 @@ private Q_SLOTS:
         QVERIFY(titles.contains(QStringLiteral("pi0.5 on RoboCasa (real hidden states)")));
         pi0->trigger();
         // Training on the 500 real trajectories: 60 s, times FS_TEST_TIME_FACTOR under a sanitizer.
-        const int readyMs = 60000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+        const int readyMs = 60000 * testTimeFactor();
         QVERIFY(QTest::qWaitFor([&] { return window.isReady(); }, readyMs));
         const QString db = window.controller()->session()->databasePath();
         QVERIFY2(db.startsWith(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)), qPrintable(db));

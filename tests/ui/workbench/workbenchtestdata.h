@@ -86,12 +86,17 @@ inline int firstInQueue(const WorkbenchSession &session, bool success)
 
 // Opens a dataset (with its label database, default next to it) and waits until the window is
 // ready: a model ranks the queue and the first trajectory is on screen.
+// How much slower than Release this tree runs: FS_TEST_TIME_FACTOR of a sanitized tree
+// (cmake/FsSanitizers.cmake), 1 otherwise. The suites' own waits and budgets are multiplied by it.
+inline int testTimeFactor()
+{
+    return std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
+}
+
 inline bool openAndWait(WorkbenchWindow &window, const QString &path, const QString &database = {})
 {
-    // 60 s, times FS_TEST_TIME_FACTOR in a sanitized tree (ThreadSanitizer's first model came
-    // later than that on a loaded machine).
-    const int readyMs = 60000 * std::max(1, qEnvironmentVariableIntValue("FS_TEST_TIME_FACTOR"));
-    return window.openDataset(path, database) && QTest::qWaitFor([&] { return window.isReady(); }, readyMs);
+    // 60 s in Release (ThreadSanitizer's first model came later than that on a loaded machine).
+    return window.openDataset(path, database) && QTest::qWaitFor([&] { return window.isReady(); }, 60000 * testTimeFactor());
 }
 
 // A finished label of trajectory `index` by another annotator, as their own tool would save it.
